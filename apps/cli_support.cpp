@@ -1,0 +1,124 @@
+#include "cli_support.h"
+
+#include <iomanip>
+#include <iostream>
+#include <regex>
+
+#include "error.h"
+#include "plugin_loader.h"
+#include "renderer.h"
+#include "text.h"
+
+namespace dof {
+
+glm::ivec2 parseSize(const std::string& text) {
+  static const std::regex form(R"((\d{1,6})x(\d{1,6}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw InputError("--size " + text + ": expected WxH, such as 512x512");
+  const glm::ivec2 size(std::stoi(m[1].str()), std::stoi(m[2].str()));
+  if (size.x < 1 || size.y < 1) throw InputError("--size " + text + ": a size of zero");
+  return size;
+}
+
+namespace {
+
+std::string slotLine(const SlotDecl& s, const Pass&) {
+  std::ostringstream line;
+  line << (s.dir == SlotDir::Input ? "in  " : "out ") << std::left << std::setw(18) << s.name
+       << kindName(s.kind);
+  if (s.kind == ResourceKind::Texture2D) line << " " << formatName(s.format);
+  if (s.dir == SlotDir::Output && s.kind == ResourceKind::Texture2D) {
+    if (s.textureSize.relative)
+      line << " @" << formatNumber(s.textureSize.scale) << "x output";
+    else
+      line << " " << s.textureSize.width << "x" << s.textureSize.height;
+  }
+  if (s.dir == SlotDir::Output && s.kind == ResourceKind::Buffer) {
+    switch (s.bufferSize.rule) {
+      case BufferSize::Rule::Fixed:
+        line << " " << s.bufferSize.bytes << " B";
+        break;
+      case BufferSize::Rule::PerPixel:
+        line << " " << s.bufferSize.bytes << " B/pixel";
+        break;
+      case BufferSize::Rule::Dynamic:
+        line << " sized while running";
+        break;
+    }
+  }
+  line << "  " << s.doc;
+  return line.str();
+}
+
+}  // namespace
+
+int listPasses(const std::vector<std::string>& pluginPaths) {
+  PassRegistry registry = PassRegistry::withBuiltins();
+  loadPlugins(pluginPaths, registry, {"--plugin", "", ""});
+  for (const auto& name : registry.names()) {
+    const PassType& type = *registry.find(name);
+    std::cout << name << ": " << type.doc << "\n  params:\n";
+    if (type.params.empty()) std::cout << "    (none)\n";
+    for (const auto& p : type.params) {
+      std::cout << "    " << std::left << std::setw(18) << p.name << std::setw(7)
+                << paramTypeName(p.type) << " default " << std::setw(10) << p.defaultValue.dump();
+      const std::string range = describeRange(p);
+      if (!range.empty()) std::cout << " " << range;
+      std::cout << "  " << p.doc << "\n";
+    }
+    const auto pass = type.create(checkParams(type.params, nlohmann::json::object(), {}));
+    std::cout << "  slots:\n";
+    for (const auto& s : pass->slots()) std::cout << "    " << slotLine(s, *pass) << "\n";
+  }
+  return 0;
+}
+
+void addLensOptions(CLI::App& cmd, LensOptions& options) {
+  cmd.add_option("--graph", options.graphPath, "take the camera block of this graph file");
+  cmd.add_option("--set", options.overrides, "camera.FIELD=VALUE")->take_all();
+  cmd.add_option("--depth", options.depths, "planar depths in metres to give the CoC of")
+      ->take_all();
+  cmd.add_option("--width", options.width, "image width in pixels")->capture_default_str();
+}
+
+int printLens(const LensOptions& options) {
+  GraphFile file;
+  file.path = "--set";
+  if (!options.graphPath.empty()) {
+    PassRegistry registry = PassRegistry::withBuiltins();
+    file = loadGraphFile(options.graphPath, {}, registry);
+  }
+  for (const auto& o : options.overrides) {
+    if (o.rfind("camera.", 0) != 0)
+      throw InputError("--set " + o + ": lens takes camera.FIELD=VALUE only");
+    applyOverride(file, o);
+  }
+  if (options.width < 1) throw InputError("--width must be at least 1");
+  Scene none;
+  const Camera camera =
+      resolveCamera(file.camera, none, {options.width, options.width}, file.where());
+  const Lens lens = Lens::of(camera, options.width);
+  auto metres = [](double v) {
+    return std::isinf(v) ? std::string("infinity") : formatNumber(v) + " m";
+  };
+  std::cout << std::setprecision(6) << "focal length        " << camera.focalLengthMm << " mm\n"
+            << "f-number            " << camera.fNumber << "\n"
+            << "aperture diameter   " << lens.A * 1e3 << " mm\n"
+            << "sensor width        " << camera.sensorWidthMm << " mm (" << options.width
+            << " px)\n"
+            << "horizontal fov      " << lens.horizontalFovRad() * 180.0 / 3.14159265358979
+            << " deg\n"
+            << "focus distance      " << metres(lens.zf) << "\n"
+            << "coc model           "
+            << (camera.cocModel == CocModel::Thesis ? "thesis" : "physical") << "\n"
+            << "hyperfocal distance " << metres(lens.hyperfocal()) << "\n"
+            << "near limit          " << metres(lens.nearLimit()) << "\n"
+            << "far limit           " << metres(lens.farLimit()) << "\n"
+            << "coc at infinity     " << lens.cocPixelsAtInfinity() << " px\n";
+  for (double z : options.depths)
+    std::cout << "coc at " << metres(z) << "  " << lens.cocPixels(z) << " px\n";
+  return 0;
+}
+
+}  // namespace dof

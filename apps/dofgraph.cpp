@@ -1,0 +1,140 @@
+// dofgraph: render, validate and inspect render-graph files from the command line.
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli_support.h"
+#include "error.h"
+#include "renderer.h"
+#include "text.h"
+
+namespace dof {
+namespace {
+
+void addGraphOptions(CLI::App& cmd, RenderRequest& request) {
+  cmd.add_option("GRAPH", request.graphPath, "graph file (JSON)")->required();
+  cmd.add_option("--set", request.overrides,
+                 "PASS.PARAM=VALUE, camera.FIELD=VALUE or background.FIELD=VALUE; VALUE is JSON "
+                 "where it parses (camera.position=[0,1,5]), a string otherwise")
+      ->take_all();
+}
+
+void printStatistics(Renderer& renderer) {
+  const auto& timings = renderer.executor().timings();
+  double total = 0.0;
+  std::cout << "pass timings (ms):\n";
+  for (const auto& t : timings) {
+    std::cout << "  " << std::left << std::setw(24) << t.pass << std::right << std::fixed
+              << std::setprecision(3) << std::setw(10) << t.milliseconds << "\n";
+    total += t.milliseconds;
+  }
+  std::cout << "  " << std::left << std::setw(24) << "total" << std::right << std::setw(10) << total
+            << "\n";
+  const MemoryReport m = renderer.executor().memory();
+  std::cout << std::setprecision(2) << "memory: " << m.allocatedBytes / 1048576.0 << " MiB in "
+            << m.objects << " GL objects for " << m.resources << " resources ("
+            << m.withoutReuseBytes / 1048576.0 << " MiB without reuse)\n";
+  for (const auto& r : renderer.executor().reports())
+    std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
+}
+
+int render(const RenderRequest& request, const std::string& out, bool timings, bool verbose) {
+  checkOutputPath(out);
+  auto context = createHeadlessContext(verbose);
+  Renderer renderer(request, *context);
+  renderer.render(timings);
+  const ImageF image = renderer.output();
+  writeImage(out, image);
+  std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ")\n";
+  if (timings) {
+    std::cout << "GL_RENDERER: " << context->info().renderer << "\n";
+    printStatistics(renderer);
+  }
+  return 0;
+}
+
+CompiledGraph compileWithoutGl(const RenderRequest& request, PassRegistry& registry) {
+  GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry);
+  return compileGraph(std::move(file), registry, {request.size});
+}
+
+int validate(const RenderRequest& request) {
+  PassRegistry registry = PassRegistry::withBuiltins();
+  const CompiledGraph graph = compileWithoutGl(request, registry);
+  std::cout << request.graphPath << ": ok (" << graph.passes.size() << " passes, "
+            << graph.order.size() << " live, " << graph.resources.size() << " resources in "
+            << graph.physicalCount << " allocations)\n";
+  return 0;
+}
+
+int dot(const RenderRequest& request) {
+  PassRegistry registry = PassRegistry::withBuiltins();
+  std::cout << toDot(compileWithoutGl(request, registry));
+  return 0;
+}
+
+}  // namespace
+}  // namespace dof
+
+int main(int argc, char** argv) {
+  using namespace dof;
+  CLI::App app{"dofgraph: a depth-of-field renderer built as a plugin render graph"};
+  app.require_subcommand(1);
+  RenderRequest request;
+  std::string out, sizeText = "512x512", scene;
+  bool timings = false, verbose = false;
+
+  auto* render = app.add_subcommand("render", "render a graph file to an image");
+  addGraphOptions(*render, request);
+  render->add_option("--scene", scene,
+                     "FILE.gltf|FILE.glb|builtin:NAME (" + join(builtinSceneNames(), ", ") + ")");
+  render->add_option("--size", sizeText, "output size WxH")->capture_default_str();
+  render->add_option("--camera-index", request.cameraIndex, "which glTF camera to use");
+  render->add_option("--out", out, "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
+      ->required();
+  render->add_flag("--timings", timings, "per-pass times, memory and pass statistics");
+  render->add_flag("--verbose", verbose, "print GL_RENDERER, GL_VERSION and GL debug messages");
+
+  auto* validateCmd = app.add_subcommand("validate", "check a graph file without rendering");
+  addGraphOptions(*validateCmd, request);
+  auto* dotCmd =
+      app.add_subcommand("dot", "print the compiled graph as Graphviz DOT (culled passes grey)");
+  addGraphOptions(*dotCmd, request);
+  auto* passesCmd = app.add_subcommand("passes", "list pass types, their parameters and slots");
+  std::vector<std::string> pluginPaths;
+  passesCmd->add_option("--plugin", pluginPaths, "also list the passes of these plugins");
+  auto* lensCmd = app.add_subcommand("lens", "print the lens math for a camera");
+  LensOptions lensOptions;
+  addLensOptions(*lensCmd, lensOptions);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "dofgraph: " << e.what() << "\n(run 'dofgraph --help' for usage)\n";
+    return 2;
+  }
+
+  try {
+    if (!scene.empty()) request.scene = scene;
+    if (*render || *validateCmd || *dotCmd) request.size = parseSize(sizeText);
+    if (*render) return dof::render(request, out, timings, verbose);
+    if (*validateCmd) return validate(request);
+    if (*dotCmd) return dot(request);
+    if (*passesCmd) return listPasses(pluginPaths);
+    if (*lensCmd) return printLens(lensOptions);
+  } catch (const InputError& e) {
+    std::cerr << "dofgraph: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dofgraph: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

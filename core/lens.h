@@ -1,0 +1,71 @@
+#pragma once
+// The camera and its thin-lens math, in one place for every pass and the command line.
+// Convention (Blender/Cycles, Unreal, Unity): horizontal field of view
+// 2·atan(S / 2f), no focus breathing, aperture diameter A = f/N, planar focus at Zf.
+#include <glm/glm.hpp>
+#include <limits>
+#include <string>
+
+namespace dof {
+
+enum class CocModel {
+  Physical,  // CoC = A·f·|Z−Zf| / (Z·Zf): the sensor where the focus plane images
+  Thesis     // CoC = A·f·|Z−Zf| / (Z·(Zf−f)): the thesis' eq. (2), larger by Zf/(Zf−f)
+};
+
+struct Camera {
+  glm::dvec3 position{0.0, 0.0, 5.0};
+  glm::dvec3 target{0.0, 0.0, 0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double focalLengthMm = 50.0;
+  double sensorWidthMm = 36.0;
+  double fNumber = 2.8;
+  double focusDistanceM = 5.0;
+  double nearM = 0.05;
+  double farM = 1000.0;
+  int apertureBlades = 0;  // 0 = circle
+  double apertureRotationDeg = 0.0;
+  CocModel cocModel = CocModel::Physical;
+  double exposureEv = 0.0;  // linear radiance is scaled by 2^exposure before output
+};
+
+// The lens of a camera on an image `widthPx` wide, in metres.
+struct Lens {
+  double f = 0.05;   // focal length
+  double A = 0.0;    // aperture diameter
+  double zf = 5.0;   // focus distance
+  double S = 0.036;  // sensor width
+  double W = 1.0;    // image width, pixels
+  CocModel model = CocModel::Physical;
+
+  static Lens of(const Camera& camera, int widthPx);
+
+  double pixelsPerMetre() const { return W / S; }
+  // Diameter in pixels of the circle of confusion of a point at planar depth z (metres).
+  double cocPixels(double z) const;
+  // The limit of cocPixels as z → ∞: finite, A·f/Zf·W/S (A·f/(Zf−f)·W/S for the thesis).
+  double cocPixelsAtInfinity() const;
+  // Hyperfocal distance and depth-of-field limits for an acceptable CoC of one pixel
+  // (eq. 3–5); farLimit is +∞ when the focus is at or beyond the hyperfocal distance.
+  double hyperfocal() const;
+  double nearLimit() const;
+  double farLimit() const;
+  double horizontalFovRad() const;
+  // The divisor of the CoC: Zf, or Zf − f for the thesis, kept above f/1000 so focus at the
+  // lens gives a large finite CoC instead of a division by zero.
+  double cocDenominator() const;
+};
+
+glm::dmat4 viewMatrix(const Camera& camera);
+// Reversed-Z perspective for glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE): depth 1 at the near
+// plane, 0 at the far plane, so float depth keeps its precision far away.
+glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
+// The same frustum seen from a point `lensOffset` (metres, camera x right / y up) on the lens:
+// sheared so the focus plane maps to the same pixels (the accumulation buffer's camera).
+glm::dmat4 shearedProjectionMatrix(const Camera& camera, double aspect, glm::dvec2 lensOffset);
+// Planar view depth of a reversed-Z window depth.
+double linearDepthFromWindow(const Camera& camera, double windowDepth);
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace dof

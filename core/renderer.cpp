@@ -1,0 +1,31 @@
+#include "renderer.h"
+
+#include "plugin_loader.h"
+
+namespace dof {
+
+GraphFile loadGraphFile(const std::string& path, const std::vector<std::string>& overrides,
+                        PassRegistry& registry) {
+  GraphFile file = parseGraphFile(path);
+  for (const auto& o : overrides) applyOverride(file, o);
+  loadPlugins(file.plugins, registry, file.where());
+  return file;
+}
+
+Renderer::Renderer(const RenderRequest& request, const GlContext& context)
+    : registry_(PassRegistry::withBuiltins()), shaders_(ShaderLibrary::defaultDirectory()) {
+  GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry_);
+  graph_ = compileGraph(std::move(file), registry_, {request.size, context.info().maxTextureSize});
+  const std::string sceneSpec = request.scene.value_or(graph_.file.scene.value_or("builtin:cubes"));
+  scene_ = loadScene(sceneSpec, {request.cameraIndex});
+  camera_ = resolveCamera(graph_.file.camera, scene_, request.size, graph_.file.where());
+  const Background background = resolveBackground(graph_.file.background, graph_.file.where());
+  gpuScene_ = std::make_unique<GpuScene>(scene_, background);
+  executor_ = std::make_unique<GraphExecutor>(graph_, *gpuScene_, shaders_, context.info());
+}
+
+void Renderer::render(bool timed) {
+  executor_->execute(camera_, timed);
+}
+
+}  // namespace dof

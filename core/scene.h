@@ -1,0 +1,92 @@
+#pragma once
+// A scene flattened to world space: one vertex and index array, draw ranges by material,
+// lights, and the camera the file names, if any.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dof {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 uv;
+  glm::vec4 tangent;  // xyz and handedness w
+};
+
+struct ImageRGBA8 {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> pixels;  // rgba, rows top-down: glTF UV (0,0) is the first texel
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+struct Material {
+  glm::vec4 baseColor{1.0f};
+  int baseColorTexture = -1;  // index into Scene::images
+  int normalTexture = -1;
+  glm::vec3 emissive{0.0f};  // emissiveFactor × KHR_materials_emissive_strength
+  int emissiveTexture = -1;
+  bool unlit = false;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+};
+
+struct DrawRange {
+  uint32_t firstIndex = 0;
+  uint32_t indexCount = 0;
+  int material = 0;
+};
+
+struct Light {
+  enum class Type { Directional, Point } type = Type::Directional;
+  glm::vec3 color{1.0f};     // linear radiance scale: irradiance for directional lights,
+  glm::vec3 position{0.0f};  // intensity at 1 m for point lights
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // direction the light travels
+};
+
+struct SceneCamera {
+  glm::dvec3 position;
+  glm::dvec3 target;
+  glm::dvec3 up;
+  std::optional<double> yfovRad;
+  std::optional<double> focusDistanceM;
+  std::optional<double> nearM;
+  std::optional<double> farM;
+};
+
+struct Scene {
+  std::string name;
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<DrawRange> draws;
+  std::vector<Material> materials;
+  std::vector<ImageRGBA8> images;
+  std::vector<Light> lights;
+  std::optional<SceneCamera> camera;
+  glm::vec3 boundsMin{0.0f};
+  glm::vec3 boundsMax{0.0f};
+
+  size_t triangleCount() const { return indices.size() / 3; }
+  void computeBounds();
+};
+
+struct SceneLoadOptions {
+  int cameraIndex = 0;
+};
+
+// `spec` is a .gltf/.glb path or builtin:NAME. Throws InputError naming the file.
+Scene loadScene(const std::string& spec, const SceneLoadOptions& options = {});
+Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options);
+Scene makeBuiltinScene(const std::string& name);
+std::vector<std::string> builtinSceneNames();
+
+// Tangents from UV derivatives, for meshes whose file gives none.
+void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
+                      uint32_t firstVertex);
+
+}  // namespace dof

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages dofgraph builds, runs and tests with; only what is missing.
+set -euo pipefail
+packages=(
+  cmake ninja-build g++ clang pkg-config
+  libglfw3-dev libglm-dev nlohmann-json3-dev libtinygltf-dev libepoxy-dev
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  libstb-dev libtinyexr-dev libcli11-dev libgtest-dev
+  python3 python3-jsonschema xvfb xauth
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

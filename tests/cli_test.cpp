@@ -1,0 +1,163 @@
+// The dofgraph command line: exit code 2 with one message for each bad input, and no output
+// file written or clobbered.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_paths.h"
+
+namespace dof::test {
+namespace {
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int code;
+  std::string output;
+};
+
+CommandResult dofgraph(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + dofgraphExe() + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string graph(const std::string& name) {
+  return sourceDir() + "/graphs/" + name;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = scratchDir(std::string("cli-") +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = dir_ + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  // Runs a render that must fail with exit 2 and `message`, and leave `out` as it was.
+  void expectRenderFails(const std::string& args, const std::string& message,
+                         const std::string& env = "") {
+    const std::string out = dir_ + "/out.png";
+    std::ofstream(out) << "previous";
+    const std::string size = args.find("--size") == std::string::npos ? " --size 32x32" : "";
+    const CommandResult r = dofgraph("render " + args + size + " --out " + out, env);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    std::ifstream in(out);
+    std::string kept((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(kept, "previous") << "a failed run clobbered its output";
+    for (const auto& f : fs::directory_iterator(dir_))
+      EXPECT_EQ(f.path().filename().string().rfind(".tmp-", 0), std::string::npos)
+          << "left " << f.path();
+  }
+  std::string dir_;
+};
+
+TEST_F(Cli, RendersAPng) {
+  const std::string out = dir_ + "/sub/cubes.png";
+  const CommandResult r = dofgraph("render " + graph("pinhole.json") +
+                                   " --scene builtin:cubes --size 48x32 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote " + out + " (48x32)"), std::string::npos);
+  std::ifstream png(out, std::ios::binary);
+  std::array<unsigned char, 24> head{};
+  png.read(reinterpret_cast<char*>(head.data()), 24);
+  EXPECT_EQ(head[1], 'P');
+  EXPECT_EQ((head[16] << 24 | head[17] << 16 | head[18] << 8 | head[19]), 48);  // IHDR width
+}
+
+TEST_F(Cli, BadGraphFiles) {
+  expectRenderFails(write("bad.json", "{\"passes\": [,]}"),
+                    "bad.json: malformed JSON at line 1, column 13");
+  expectRenderFails(
+      write("type.json",
+            R"({"passes": [{"name": "f", "type": "forwrd"}], "outputs": ["f.color"]})"),
+      "type.json: pass 'f': field 'type': unknown pass type 'forwrd' (did you mean 'forward'?)");
+  expectRenderFails(dir_ + "/none.json", "none.json: cannot open file");
+  expectRenderFails(graph("pinhole.json") + " --set forward.ambient=-1",
+                    "pass 'forward': field 'ambient': value -1 is outside [0, 10]");
+  expectRenderFails(graph("pinhole.json") + " --set camera.f_number=0",
+                    "field 'camera.f_number': must be > 0");
+}
+
+TEST_F(Cli, BadScenes) {
+  expectRenderFails(graph("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
+                    "missing.gltf: scene file not found");
+  expectRenderFails(graph("pinhole.json") + " --scene " + write("broken.gltf", "{\"asset\": 3"),
+                    "broken.gltf: cannot load glTF");
+  expectRenderFails(graph("pinhole.json") + " --scene builtin:nope",
+                    "builtin:nope: no such built-in scene");
+}
+
+TEST_F(Cli, BadCommandLine) {
+  expectRenderFails(graph("pinhole.json") + " --size 0x10", "--size 0x10: a size of zero");
+  expectRenderFails(graph("pinhole.json") + " --size 99999x64", "is outside 1..");
+  expectRenderFails(graph("pinhole.json") + " --size big", "--size big: expected WxH");
+  expectRenderFails(graph("pinhole.json") + " --set nothing", "expected PASS.PARAM=VALUE");
+  const CommandResult r =
+      dofgraph("render " + graph("pinhole.json") + " --out " + dir_ + "/x.tiff");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("must end in .png, .exr or .pfm"), std::string::npos) << r.output;
+  EXPECT_EQ(dofgraph("render --bogus").code, 2);
+  EXPECT_EQ(dofgraph("").code, 2);
+}
+
+TEST_F(Cli, ShaderCompileErrorNamesFileAndLine) {
+  const std::string shaders = dir_ + "/shaders";
+  fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
+  std::ifstream in(shaders + "/forward.frag");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  // Line 15 of forward.frag becomes a type error.
+  std::vector<std::string> lines;
+  std::istringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  lines.insert(lines.begin() + 14, "  float broken = vec3(1.0);");
+  std::ofstream outFile(shaders + "/forward.frag");
+  for (const auto& l : lines) outFile << l << "\n";
+  outFile.close();
+  expectRenderFails(graph("pinhole.json"),
+                    "shaders/forward.frag:15:", "DOFGRAPH_SHADER_DIR=" + shaders);
+}
+
+TEST_F(Cli, ValidateDotPassesLens) {
+  const CommandResult v = dofgraph("validate " + graph("pinhole.json"));
+  EXPECT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find(": ok (1 passes, 1 live"), std::string::npos) << v.output;
+
+  const std::string culled = write("culled.json", R"({"passes": [
+      {"name": "shown", "type": "forward"}, {"name": "unused", "type": "forward"}],
+      "outputs": ["shown.color"]})");
+  const CommandResult d = dofgraph("dot " + culled);
+  EXPECT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(d.output.find("\"unused\" [label=\"unused\\n(forward)\", fillcolor=\"#dddddd\""),
+            std::string::npos)
+      << d.output;
+
+  const CommandResult p = dofgraph("passes");
+  EXPECT_EQ(p.code, 0);
+  EXPECT_NE(p.output.find("forward: pinhole render"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("ambient"), std::string::npos);
+  EXPECT_NE(p.output.find("out depth"), std::string::npos) << p.output;
+
+  const CommandResult l = dofgraph(
+      "lens --set camera.focal_length_mm=50 --set camera.f_number=2 --set "
+      "camera.focus_distance_m=5 --width 1000 --depth 10");
+  EXPECT_EQ(l.code, 0) << l.output;
+  EXPECT_NE(l.output.find("hyperfocal distance 34.7722 m"), std::string::npos) << l.output;
+  EXPECT_NE(l.output.find("coc at 10 m  3.47222 px"), std::string::npos) << l.output;
+}
+
+}  // namespace
+}  // namespace dof::test

@@ -1,0 +1,169 @@
+// Every mistake in a graph file gets one message naming the file, the pass and the field.
+#include <gtest/gtest.h>
+
+#include "error.h"
+#include "fake_passes.h"
+#include "graph_file.h"
+
+namespace dof::test {
+namespace {
+
+// The InputError message of `f`, or a failure if it throws none.
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return "";
+}
+
+std::string compileError(const std::string& json) {
+  return errorOf([&] { compileFake(json); });
+}
+
+TEST(GraphValidation, MalformedJsonGivesLineAndColumn) {
+  const auto message =
+      errorOf([] { parseGraphText("{\n  \"passes\": [\n    {\"name\": }\n", "bad.json"); });
+  EXPECT_NE(message.find("bad.json: "), std::string::npos) << message;
+  EXPECT_NE(message.find("malformed JSON at line 3, column 14"), std::string::npos) << message;
+}
+
+TEST(GraphValidation, UnknownPassTypeSuggestsTheNearest) {
+  const auto m =
+      compileError(R"({"passes": [{"name": "p", "type": "pipee"}], "outputs": ["p.out"]})");
+  EXPECT_NE(
+      m.find("test.json: pass 'p': field 'type': unknown pass type 'pipee' (did you mean 'pipe'?)"),
+      std::string::npos)
+      << m;
+}
+
+TEST(GraphValidation, UnknownParameter) {
+  const auto m = compileError(
+      R"({"passes": [{"name": "s", "type": "source", "params": {"gian": 2}}], "outputs": ["s.out"]})");
+  EXPECT_NE(m.find("pass 's': field 'gian': unknown parameter (did you mean 'gain'?)"),
+            std::string::npos)
+      << m;
+}
+
+TEST(GraphValidation, MistypedParameter) {
+  const auto m = compileError(
+      R"({"passes": [{"name": "s", "type": "source", "params": {"gain": "high"}}], "outputs": ["s.out"]})");
+  EXPECT_NE(m.find("pass 's': field 'gain': expected float, got \"high\""), std::string::npos) << m;
+}
+
+TEST(GraphValidation, OutOfRangeParameter) {
+  const auto m = compileError(
+      R"({"passes": [{"name": "s", "type": "source", "params": {"gain": 11}}], "outputs": ["s.out"]})");
+  EXPECT_NE(m.find("pass 's': field 'gain': value 11 is outside [0, 10]"), std::string::npos) << m;
+  const auto e = compileError(
+      R"({"passes": [{"name": "s", "type": "source", "params": {"mode": "c"}}], "outputs": ["s.out"]})");
+  EXPECT_NE(e.find("field 'mode': 'c' is not one of {a, b}"), std::string::npos) << e;
+}
+
+TEST(GraphValidation, DuplicatePassName) {
+  const auto m = errorOf([] {
+    parseGraphText(R"({"passes": [{"name": "s", "type": "source"}, {"name": "s", "type": "source"}],
+                       "outputs": ["s.out"]})",
+                   "dup.json");
+  });
+  EXPECT_NE(m.find("dup.json: pass 's': field 'name': duplicate pass name"), std::string::npos)
+      << m;
+}
+
+TEST(GraphValidation, ConnectionToMissingPassOrSlot) {
+  const auto pass = compileError(R"({"passes": [{"name": "p", "type": "pipe"}],
+      "connections": [{"from": "nope.out", "to": "p.in"}], "outputs": ["p.out"]})");
+  EXPECT_NE(pass.find("field 'connections[0]': from 'nope.out': no pass named 'nope'"),
+            std::string::npos)
+      << pass;
+  const auto slot =
+      compileError(R"({"passes": [{"name": "s", "type": "source"}, {"name": "p", "type": "pipe"}],
+      "connections": [{"from": "s.out", "to": "p.inn"}], "outputs": ["p.out"]})");
+  EXPECT_NE(
+      slot.find(
+          "pass 'p': field 'connections[0]': to 'p.inn': no input slot 'inn' (did you mean 'in'?)"),
+      std::string::npos)
+      << slot;
+}
+
+TEST(GraphValidation, UnconnectedInput) {
+  const auto m =
+      compileError(R"({"passes": [{"name": "p", "type": "pipe"}], "outputs": ["p.out"]})");
+  EXPECT_NE(m.find("pass 'p': field 'in': input is not connected"), std::string::npos) << m;
+}
+
+TEST(GraphValidation, MismatchedKindAndFormat) {
+  const auto kind = compileError(
+      R"({"passes": [{"name": "b", "type": "buffer_source"}, {"name": "p", "type": "pipe"}],
+      "connections": [{"from": "b.out", "to": "p.in"}], "outputs": ["p.out"]})");
+  EXPECT_NE(kind.find("pass 'p': field 'in': expects a texture2d but 'b.out' is a buffer"),
+            std::string::npos)
+      << kind;
+  const auto format = compileError(
+      R"({"passes": [{"name": "s", "type": "source"}, {"name": "c", "type": "color_pipe"}],
+      "connections": [{"from": "s.out", "to": "c.in"}], "outputs": ["c.out"]})");
+  EXPECT_NE(format.find("pass 'c': field 'in': expects format rgba16f but 's.out' is r32f"),
+            std::string::npos)
+      << format;
+}
+
+TEST(GraphValidation, CycleNamesItsPasses) {
+  const auto m =
+      compileError(R"({"passes": [{"name": "s", "type": "source"}, {"name": "a", "type": "join"},
+      {"name": "b", "type": "pipe"}],
+      "connections": [{"from": "s.out", "to": "a.a"}, {"from": "b.out", "to": "a.b"}, {"from": "a.out", "to": "b.in"}],
+      "outputs": ["b.out"]})");
+  EXPECT_NE(m.find("cycle: "), std::string::npos) << m;
+  EXPECT_TRUE(m.find("a -> b -> a") != std::string::npos ||
+              m.find("b -> a -> b") != std::string::npos)
+      << m;
+}
+
+TEST(GraphValidation, NoMarkedOutput) {
+  const auto none =
+      errorOf([] { parseGraphText(R"({"passes": [{"name": "s", "type": "source"}]})", "o.json"); });
+  EXPECT_NE(none.find("o.json: field 'outputs': no marked output"), std::string::npos) << none;
+  const auto empty = errorOf([] {
+    parseGraphText(R"({"passes": [{"name": "s", "type": "source"}], "outputs": []})", "o.json");
+  });
+  EXPECT_NE(empty.find("no marked output"), std::string::npos) << empty;
+  const auto wrong =
+      compileError(R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.color"]})");
+  EXPECT_NE(wrong.find("'s.color': pass 's' has no output 'color'"), std::string::npos) << wrong;
+}
+
+TEST(GraphValidation, SizeZeroOrOverTheLimit) {
+  const std::string g = R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.out"]})";
+  EXPECT_NE(errorOf([&] {
+              compileFake(g, {0, 64});
+            }).find("field 'size': 0x64 is outside 1..16384"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              compileFake(g, {64, 16385});
+            }).find("64x16385 is outside 1..16384"),
+            std::string::npos);
+}
+
+TEST(GraphValidation, UnknownTopLevelFieldAndBadSetOverride) {
+  const auto top =
+      errorOf([] { parseGraphText(R"({"pases": [], "outputs": ["a.b"]})", "t.json"); });
+  EXPECT_NE(top.find("t.json: field 'pases': unknown top-level field (did you mean 'passes'?)"),
+            std::string::npos)
+      << top;
+  GraphFile g = parseGraphText(
+      R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.out"]})", "t.json");
+  const auto set = errorOf([&] { applyOverride(g, "x.gain=3"); });
+  EXPECT_NE(set.find("--set x.gain=3: no pass named 'x' in t.json"), std::string::npos) << set;
+  applyOverride(g, "s.gain=3");
+  EXPECT_EQ(g.passes[0].params["gain"], 3);
+  applyOverride(g, "camera.position=[0,1,5]");
+  EXPECT_EQ(g.camera["position"], nlohmann::json::parse("[0,1,5]"));
+  applyOverride(g, "s.mode=b");  // not JSON: taken as a string
+  EXPECT_EQ(g.passes[0].params["mode"], "b");
+}
+
+}  // namespace
+}  // namespace dof::test

@@ -1,0 +1,109 @@
+// Lens math against values worked by hand: f = 50 mm, N = 2 (A = 25 mm), Zf = 5 m,
+// S = 36 mm, W = 1000 px, so one pixel is c = 36 µm on the sensor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lens.h"
+#include "view_settings.h"
+
+namespace dof {
+namespace {
+
+Lens handLens(CocModel model = CocModel::Physical) {
+  Camera c;
+  c.focalLengthMm = 50;
+  c.fNumber = 2;
+  c.focusDistanceM = 5;
+  c.sensorWidthMm = 36;
+  c.cocModel = model;
+  return Lens::of(c, 1000);
+}
+
+TEST(Lens, CircleOfConfusion) {
+  const Lens lens = handLens();
+  // 0.025 · 0.05 · |10 − 5| / (10 · 5) = 1.25e-4 m; × 1000 / 0.036 = 3.47222 px
+  EXPECT_NEAR(lens.cocPixels(10.0), 3.472222, 1e-5);
+  // 0.025 · 0.05 · 3 / (2 · 5) = 3.75e-4 m → 10.41667 px
+  EXPECT_NEAR(lens.cocPixels(2.0), 10.416667, 1e-5);
+  EXPECT_DOUBLE_EQ(lens.cocPixels(5.0), 0.0);
+  // Z → ∞: A·f/Zf = 2.5e-4 m → 6.94444 px, finite
+  EXPECT_NEAR(lens.cocPixelsAtInfinity(), 6.944444, 1e-5);
+  EXPECT_NEAR(lens.cocPixels(kInfinity), 6.944444, 1e-5);
+  EXPECT_NEAR(lens.cocPixels(1e12), 6.944444, 1e-5);
+}
+
+TEST(Lens, ThesisModelIsLargerByZfOverZfMinusF) {
+  const Lens thesis = handLens(CocModel::Thesis);
+  // 1.25e-4 · 5 / 4.95 m → 3.50729 px
+  EXPECT_NEAR(thesis.cocPixels(10.0), 3.507295, 1e-5);
+  EXPECT_NEAR(thesis.cocPixels(10.0) / handLens().cocPixels(10.0), 5.0 / 4.95, 1e-12);
+}
+
+TEST(Lens, HyperfocalAndLimits) {
+  const Lens lens = handLens();
+  // H = 0.05² / (2 · 3.6e-5) + 0.05 = 34.72222 + 0.05
+  EXPECT_NEAR(lens.hyperfocal(), 34.772222, 1e-5);
+  // near = 5 · 34.72222 / (34.77222 + 5 − 0.1) = 4.376140
+  EXPECT_NEAR(lens.nearLimit(), 4.376140, 1e-5);
+  // far = 5 · 34.72222 / (34.77222 − 5) = 5.831313
+  EXPECT_NEAR(lens.farLimit(), 5.831313, 1e-5);
+  // At the limits the CoC is about one pixel.
+  EXPECT_NEAR(lens.cocPixels(lens.nearLimit()), 1.0, 0.02);
+  EXPECT_NEAR(lens.cocPixels(lens.farLimit()), 1.0, 0.02);
+  Camera far;
+  far.focalLengthMm = 50;
+  far.fNumber = 2;
+  far.focusDistanceM = 40;  // beyond H: sharp to infinity
+  EXPECT_TRUE(std::isinf(Lens::of(far, 1000).farLimit()));
+}
+
+TEST(Lens, FieldOfViewFromSensorWidth) {
+  // 2·atan(36 / 100) = 39.5978°
+  EXPECT_NEAR(handLens().horizontalFovRad() * 180.0 / M_PI, 39.597752, 1e-5);
+}
+
+TEST(Lens, ReversedZDepthRoundTrips) {
+  Camera c;
+  c.nearM = 1e-3;
+  c.farM = 1e5;
+  const glm::dmat4 p = projectionMatrix(c, 1.0);
+  for (double z : {1e-3, 0.5, 7.0, 1e3, 1e5}) {
+    const glm::dvec4 clip = p * glm::dvec4(0.0, 0.0, -z, 1.0);
+    const double window = clip.z / clip.w;
+    EXPECT_NEAR(linearDepthFromWindow(c, window) / z, 1.0, 1e-9) << z;
+  }
+  const glm::dvec4 nearClip = p * glm::dvec4(0.0, 0.0, -1e-3, 1.0);
+  EXPECT_NEAR(nearClip.z / nearClip.w, 1.0, 1e-12);
+}
+
+TEST(Lens, CameraBlockValidation) {
+  Scene none;
+  auto error = [&](const char* json) {
+    try {
+      resolveCamera(nlohmann::json::parse(json), none, {64, 64}, {"g.json", "", ""});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(R"({"f_number": 0})").find("g.json: field 'camera.f_number': must be > 0, got 0"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"focal_length_mm": -5})").find("field 'camera.focal_length_mm': must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"aperture_blades": 2})").find("field 'camera.aperture_blades'"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"fnumber": 2})").find("unknown field (did you mean 'f_number'?)"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"near": 5, "far": 1})").find("field 'camera.far': must be greater than near"),
+            std::string::npos);
+  // A glTF-style yfov with no focal length: f from the sensor height (width / aspect).
+  Scene withCamera;
+  withCamera.camera =
+      SceneCamera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.5, std::nullopt, std::nullopt, std::nullopt};
+  const Camera c = resolveCamera(nlohmann::json::object(), withCamera, {200, 100}, {});
+  EXPECT_NEAR(c.focalLengthMm, (36.0 / 2.0) / (2.0 * std::tan(0.25)), 1e-9);
+}
+
+}  // namespace
+}  // namespace dof

@@ -1,0 +1,9 @@
+#pragma once
+// One headless GL context for a whole test binary (EGL, as dofgraph render uses).
+#include "context.h"
+
+namespace dof::test {
+
+GlContext& gl();
+
+}  // namespace dof::test

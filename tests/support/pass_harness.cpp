@@ -1,0 +1,100 @@
+#include "pass_harness.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "gl_environment.h"
+
+namespace dof::test {
+
+PassHarness::PassHarness(const std::string& type, const nlohmann::json& params, glm::ivec2 size,
+                         Scene scene, Background background)
+    : registry_(PassRegistry::withBuiltins()),
+      size_(size),
+      scene_(std::move(scene)),
+      shaders_(ShaderLibrary::defaultDirectory()) {
+  gl();
+  const PassType* t = registry_.find(type);
+  if (!t) throw std::runtime_error("no pass type " + type);
+  pass_ = t->create(checkParams(t->params, params, {"test", type, ""}));
+  slots_ = pass_->slots();
+  gpuScene_ = std::make_unique<GpuScene>(scene_, background);
+  for (const auto& s : slots_) {
+    if (s.dir != SlotDir::Output) continue;
+    if (s.kind == ResourceKind::Texture2D) {
+      const int w = s.textureSize.relative
+                        ? static_cast<int>(std::lround(size.x * s.textureSize.scale))
+                        : s.textureSize.width;
+      const int h = s.textureSize.relative
+                        ? static_cast<int>(std::lround(size.y * s.textureSize.scale))
+                        : s.textureSize.height;
+      resources_.emplace(s.name, createTextureResource(s.format, w, h));
+    } else {
+      const size_t pixels = static_cast<size_t>(size.x) * size.y;
+      const size_t bytes = s.bufferSize.rule == BufferSize::Rule::PerPixel
+                               ? s.bufferSize.bytes * pixels
+                               : s.bufferSize.bytes;
+      resources_.emplace(s.name, createBufferResource(s.kind, bytes));
+    }
+  }
+}
+
+const SlotDecl& PassHarness::decl(const std::string& slot) const {
+  for (const auto& s : slots_)
+    if (s.name == slot) return s;
+  throw std::runtime_error("no slot " + slot);
+}
+
+void PassHarness::setTexture(const std::string& slot, const ImageF& image) {
+  const Format f = decl(slot).format == Format::Any ? Format::RGBA32F : decl(slot).format;
+  setTexture(slot, f, image);
+}
+
+void PassHarness::setTexture(const std::string& slot, Format format, const ImageF& image) {
+  decl(slot);
+  Resource r = createTextureResource(format, image.width, image.height);
+  uploadTexture(r, image);
+  resources_.insert_or_assign(slot, std::move(r));
+}
+
+void PassHarness::setBuffer(const std::string& slot, const void* data, size_t bytes) {
+  Resource r = createBufferResource(decl(slot).kind, bytes);
+  glNamedBufferSubData(r.buffer.id(), 0, static_cast<GLsizeiptr>(bytes), data);
+  resources_.insert_or_assign(slot, std::move(r));
+}
+
+void PassHarness::run() {
+  ExecutionContext context("harness", size_, camera_, *gpuScene_, shaders_, reports_);
+  for (const auto& s : slots_) {
+    auto it = resources_.find(s.name);
+    if (it == resources_.end()) throw std::runtime_error("input slot " + s.name + " was not set");
+    context.bind(s.name, &it->second);
+  }
+  pass_->execute(context);
+  glFinish();
+}
+
+Resource& PassHarness::resource(const std::string& slot) {
+  return resources_.at(slot);
+}
+
+ImageF PassHarness::texture(const std::string& slot) {
+  return readTexture(resources_.at(slot));
+}
+
+std::vector<uint8_t> PassHarness::buffer(const std::string& slot) {
+  const Resource& r = resources_.at(slot);
+  std::vector<uint8_t> bytes(r.bytes);
+  if (!bytes.empty())
+    glGetNamedBufferSubData(r.buffer.id(), 0, static_cast<GLsizeiptr>(bytes.size()), bytes.data());
+  return bytes;
+}
+
+double PassHarness::report(const std::string& key) const {
+  for (const auto& r : reports_)
+    if (r.key == key) return r.value;
+  return std::nan("");
+}
+
+}  // namespace dof::test

@@ -1,0 +1,49 @@
+#pragma once
+// The one-pass harness: create one pass by type and params, fill its input slots from host
+// data, run it alone, and read its outputs back.
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "executor.h"
+#include "gpu_scene.h"
+#include "registry.h"
+#include "shader.h"
+
+namespace dof::test {
+
+class PassHarness {
+ public:
+  // `scene` may be empty: passes that do not draw the scene never look at it.
+  PassHarness(const std::string& type, const nlohmann::json& params, glm::ivec2 size,
+              Scene scene = {}, Background background = {});
+
+  // Input textures: sized like the image. Input buffers: bytes as given.
+  void setTexture(const std::string& slot, const ImageF& image);
+  void setTexture(const std::string& slot, Format format, const ImageF& image);
+  void setBuffer(const std::string& slot, const void* data, size_t bytes);
+  Camera& camera() { return camera_; }
+
+  void run();
+  ImageF texture(const std::string& slot);
+  std::vector<uint8_t> buffer(const std::string& slot);
+  Resource& resource(const std::string& slot);
+  double report(const std::string& key) const;  // NaN where the pass reported nothing
+
+ private:
+  const SlotDecl& decl(const std::string& slot) const;
+
+  PassRegistry registry_;
+  std::unique_ptr<Pass> pass_;
+  std::vector<SlotDecl> slots_;
+  glm::ivec2 size_;
+  Scene scene_;
+  std::unique_ptr<GpuScene> gpuScene_;
+  ShaderLibrary shaders_;
+  Camera camera_;
+  std::map<std::string, Resource> resources_;
+  std::vector<PassReport> reports_;
+};
+
+}  // namespace dof::test
