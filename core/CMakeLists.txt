@@ -8,6 +8,7 @@ add_library(dofgraph_core STATIC
   lens.cpp
   params.cpp
   plugin_loader.cpp
+  psf.cpp
   renderer.cpp
   registry.cpp
   resources.cpp

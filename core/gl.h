@@ -2,6 +2,7 @@
 // OpenGL through libepoxy, and owning handles for the objects the project creates.
 #include <epoxy/gl.h>
 
+#include <initializer_list>
 #include <utility>
 
 namespace dof {
@@ -84,6 +85,38 @@ inline GlFramebuffer createFramebuffer() {
   glCreateFramebuffers(1, &id);
   return GlFramebuffer(id);
 }
+
+// A framebuffer of the given colour textures (and depth texture, or 0) bound with a
+// width × height viewport for the object's lifetime. With no attachments at all it is an
+// empty framebuffer of that size (for passes that only write images and buffers).
+class RenderTarget {
+ public:
+  RenderTarget(std::initializer_list<GLuint> colors, GLuint depth, int width, int height)
+      : fbo_(createFramebuffer()) {
+    GLenum buffers[8];
+    GLsizei n = 0;
+    for (GLuint c : colors) {
+      glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0 + n, c, 0);
+      buffers[n] = GL_COLOR_ATTACHMENT0 + n;
+      ++n;
+    }
+    glNamedFramebufferDrawBuffers(fbo_.id(), n, buffers);
+    if (depth) glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth, 0);
+    if (n == 0 && !depth) {
+      glNamedFramebufferParameteri(fbo_.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, width);
+      glNamedFramebufferParameteri(fbo_.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, height);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    glViewport(0, 0, width, height);
+  }
+  ~RenderTarget() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+  RenderTarget(const RenderTarget&) = delete;
+  RenderTarget& operator=(const RenderTarget&) = delete;
+  GLuint id() const { return fbo_.id(); }
+
+ private:
+  GlFramebuffer fbo_;
+};
 
 // Runs a fragment shader once per pixel of the bound framebuffer: a single triangle covering
 // the viewport, its vertices made in the vertex shader (shaders/fullscreen.vert). Inline so

@@ -160,3 +160,9 @@ ViewUniforms viewUniformsFor(const Camera& camera, glm::ivec2 size) {
   return v;
 }
 }  // namespace dof
+
+namespace dof {
+glm::mat4 directionUnprojection(const ViewUniforms& view) {
+  return glm::inverse(view.projection * glm::mat4(glm::mat3(view.view)));
+}
+}  // namespace dof

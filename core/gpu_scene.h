@@ -27,6 +27,7 @@ class GpuScene {
   const Scene& scene() const { return scene_; }
   const Background& background() const { return background_; }
   bool hasEnvironment() const { return environment_.id() != 0; }
+  GLuint environmentTexture() const { return environment_.id(); }
 
   // Sets the view, light and background uniforms a scene program reads
   // (shaders/include/scene.glsl).
@@ -62,4 +63,7 @@ class GpuScene {
 namespace dof {
 // The view of a camera rendering a `size` image through its centre of projection.
 ViewUniforms viewUniformsFor(const Camera& camera, glm::ivec2 size);
+// Maps clip-space positions to world-space view directions (translation dropped): how the
+// background shaders find the direction to look the environment up in.
+glm::mat4 directionUnprojection(const ViewUniforms& view);
 }  // namespace dof

@@ -62,7 +62,11 @@ class GraphCompiler {
         fail(at.withField("type"),
              "unknown pass type '" + spec.type + "'" + suggestion(spec.type, registry_.names()));
       node.params = checkParams(node.type->params, spec.params, at);
-      node.pass = node.type->create(node.params);
+      try {
+        node.pass = node.type->create(node.params);
+      } catch (const InputError& e) {
+        fail(at, e.what());
+      }
       node.slots = node.pass->slots();
       graph_.passes.push_back(std::move(node));
     }
@@ -230,7 +234,8 @@ class GraphCompiler {
     std::vector<Physical> physical;
     for (auto& r : graph_.resources) {
       if (r.marked) r.lastUse = end;
-      const bool shareable = r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
+      const bool shareable =
+          options_.aliasTransients && r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
       for (size_t i = 0; shareable && i < physical.size(); ++i) {
         const VirtualResource& o = *physical[i].sample;
         if (physical[i].busyUntil < r.firstUse && o.decl.kind == r.decl.kind &&

@@ -56,6 +56,9 @@ struct CompiledGraph {
 struct CompileOptions {
   glm::ivec2 size{256, 256};
   int maxTextureSize = 16384;
+  // Off, every resource keeps its own memory, so each can be read after the graph ran (tests,
+  // the viewer's resource views) at the cost of the memory reuse.
+  bool aliasTransients = true;
 };
 
 // Throws InputError naming the graph file, the pass and the field for every mistake.

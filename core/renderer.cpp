@@ -15,7 +15,8 @@ GraphFile loadGraphFile(const std::string& path, const std::vector<std::string>&
 Renderer::Renderer(const RenderRequest& request, const GlContext& context)
     : registry_(PassRegistry::withBuiltins()), shaders_(ShaderLibrary::defaultDirectory()) {
   GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry_);
-  graph_ = compileGraph(std::move(file), registry_, {request.size, context.info().maxTextureSize});
+  graph_ = compileGraph(std::move(file), registry_,
+                        {request.size, context.info().maxTextureSize, !request.keepIntermediates});
   const std::string sceneSpec = request.scene.value_or(graph_.file.scene.value_or("builtin:cubes"));
   scene_ = loadScene(sceneSpec, {request.cameraIndex});
   camera_ = resolveCamera(graph_.file.camera, scene_, request.size, graph_.file.where());

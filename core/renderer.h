@@ -22,6 +22,7 @@ struct RenderRequest {
   glm::ivec2 size{512, 512};
   std::vector<std::string> overrides;  // --set assignments, in order
   int cameraIndex = 0;
+  bool keepIntermediates = false;  // no memory reuse: every resource readable after a run
 };
 
 class Renderer {

@@ -91,8 +91,9 @@ Scene cubes() {
       b.box(center, glm::vec3(0.25f), b.material(color), 0.35f * static_cast<float>(i));
     }
   b.directionalLight({-0.4f, -0.6f, -1.0f}, glm::vec3(1.6f));
+  // Focused on the far rows, so the near ones blur (the thesis' Figure 4.1).
   scene.camera =
-      SceneCamera{{0.0, 0.3, 6.0}, {0.0, -0.45, -4.0}, {0.0, 1.0, 0.0}, std::nullopt, 6.0,
+      SceneCamera{{0.0, 0.3, 6.0}, {0.0, -0.45, -4.0}, {0.0, 1.0, 0.0}, std::nullopt, 9.0,
                   std::nullopt,    std::nullopt};
   scene.computeBounds();
   return scene;

@@ -198,6 +198,7 @@ class GltfFlattener {
     if (options_.cameraIndex > 0 && camerasSeen_ <= options_.cameraIndex && camerasSeen_ > 0)
       reader_.bad("--camera-index " + std::to_string(options_.cameraIndex) + " but the file has " +
                   std::to_string(camerasSeen_) + " camera node(s)");
+    if (scene_.lights.empty()) addKeyLight();
     scene_.computeBounds();
     return std::move(scene_);
   }
@@ -338,6 +339,16 @@ class GltfFlattener {
       if (cam.perspective.zfar > 0) c.farM = cam.perspective.zfar;
     }
     scene_.camera = c;
+  }
+
+  // A file without lights would show only the ambient term: light it from above-front-left,
+  // as a photographer's key light would.
+  void addKeyLight() {
+    Light key;
+    key.type = Light::Type::Directional;
+    key.direction = glm::normalize(glm::vec3(0.4f, -0.7f, -0.6f));
+    key.color = glm::vec3(1.5f);
+    scene_.lights.push_back(key);
   }
 
   void addLight(int lightIndex, const glm::dmat4& world) {

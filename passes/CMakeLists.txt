@@ -1,6 +1,14 @@
 # Built-in passes: an OBJECT library, so each file's self-registration is linked in.
 add_library(dofgraph_passes OBJECT
+  depth_pass.cpp
   forward_pass.cpp
+  image_splats_pass.cpp
+  normalize_pass.cpp
+  occlusion_pass.cpp
+  ppll_build_pass.cpp
+  ppll_sort_pass.cpp
+  psf_pass.cpp
+  splat_pass.cpp
 )
 target_compile_options(dofgraph_passes PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_passes PUBLIC dofgraph_core)

@@ -4,6 +4,8 @@ add_library(dofgraph_test_support STATIC
   support/fake_passes.cpp
   support/gl_environment.cpp
   support/pass_harness.cpp
+  support/ppll_stack.cpp
+  support/test_scenes.cpp
 )
 target_include_directories(dofgraph_test_support PUBLIC support)
 target_compile_definitions(dofgraph_test_support PUBLIC
@@ -13,12 +15,19 @@ target_link_libraries(dofgraph_test_support PUBLIC dofgraph_core GTest::gtest)
 
 add_executable(dofgraph_tests
   cli_test.cpp
+  dof_graphs_test.cpp
   gltf_loading_test.cpp
   graph_compiler_test.cpp
   graph_validation_test.cpp
   lens_test.cpp
+  normalize_pass_test.cpp
+  occlusion_pass_test.cpp
   pinhole_render_test.cpp
   plugin_test.cpp
+  ppll_build_pass_test.cpp
+  ppll_sort_pass_test.cpp
+  psf_pass_test.cpp
+  splat_pass_test.cpp
 )
 target_compile_options(dofgraph_tests PRIVATE ${DOFGRAPH_WARNINGS})
 # The passes link directly: an OBJECT library's self-registering files reach only its direct users.

@@ -64,9 +64,18 @@ void PassHarness::setBuffer(const std::string& slot, const void* data, size_t by
   resources_.insert_or_assign(slot, std::move(r));
 }
 
+void PassHarness::share(const std::string& slot, Resource& resource) {
+  decl(slot);
+  shared_[slot] = &resource;
+}
+
 void PassHarness::run() {
   ExecutionContext context("harness", size_, camera_, *gpuScene_, shaders_, reports_);
   for (const auto& s : slots_) {
+    if (auto sh = shared_.find(s.name); sh != shared_.end()) {
+      context.bind(s.name, sh->second);
+      continue;
+    }
     auto it = resources_.find(s.name);
     if (it == resources_.end()) throw std::runtime_error("input slot " + s.name + " was not set");
     context.bind(s.name, &it->second);

@@ -23,6 +23,8 @@ class PassHarness {
   void setTexture(const std::string& slot, const ImageF& image);
   void setTexture(const std::string& slot, Format format, const ImageF& image);
   void setBuffer(const std::string& slot, const void* data, size_t bytes);
+  // Binds another harness' resource as-is (no copy): chains passes, r32ui heads intact.
+  void share(const std::string& slot, Resource& resource);
   Camera& camera() { return camera_; }
 
   void run();
@@ -43,6 +45,7 @@ class PassHarness {
   ShaderLibrary shaders_;
   Camera camera_;
   std::map<std::string, Resource> resources_;
+  std::map<std::string, Resource*> shared_;
   std::vector<PassReport> reports_;
 };
 

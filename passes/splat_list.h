@@ -1,0 +1,50 @@
+#pragma once
+// The splat list that ppll_sort and image_splats write and splat draws
+// (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat.
+#include <cstdint>
+#include <string>
+
+#include "pass.h"
+
+namespace dof {
+
+constexpr size_t kSplatHeaderBytes = 16;
+constexpr size_t kSplatBytes = 16;
+
+inline SlotDecl splatListSlot() {
+  return SlotDecl::bufferOut("splats", BufferSize::dynamic(),
+                             "splat list: an indirect draw command, then 16 B a blurred node");
+}
+inline SlotDecl sharpSlot() {
+  return SlotDecl::textureOut("sharp", Format::RGBA32F,
+                              "in-focus nodes resolved in place: rgb × weight, weight");
+}
+
+// Sizes the list for `capacity` splats, empties it, and binds it for `program` (binding 1).
+inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) {
+  ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
+  const GLuint buffer = ctx.resource("splats").buffer.id();
+  const uint32_t header[4] = {6, 0, 0, 0};  // six vertices a quad, no instances yet
+  glNamedBufferSubData(buffer, 0, sizeof(header), header);
+  glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
+                      static_cast<GLuint>(capacity));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer);
+}
+
+// Waits for the producer and reports how many splats it wrote.
+inline uint32_t reportSplatCount(PassContext& ctx) {
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
+                  GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                  GL_TEXTURE_FETCH_BARRIER_BIT);
+  uint32_t header[4] = {};
+  glGetNamedBufferSubData(ctx.resource("splats").buffer.id(), 0, sizeof(header), header);
+  ctx.report("splats", header[1]);
+  ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
+  return header[1];
+}
+
+inline void dispatchPerPixel(glm::ivec2 size) {
+  glDispatchCompute((size.x + 7) / 8, (size.y + 7) / 8, 1);  // shaders use 8×8 groups
+}
+
+}  // namespace dof

@@ -1,0 +1,68 @@
+// splat: every splat as a sprite of its CoC, weighted so each sums to one, added into a float
+// target that starts from the in-focus nodes resolved in place.
+#include "registry.h"
+#include "splat_list.h"
+
+namespace dof {
+namespace {
+
+class SplatPass : public Pass {
+ public:
+  explicit SplatPass(const ParamValues& p) : format_(parseFormat(p.getString("format"))) {}
+
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
+            SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
+            SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
+            SlotDecl::textureOut("accum", format_, "Σ colour × weight, Σ weight")};
+  }
+
+  void execute(PassContext& ctx) override {
+    const glm::ivec2 size = ctx.outputSize();
+    const RenderTarget target({ctx.resource("accum").id()}, 0, size.x, size.y);
+    const GLuint copy = ctx.program({"fullscreen.vert", "copy.frag"});
+    glUseProgram(copy);
+    glBindTextureUnit(0, ctx.resource("sharp").id());
+    drawFullscreenTriangle();
+
+    const GLuint program = ctx.program({"splat.vert", "splat.frag"});
+    glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
+                       float(size.y));
+    const GLuint splats = ctx.resource("splats").buffer.id();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, splats);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, splats);
+    glBindTextureUnit(0, ctx.resource("psf_sat").id());
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glBlendEquation(GL_FUNC_ADD);
+    glUseProgram(program);
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+    glBindVertexArray(0);
+    glDeleteVertexArrays(1, &vao);
+    glDisable(GL_BLEND);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+  }
+
+ private:
+  Format format_;
+};
+
+PassType makeSplatPassType() {
+  return {"splat",
+          "point splatting: a PSF sprite of each splat's CoC, additively blended",
+          {{"format",
+            ParamType::Enum,
+            "rgba32f",
+            {},
+            {},
+            {"rgba32f", "rgba16f"},
+            "accumulation target (the thesis: 16-bit, with 32-bit alpha for CoC near 128)"}},
+          [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
+}
+
+}  // namespace
+DOFGRAPH_REGISTER_PASS(makeSplatPassType);
+}  // namespace dof

@@ -1,0 +1,20 @@
+// The splat list: what the splat pass draws, one instanced quad a splat. Written by
+// ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}.
+// An entry: pixel (x | y << 16), half-float rgb and weight, signed CoC in pixels.
+layout(std430, binding = 1) buffer SplatList {
+  uvec4 splatHeader;
+  uvec4 splats[];
+};
+uniform uint u_splatCapacity;
+
+// Appends a splat; returns false where the list is full (counted by the caller).
+bool appendSplat(ivec2 pixel, vec3 color, float weight, float coc) {
+  uint i = atomicAdd(splatHeader.y, 1u);
+  if (i >= u_splatCapacity) {
+    atomicAdd(splatHeader.y, 0xFFFFFFFFu);  // undo: the count stays the number stored
+    return false;
+  }
+  splats[i] = uvec4(uint(pixel.x) | (uint(pixel.y) << 16), packHalf2x16(color.rg),
+                    packHalf2x16(vec2(color.b, weight)), floatBitsToUint(coc));
+  return true;
+}

@@ -1,0 +1,41 @@
+#version 450 core
+// ppll_build, second draw: the background at infinity as nodes too. Visible where no geometry
+// is; hidden, with weight 1 − Phi, behind a see-through blurred foreground (so partial
+// occlusion reveals the sky, as the thesis asks of a skybox).
+#include "include/ppll.glsl"
+#include "include/lens.glsl"
+
+in vec2 v_ndc;
+
+layout(binding = 4) uniform sampler2D u_linearDepth;
+layout(binding = 5) uniform sampler2D u_occlusion;
+layout(binding = 6) uniform sampler2D u_environment;
+layout(binding = 0, offset = 0) uniform atomic_uint u_counter;
+uniform uint u_capacity;
+uniform bool u_hasEnvironment;
+uniform vec3 u_backgroundColor;
+uniform float u_exposure;
+uniform mat4 u_inverseViewProjection;
+
+const float kPi = 3.14159265358979;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  bool sky = texelFetch(u_linearDepth, p, 0).r >= kSkyDepth;
+  float weight = sky ? 1.0 : 1.0 - texelFetch(u_occlusion, p, 0).r;
+  if (weight <= 0.0) discard;
+  uint node = atomicCounterIncrement(u_counter);
+#ifndef COUNT_ONLY
+  if (node < u_capacity) {
+    vec3 color = u_backgroundColor;
+    if (u_hasEnvironment) {
+      vec4 far = u_inverseViewProjection * vec4(v_ndc, 0.5, 1.0);
+      vec3 d = normalize(far.xyz / far.w);
+      vec2 uv = vec2(atan(d.x, -d.z) / (2.0 * kPi) + 0.5, asin(clamp(d.y, -1.0, 1.0)) / kPi + 0.5);
+      color = textureLod(u_environment, uv, 0.0).rgb;
+    }
+    uint next = imageAtomicExchange(u_heads, p, node);
+    nodes[node] = packNode(color * u_exposure, weight, kSkyDepth, next);
+  }
+#endif
+}

@@ -1,0 +1,41 @@
+#version 450 core
+// ppll_build: appends to each pixel's list the visible fragment and, where Phi < 1, the hidden
+// ones with weight 1 − Phi. With COUNT_ONLY it only counts what it would append.
+#include "include/scene.glsl"
+#include "include/ppll.glsl"
+
+in vec3 v_worldPosition;
+in vec3 v_normal;
+in vec2 v_uv;
+in vec4 v_tangent;
+in float v_viewDepth;
+
+layout(binding = 4) uniform sampler2D u_linearDepth;
+layout(binding = 5) uniform sampler2D u_occlusion;
+layout(binding = 0, offset = 0) uniform atomic_uint u_counter;
+uniform uint u_capacity;
+uniform float u_ambient;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 base = baseColorAt(v_uv);
+  if (!alphaKeeps(base.a)) discard;
+  float visibleDepth = texelFetch(u_linearDepth, p, 0).r;
+  float weight;
+  if (v_viewDepth <= visibleDepth * (1.0 + 1e-5)) {
+    weight = 1.0;
+  } else {
+    float phi = texelFetch(u_occlusion, p, 0).r;
+    if (phi >= 1.0) discard;
+    weight = 1.0 - phi;
+  }
+  uint node = atomicCounterIncrement(u_counter);
+#ifndef COUNT_ONLY
+  if (node < u_capacity) {
+    vec3 n = shadingNormal(v_normal, v_tangent, v_uv, gl_FrontFacing);
+    vec3 color = shadeSurface(v_worldPosition, n, base, v_uv, u_ambient);
+    uint next = imageAtomicExchange(u_heads, p, node);
+    nodes[node] = packNode(color, weight, v_viewDepth, next);
+  }
+#endif
+}

@@ -1,0 +1,54 @@
+#version 450 core
+// ppll_sort: walks each pixel's list, keeps its K nearest nodes in depth order, and hands
+// them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
+// `sharp`; the others become splats. Also writes the list length (depth complexity).
+#include "include/ppll.glsl"
+#include "include/lens.glsl"
+#include "include/splat_list.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
+layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
+uniform int u_keep;  // K
+uniform float u_sharpCoc;
+uniform uint u_nodeCapacity;
+
+const int kMaxKeep = 8;
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, imageSize(u_sharp)))) return;
+  // The K nearest so far, nearest first: node indices and their depths.
+  uint keptNode[kMaxKeep];
+  float keptDepth[kMaxKeep];
+  int count = 0;
+  uint listLength = 0u;
+  for (uint i = imageLoad(u_heads, p).r; i != kNullNode && i < u_nodeCapacity; i = nodeNext(nodes[i])) {
+    ++listLength;
+    float z = nodeDepth(nodes[i]);
+    if (count == u_keep && z >= keptDepth[u_keep - 1]) continue;
+    // Insert: shift the farther ones back (the last falls off when the array is full).
+    int j = count < u_keep ? count : u_keep - 1;
+    for (; j > 0 && keptDepth[j - 1] > z; --j) {
+      keptNode[j] = keptNode[j - 1];
+      keptDepth[j] = keptDepth[j - 1];
+    }
+    keptNode[j] = i;
+    keptDepth[j] = z;
+    count = min(count + 1, u_keep);
+  }
+  vec4 sharp = vec4(0.0);
+  for (int k = 0; k < count; ++k) {
+    uvec4 n = nodes[keptNode[k]];
+    float coc = signedCoc(keptDepth[k]);
+    vec3 color = nodeColor(n);
+    float weight = nodeWeight(n);
+    if (abs(coc) < u_sharpCoc)
+      sharp += vec4(color * weight, weight);
+    else
+      appendSplat(p, color, weight, coc);
+  }
+  imageStore(u_sharp, p, sharp);
+  imageStore(u_complexity, p, vec4(float(listLength)));
+}

@@ -1,0 +1,85 @@
+// The DOF graphs end to end: PPLL against single-layer scatter on the partial-occlusion scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "gl_environment.h"
+#include "renderer.h"
+#include "test_paths.h"
+
+namespace dof::test {
+namespace {
+
+RenderRequest plant(const std::string& graph) {
+  RenderRequest r;
+  r.graphPath = sourceDir() + "/graphs/" + graph;
+  r.scene = "builtin:plant";
+  r.size = {256, 256};
+  r.keepIntermediates = true;
+  return r;
+}
+
+TEST(DofGraphs, PpllDiffersFromSingleLayerWhereForegroundTurnsSeeThrough) {
+  Renderer ppll(plant("ppll_dof.json"), gl());
+  Renderer single(plant("scatter_single_layer.json"), gl());
+  ppll.render();
+  single.render();
+  const ImageF a = ppll.output(), b = single.output();
+  const ImageF phi =
+      readTexture(ppll.executor().resource(ppll.graph().resourceOf({"occlusion", "occlusion"})));
+
+  // Where partial occlusion matters: within the foreground's CoC (10 px) of a pixel whose
+  // Phi < 1, i.e. behind and around the blurred stems' edges.
+  const int w = a.width, h = a.height, reach = 6;
+  std::vector<bool> near(size_t(w) * h, false);
+  int seeThrough = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (phi.at(x, y)[0] < 1.0f) {
+        ++seeThrough;
+        for (int dy = -reach; dy <= reach; ++dy)
+          for (int dx = -reach; dx <= reach; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u >= 0 && v >= 0 && u < w && v < h) near[size_t(v) * w + u] = true;
+          }
+      }
+  ASSERT_GT(seeThrough, 500) << "the stems should be blurred enough to turn see-through";
+  double inside = 0, outside = 0;
+  int nInside = 0, nOutside = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double d = 0;
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_TRUE(std::isfinite(a.at(x, y)[c]));
+        d += std::abs(a.at(x, y)[c] - b.at(x, y)[c]) / 3.0;
+      }
+      (near[size_t(y) * w + x] ? inside : outside) += d;
+      ++(near[size_t(y) * w + x] ? nInside : nOutside);
+    }
+  inside /= nInside;
+  outside /= nOutside;
+  std::cout << "mean |PPLL - single layer|: " << inside << " near see-through edges (" << nInside
+            << " px), " << outside << " elsewhere (" << nOutside << " px)\n";
+  EXPECT_GT(inside, 0.01) << "PPLL reveals the hidden wall; single-layer cannot";
+  EXPECT_LT(outside, 0.001) << "elsewhere the two methods agree";
+  EXPECT_GT(inside, 50.0 * outside);
+}
+
+TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
+  Renderer ppll(plant("ppll_dof.json"), gl());
+  ppll.render();
+  double needed = -1, pool = -1;
+  for (const auto& r : ppll.executor().reports()) {
+    if (r.key == "nodes_needed") needed = r.value;
+    if (r.key == "pool_bytes") pool = r.value;
+  }
+  // One node a pixel at least, and a few more where the stems are see-through: far under a
+  // worst-case pool of 16 a pixel.
+  EXPECT_GT(needed, 256.0 * 256.0);
+  EXPECT_LT(needed, 256.0 * 256.0 * 4.0);
+  EXPECT_EQ(pool, needed * 16.0);
+}
+
+}  // namespace
+}  // namespace dof::test

@@ -1,0 +1,33 @@
+// normalize: colour over weight; the background where no weight arrived, never NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pass_harness.h"
+
+namespace dof::test {
+namespace {
+
+TEST(NormalizePass, DividesByAlphaAndFillsEmptyPixelsWithTheBackground) {
+  PassHarness pass("normalize", nlohmann::json::object(), {4, 1}, {},
+                   Background{{0.1f, 0.2f, 0.3f}, ""});
+  ImageF accum{4,
+               1,
+               {2.0f, 1.0f, 0.5f, 2.0f,    // weight 2
+                0.0f, 0.0f, 0.0f, 0.0f,    // nothing arrived
+                1e-8f, 0.0f, 0.0f, 1e-9f,  // under min_alpha: counts as nothing
+                3.0f, 3.0f, 3.0f, 0.5f}};
+  pass.setTexture("accum", accum);
+  pass.run();
+  const ImageF out = pass.texture("color");
+  const float expected[4][3] = {
+      {1.0f, 0.5f, 0.25f}, {0.1f, 0.2f, 0.3f}, {0.1f, 0.2f, 0.3f}, {6.0f, 6.0f, 6.0f}};
+  for (int x = 0; x < 4; ++x)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_TRUE(std::isfinite(out.at(x, 0)[c]));
+      EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << " " << c;
+    }
+}
+
+}  // namespace
+}  // namespace dof::test

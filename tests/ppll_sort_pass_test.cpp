@@ -1,0 +1,69 @@
+// ppll_sort on the PPLL test stack: the K nearest kept in depth order, in-focus ones resolved
+// in place, blurred ones splatted.
+#include <gtest/gtest.h>
+
+#include "ppll_stack.h"
+#include "test_scenes.h"
+
+namespace dof::test {
+namespace {
+
+struct Sorted {
+  ImageF sharp;
+  ImageF complexity;
+  double splats;
+};
+
+Sorted sortStack(PpllStack& stack, int keep, const Camera& camera) {
+  PassHarness sort("ppll_sort", {{"keep", keep}}, {64, 64});
+  sort.camera() = camera;
+  for (const char* slot : {"heads", "nodes", "counter"})
+    sort.share(slot, stack.build.resource(slot));
+  sort.run();
+  return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats")};
+}
+
+void expectPixel(const ImageF& image, int x, glm::vec4 expected) {
+  for (int c = 0; c < 4; ++c)
+    EXPECT_NEAR(image.at(x, 31)[c], expected[c], 1e-3f) << "x " << x << " c " << c;
+}
+
+TEST(PpllSortPass, KeepsTheKNearestInDepthOrder) {
+  PpllStack stack(0.25);
+  // f/1e6: every CoC far under a pixel, so every kept node lands in `sharp`.
+  const Camera pinhole = originCamera(50, 1e6, 3);
+  const Sorted two = sortStack(stack, 2, pinhole);
+  EXPECT_EQ(two.splats, 0.0);
+  // ImageF rows are top-down: GL row 32 is row 31 here.
+  expectPixel(two.sharp, 5, {0.2f, 0.2f, 0.2f, 1.0f});     // the sky alone
+  expectPixel(two.sharp, 16, {1.0f, 0.0f, 0.75f, 1.75f});  // A + 0.75·C
+  expectPixel(two.sharp, 30, {1.0f, 0.75f, 0.0f, 1.75f});  // A + 0.75·B: C and the sky dropped
+  expectPixel(two.sharp, 45, {0.0f, 1.0f, 0.75f, 1.75f});  // B + 0.75·C
+  EXPECT_EQ(two.complexity.at(30, 31)[0], 4.0f);
+  EXPECT_EQ(two.complexity.at(45, 31)[0], 3.0f);
+  EXPECT_EQ(two.complexity.at(5, 31)[0], 1.0f);
+
+  const Sorted one = sortStack(stack, 1, pinhole);
+  expectPixel(one.sharp, 30, {1.0f, 0.0f, 0.0f, 1.0f});  // the nearest alone: A
+  const Sorted four = sortStack(stack, 4, pinhole);
+  expectPixel(four.sharp, 30, {1.15f, 0.9f, 0.9f, 3.25f});  // A, B, C and the grey sky
+}
+
+TEST(PpllSortPass, BlurredNodesBecomeSplats) {
+  PpllStack stack(0.25);
+  // Focus at 10 m with f/0.5 (A = 100 mm): the quads at 2, 3 and 4 m blur by 3.6, 2.1 and
+  // 1.3 px; only the sky (CoC limit 0.1·0.05/10·64/0.036 = 0.89 px) stays under one pixel.
+  const Sorted s = sortStack(stack, 2, originCamera(50, 0.5, 10));
+  expectPixel(s.sharp, 5, {0.2f, 0.2f, 0.2f, 1.0f});
+  expectPixel(s.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
+  // Every pixel's two nearest quad nodes are splats: count them from the lists.
+  double expected = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      expected += std::min(2.0f, s.complexity.at(x, y)[0] - 1.0f);  // less the sky
+  EXPECT_EQ(s.splats, expected);
+  EXPECT_GT(expected, 4000.0);
+}
+
+}  // namespace
+}  // namespace dof::test

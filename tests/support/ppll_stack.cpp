@@ -1,0 +1,84 @@
+#include "ppll_stack.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "test_scenes.h"
+
+namespace dof::test {
+namespace {
+
+Scene stackScene() {
+  return quadScene({{{-0.5f, -1.0f}, {0.2f, 1.0f}, -2.0f, {1, 0, 0}},
+                    {{-0.3f, -2.0f}, {0.6f, 2.0f}, -3.0f, {0, 1, 0}},
+                    {{-1.0f, -2.0f}, {1.0f, 2.0f}, -4.0f, {0, 0, 1}}});
+}
+
+glm::vec3 unpackHalf3(uint32_t rg, uint32_t ba) {
+  auto half = [](uint16_t h) {
+    const uint32_t sign = (h >> 15) & 1, exp = (h >> 10) & 31, mant = h & 1023;
+    float v =
+        exp == 0 ? std::ldexp(float(mant), -24) : std::ldexp(float(mant | 1024), int(exp) - 25);
+    return sign ? -v : v;
+  };
+  return {half(uint16_t(rg & 0xFFFF)), half(uint16_t(rg >> 16)), half(uint16_t(ba & 0xFFFF))};
+}
+
+}  // namespace
+
+PpllStack::PpllStack(double phi, double maxNodesPerPixel)
+    : depth("depth", nlohmann::json::object(), {64, 64}, stackScene()),
+      build("ppll_build", {{"max_nodes_per_pixel", maxNodesPerPixel}}, {64, 64}, stackScene(),
+            Background{{0.2f, 0.2f, 0.2f}, ""}) {
+  depth.camera() = originCamera(50, 2, 3);
+  build.camera() = depth.camera();
+  depth.run();
+  build.share("linear_depth", depth.resource("linear_depth"));
+  ImageF occlusion{64, 64, std::vector<float>(64 * 64 * 4, float(phi))};
+  build.setTexture("occlusion", occlusion);
+  build.run();
+}
+
+std::map<int, std::vector<ListNode>> PpllStack::lists() {
+  std::vector<uint32_t> heads(64 * 64);
+  glGetTextureImage(build.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                    GLsizei(heads.size() * 4), heads.data());
+  const std::vector<uint8_t> pool = build.buffer("nodes");
+  const size_t capacity = pool.size() / 16;
+  std::map<int, std::vector<ListNode>> out;
+  for (int x : {5, 16, 30, 45}) {
+    std::vector<ListNode> list;
+    for (uint32_t i = heads[32 * 64 + x]; i != 0xFFFFFFFFu && list.size() < 1000;) {
+      if (i >= capacity) {
+        list.push_back({i, {}, 0, 0});  // out of the pool: the caller's assertion catches it
+        break;
+      }
+      uint32_t n[4];
+      std::memcpy(n, &pool[i * 16], 16);
+      float z;
+      std::memcpy(&z, &n[2], 4);
+      list.push_back({i, unpackHalf3(n[0], n[1]), unpackHalf3(n[1] >> 16, 0).x, z});
+      i = n[3];
+    }
+    std::sort(list.begin(), list.end(),
+              [](const ListNode& a, const ListNode& b) { return a.depth < b.depth; });
+    out[x] = list;
+  }
+  return out;
+}
+
+double PpllStack::totalNodes() {
+  std::vector<uint32_t> heads(64 * 64);
+  glGetTextureImage(build.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                    GLsizei(heads.size() * 4), heads.data());
+  const std::vector<uint8_t> pool = build.buffer("nodes");
+  double total = 0;
+  for (uint32_t head : heads)
+    for (uint32_t i = head; i != 0xFFFFFFFFu && i < pool.size() / 16;) {
+      ++total;
+      std::memcpy(&i, &pool[i * 16 + 12], 4);
+    }
+  return total;
+}
+
+}  // namespace dof::test
