@@ -153,6 +153,34 @@ Scene plant() {
   return scene;
 }
 
+// Small bright emissive cubes scattered from 3 to 12 m on black: isolated points whose
+// bokeh shows the aperture's shape (the thesis' Fig. 4.2, cubes shrunk and spread out).
+Scene bokeh() {
+  Scene scene;
+  scene.name = "builtin:bokeh";
+  SceneBuilder b(scene);
+  uint32_t state = 12345u;
+  auto random = [&]() {  // a fixed LCG: the same scene every run
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+  };
+  for (int i = 0; i < 60; ++i) {
+    const float z = -3.0f - 9.0f * random();
+    const float spread = 0.36f * -z;  // stay inside the 50 mm field of view
+    const glm::vec3 center((random() * 2.0f - 1.0f) * spread, (random() * 2.0f - 1.0f) * spread, z);
+    Material m;
+    m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.emissive = 4.0f * (0.25f + 0.75f * hueToRgb(random()));
+    scene.materials.push_back(m);
+    b.box(center, glm::vec3(0.03f * (0.6f - 0.1f * z)), static_cast<int>(scene.materials.size()) - 1);
+  }
+  scene.camera = SceneCamera{{0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, {0.0, 1.0, 0.0},
+                             std::nullopt,    1.0,              std::nullopt,
+                             std::nullopt};
+  scene.computeBounds();
+  return scene;
+}
+
 // Nothing at all: for tests of an empty picture.
 Scene empty() {
   Scene scene;
@@ -162,7 +190,7 @@ Scene empty() {
 
 const std::map<std::string, std::function<Scene()>>& builtins() {
   static const std::map<std::string, std::function<Scene()>> table = {
-      {"cubes", cubes}, {"plant", plant}, {"empty", empty}};
+      {"bokeh", bokeh}, {"cubes", cubes}, {"plant", plant}, {"empty", empty}};
   return table;
 }
 
