@@ -6,8 +6,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench.h"
 #include "cli_support.h"
 #include "error.h"
+#include "metrics.h"
 #include "renderer.h"
 #include "text.h"
 
@@ -106,6 +108,21 @@ int main(int argc, char** argv) {
   auto* passesCmd = app.add_subcommand("passes", "list pass types, their parameters and slots");
   std::vector<std::string> pluginPaths;
   passesCmd->add_option("--plugin", pluginPaths, "also list the passes of these plugins");
+  auto* compareCmd = app.add_subcommand("compare", "PSNR, SSIM, mean and max error of B against A");
+  std::string imageA, imageB, heatmap;
+  bool linear = false;
+  compareCmd->add_option("A", imageA, "reference image (.png, .exr, .pfm, .hdr)")->required();
+  compareCmd->add_option("B", imageB, "image to measure")->required();
+  compareCmd->add_option("--heatmap", heatmap, "write |A − B| in false colour to this PNG");
+  compareCmd->add_flag("--linear", linear, "compare linear values instead of sRGB-encoded ones");
+  auto* benchCmd =
+      app.add_subcommand("bench", "time every configuration of a bench file against a reference");
+  BenchOptions benchOptions;
+  benchCmd->add_option("BENCHFILE", benchOptions.benchFile, "bench file (JSON)")->required();
+  benchCmd->add_option("--out-dir", benchOptions.outDir,
+                       "where the CSV, table and plots go (out/bench/NAME)");
+  benchCmd->add_option("--cache", benchOptions.cacheDir,
+                       "where references are cached (out/bench-cache)");
   auto* lensCmd = app.add_subcommand("lens", "print the lens math for a camera");
   LensOptions lensOptions;
   addLensOptions(*lensCmd, lensOptions);
@@ -129,6 +146,14 @@ int main(int argc, char** argv) {
     if (*dotCmd) return dot(request);
     if (*passesCmd) return listPasses(pluginPaths);
     if (*lensCmd) return printLens(lensOptions);
+    if (*benchCmd) return runBench(benchOptions);
+    if (*compareCmd) {
+      const ImageF a = readImage(imageA), b = readImage(imageB);
+      if (!heatmap.empty()) checkOutputPath(heatmap);
+      std::cout << formatMetrics(compareImages(a, b, linear)) << "\n";
+      if (!heatmap.empty()) writeImage(heatmap, errorHeatmap(a, b, linear));
+      return 0;
+    }
   } catch (const InputError& e) {
     std::cerr << "dofgraph: " << e.what() << "\n";
     return 2;

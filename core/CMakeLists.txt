@@ -1,4 +1,5 @@
 add_library(dofgraph_core STATIC
+  aperture_samples.cpp
   context_egl.cpp
   executor.cpp
   gpu_scene.cpp
@@ -6,6 +7,7 @@ add_library(dofgraph_core STATIC
   graph_file.cpp
   image_io.cpp
   lens.cpp
+  metrics.cpp
   params.cpp
   plugin_loader.cpp
   psf.cpp

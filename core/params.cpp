@@ -13,6 +13,8 @@ const char* paramTypeName(ParamType type) {
       return "float";
     case ParamType::Int:
       return "int";
+    case ParamType::IntOrAuto:
+      return "int|auto";
     case ParamType::Bool:
       return "bool";
     case ParamType::String:
@@ -39,16 +41,19 @@ nlohmann::json checkParamValue(const ParamDecl& decl, const nlohmann::json& valu
     fail(at, std::string("expected ") + paramTypeName(decl.type) + ", got " + value.dump());
   };
   switch (decl.type) {
+    case ParamType::IntOrAuto:
+      if (value == "auto") return value;
+      [[fallthrough]];
     case ParamType::Float:
     case ParamType::Int: {
       if (!value.is_number()) mistyped();
       const double v = value.get<double>();
       if (!std::isfinite(v)) mistyped();
-      if (decl.type == ParamType::Int && v != std::floor(v)) mistyped();
+      if (decl.type != ParamType::Float && v != std::floor(v)) mistyped();
       if ((decl.min && v < *decl.min) || (decl.max && v > *decl.max))
         fail(at, "value " + value.dump() + " is outside " + describeRange(decl));
-      return decl.type == ParamType::Int ? nlohmann::json(static_cast<long long>(v))
-                                         : nlohmann::json(v);
+      return decl.type == ParamType::Float ? nlohmann::json(v)
+                                           : nlohmann::json(static_cast<long long>(v));
     }
     case ParamType::Bool:
       if (!value.is_boolean()) mistyped();

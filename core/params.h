@@ -10,7 +10,7 @@
 
 namespace dof {
 
-enum class ParamType { Float, Int, Bool, String, Enum };
+enum class ParamType { Float, Int, IntOrAuto, Bool, String, Enum };
 
 struct ParamDecl {
   std::string name;
@@ -33,6 +33,8 @@ class ParamValues {
 
   double getFloat(const std::string& name) const { return values_.at(name).get<double>(); }
   int getInt(const std::string& name) const { return values_.at(name).get<int>(); }
+  // IntOrAuto: the string "auto", else an int.
+  bool isAuto(const std::string& name) const { return values_.at(name).is_string(); }
   bool getBool(const std::string& name) const { return values_.at(name).get<bool>(); }
   std::string getString(const std::string& name) const {
     return values_.at(name).get<std::string>();

@@ -172,11 +172,11 @@ Scene bokeh() {
     m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     m.emissive = 4.0f * (0.25f + 0.75f * hueToRgb(random()));
     scene.materials.push_back(m);
-    b.box(center, glm::vec3(0.03f * (0.6f - 0.1f * z)), static_cast<int>(scene.materials.size()) - 1);
+    b.box(center, glm::vec3(0.03f * (0.6f - 0.1f * z)),
+          static_cast<int>(scene.materials.size()) - 1);
   }
-  scene.camera = SceneCamera{{0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, {0.0, 1.0, 0.0},
-                             std::nullopt,    1.0,              std::nullopt,
-                             std::nullopt};
+  scene.camera = SceneCamera{{0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, {0.0, 1.0, 0.0}, std::nullopt, 1.0,
+                             std::nullopt,    std::nullopt};
   scene.computeBounds();
   return scene;
 }

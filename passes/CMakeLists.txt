@@ -1,5 +1,6 @@
 # Built-in passes: an OBJECT library, so each file's self-registration is linked in.
 add_library(dofgraph_passes OBJECT
+  accumulation_pass.cpp
   depth_pass.cpp
   forward_pass.cpp
   image_splats_pass.cpp

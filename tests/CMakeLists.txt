@@ -14,12 +14,14 @@ target_compile_options(dofgraph_test_support PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_test_support PUBLIC dofgraph_core GTest::gtest)
 
 add_executable(dofgraph_tests
+  accumulation_pass_test.cpp
   cli_test.cpp
   dof_graphs_test.cpp
   gltf_loading_test.cpp
   graph_compiler_test.cpp
   graph_validation_test.cpp
   lens_test.cpp
+  metrics_test.cpp
   normalize_pass_test.cpp
   occlusion_pass_test.cpp
   pinhole_render_test.cpp

@@ -161,3 +161,58 @@ TEST_F(Cli, ValidateDotPassesLens) {
 
 }  // namespace
 }  // namespace dof::test
+
+namespace dof::test {
+namespace {
+
+TEST_F(Cli, CompareAndBench) {
+  const std::string a = dir_ + "/a.pfm", b = dir_ + "/b.pfm";
+  ASSERT_EQ(dofgraph("render " + graph("pinhole.json") + " --size 32x32 --out " + a).code, 0);
+  ASSERT_EQ(dofgraph("render " + graph("pinhole.json") +
+                     " --size 32x32 --set camera.exposure_ev=1 --out " + b)
+                .code,
+            0);
+  const CommandResult same = dofgraph("compare " + a + " " + a);
+  EXPECT_EQ(same.code, 0);
+  EXPECT_NE(same.output.find("psnr=inf ssim=1 mae=0 max=0"), std::string::npos) << same.output;
+  const CommandResult diff =
+      dofgraph("compare " + a + " " + b + " --heatmap " + dir_ + "/heat.png");
+  EXPECT_EQ(diff.code, 0) << diff.output;
+  EXPECT_NE(diff.output.find("psnr="), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(dir_ + "/heat.png"));
+  EXPECT_EQ(dofgraph("compare " + a + " " + dir_ + "/none.pfm").code, 2);
+
+  // A tiny bench: its reference is cached, and a configuration equal to it measures inf dB.
+  const std::string bench = write("tiny.json", R"({"name": "tiny", "size": [32, 32], "repeats": 1,
+    "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
+                                                   graph("accumulation.json") +
+                                                   R"(", "set": ["accumulation.samples=16"]},
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes"}],
+    "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
+                                                   graph("ppll_dof.json") + R"("},
+                {"method": "accumulation", "label": "N=16", "graph": ")" +
+                                                   graph("accumulation.json") +
+                                                   R"(", "set": ["accumulation.samples=16"]}]})");
+  const std::string out = dir_ + "/bench", cache = dir_ + "/cache";
+  const CommandResult run = dofgraph("bench " + bench + " --out-dir " + out + " --cache " + cache);
+  ASSERT_EQ(run.code, 0) << run.output;
+  for (const char* f : {"results.md", "results.csv", "plot_cubes.png"})
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
+  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 1);
+  std::ifstream csv(out + "/results.csv");
+  std::string header, ppll, acc;
+  std::getline(csv, header);
+  std::getline(csv, ppll);
+  std::getline(csv, acc);
+  EXPECT_EQ(header.rfind("scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim", 0),
+            0u);
+  EXPECT_EQ(ppll.rfind("cubes,ppll,\"K=2\",", 0), 0u) << ppll;
+  EXPECT_NE(acc.find(",inf,1,0,0,"), std::string::npos) << acc;
+  const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)
+      << bad.output;
+}
+
+}  // namespace
+}  // namespace dof::test

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "gl_environment.h"
+#include "metrics.h"
 #include "renderer.h"
 #include "test_paths.h"
 
@@ -79,6 +80,56 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   EXPECT_GT(needed, 256.0 * 256.0);
   EXPECT_LT(needed, 256.0 * 256.0 * 4.0);
   EXPECT_EQ(pool, needed * 16.0);
+}
+
+// ppll_dof against the accumulation reference (N = 256, no jitter: pixel centres, as the
+// splatting methods sample) at 192²; the floors sit about 1 dB under what it measures.
+struct Floor {
+  const char* scene;
+  double ppllFloorDb;
+};
+
+class PpllAgainstReference : public ::testing::TestWithParam<Floor> {};
+
+ImageF renderAt(const std::string& graph, const std::string& scene,
+                std::vector<std::string> overrides = {}) {
+  RenderRequest r;
+  r.graphPath = sourceDir() + "/graphs/" + graph;
+  r.scene = scene;
+  r.size = {192, 192};
+  r.overrides = std::move(overrides);
+  Renderer renderer(r, gl());
+  renderer.render();
+  return renderer.output();
+}
+
+TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
+  const std::string scene = std::string("builtin:") + GetParam().scene;
+  const ImageF reference = renderAt(
+      "accumulation.json", scene,
+      {"accumulation.samples=256", "accumulation.jitter=false", "accumulation.progress=false"});
+  const double ppll = compareImages(renderAt("ppll_dof.json", scene), reference).psnr;
+  const double pinhole = compareImages(renderAt("pinhole.json", scene), reference).psnr;
+  const double single = compareImages(renderAt("scatter_single_layer.json", scene), reference).psnr;
+  std::cout << scene << ": ppll " << ppll << " dB, single layer " << single << " dB, pinhole "
+            << pinhole << " dB\n";
+  EXPECT_GT(ppll, GetParam().ppllFloorDb);
+  EXPECT_GT(ppll, pinhole + 3.0);
+  EXPECT_GE(ppll, single - 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
+                         ::testing::Values(Floor{"cubes", 25.0}, Floor{"plant", 28.0}),
+                         [](const auto& test) { return std::string(test.param.scene); });
+
+TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
+  const ImageF reference = renderAt(
+      "accumulation.json", "builtin:plant",
+      {"accumulation.samples=256", "accumulation.jitter=false", "accumulation.progress=false"});
+  const double ppll = compareImages(renderAt("ppll_dof.json", "builtin:plant"), reference).psnr;
+  const double single =
+      compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
+  EXPECT_GT(ppll, single + 0.3);  // measured 29.29 against 28.77 dB
 }
 
 }  // namespace
