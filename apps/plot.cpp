@@ -64,7 +64,7 @@ ImageF plotCurves(const std::string& title, const std::string& xLabel, const std
                   const std::vector<PlotCurve>& curves, int width, int height) {
   Canvas canvas(width, height);
   const float black[3] = {0, 0, 0}, grey[3] = {0.8f, 0.8f, 0.8f};
-  const int left = 90, right = 230, top = 50, bottom = 70;
+  const int left = 90, right = 230, top = 70, bottom = 70;
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
   for (const auto& c : curves)
     for (const auto& p : c.points) {
@@ -95,9 +95,9 @@ ImageF plotCurves(const std::string& title, const std::string& xLabel, const std
   }
   canvas.line(left, top, left, top + ph, black, 2);
   canvas.line(left, top + ph, left + pw, top + ph, black, 2);
-  canvas.text(left, 14, title, black, 2);
+  canvas.text(left, 10, title, black, 2);
   canvas.text(left + pw / 2 - Canvas::textWidth(xLabel) / 2, height - 30, xLabel, black);
-  canvas.text(10, top - 30, yLabel, black);
+  canvas.text(10, top - 26, yLabel, black);
 
   for (size_t i = 0; i < curves.size(); ++i) {
     float color[3];

@@ -27,6 +27,11 @@ void ExecutionContext::resizeBuffer(const std::string& slot, size_t bytes) {
   resizeBufferResource(resource(slot), bytes);
 }
 
+void ExecutionContext::setTextureFormat(const std::string& slot, Format format) {
+  Resource& r = resource(slot);
+  if (r.format != format) r = createTextureResource(format, r.width, r.height);
+}
+
 GLuint ExecutionContext::program(const std::vector<std::string>& files,
                                  const std::string& defines) {
   return shaders_.program(files, defines);
@@ -49,10 +54,11 @@ void GraphExecutor::allocate() {
   physical_.resize(graph_.physicalCount);
   for (const auto& r : graph_.resources) {
     if (physical_[r.physical]) continue;
-    physical_[r.physical] =
-        std::make_unique<Resource>(r.decl.kind == ResourceKind::Texture2D
-                                       ? createTextureResource(r.decl.format, r.width, r.height)
-                                       : createBufferResource(r.decl.kind, r.bytes));
+    // A format chosen while running starts at the largest; the pass may pick another.
+    const Format format = r.decl.formatChosenAtRun ? Format::RGBA32F : r.decl.format;
+    physical_[r.physical] = std::make_unique<Resource>(
+        r.decl.kind == ResourceKind::Texture2D ? createTextureResource(format, r.width, r.height)
+                                               : createBufferResource(r.decl.kind, r.bytes));
   }
 }
 

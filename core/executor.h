@@ -46,6 +46,7 @@ class ExecutionContext : public PassContext {
   GpuScene& scene() override { return scene_; }
   Resource& resource(const std::string& slot) override;
   void resizeBuffer(const std::string& slot, size_t bytes) override;
+  void setTextureFormat(const std::string& slot, Format format) override;
   GLuint program(const std::vector<std::string>& files, const std::string& defines) override;
   void report(const std::string& key, double value) override;
 

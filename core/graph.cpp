@@ -234,8 +234,8 @@ class GraphCompiler {
     std::vector<Physical> physical;
     for (auto& r : graph_.resources) {
       if (r.marked) r.lastUse = end;
-      const bool shareable =
-          options_.aliasTransients && r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
+      const bool shareable = options_.aliasTransients && !r.decl.formatChosenAtRun &&
+                             r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
       for (size_t i = 0; shareable && i < physical.size(); ++i) {
         const VirtualResource& o = *physical[i].sample;
         if (physical[i].busyUntil < r.firstUse && o.decl.kind == r.decl.kind &&
@@ -258,7 +258,8 @@ class GraphCompiler {
     const Where at = where().withPass(passName).withField(r.decl.name);
     const auto& d = r.decl;
     if (d.kind == ResourceKind::Texture2D) {
-      if (d.format == Format::Any) fail(at, "an output texture needs a concrete format");
+      if (d.format == Format::Any && !d.formatChosenAtRun)
+        fail(at, "an output texture needs a concrete format");
       r.width = d.textureSize.relative
                     ? static_cast<int>(std::lround(options_.size.x * d.textureSize.scale))
                     : d.textureSize.width;
@@ -269,7 +270,9 @@ class GraphCompiler {
           r.height > options_.maxTextureSize)
         fail(at, "texture size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                      " is outside 1.." + std::to_string(options_.maxTextureSize));
-      r.bytes = bytesPerTexel(d.format) * static_cast<size_t>(r.width) * r.height;
+      // A format chosen while running is planned at the largest it may take.
+      r.bytes = bytesPerTexel(d.formatChosenAtRun ? Format::RGBA32F : d.format) *
+                static_cast<size_t>(r.width) * r.height;
     } else {
       const size_t pixels = static_cast<size_t>(options_.size.x) * options_.size.y;
       switch (d.bufferSize.rule) {

@@ -29,6 +29,8 @@ class PassContext {
   virtual Resource& resource(const std::string& slot) = 0;
   // Gives a Dynamic buffer output its storage (contents undefined) and records the bytes.
   virtual void resizeBuffer(const std::string& slot, size_t bytes) = 0;
+  // Gives a formatChosenAtRun texture output this format (contents undefined if it changes).
+  virtual void setTextureFormat(const std::string& slot, Format format) = 0;
   // A linked program of shaders/ files; InputError naming file and line if it fails.
   virtual GLuint program(const std::vector<std::string>& files,
                          const std::string& defines = "") = 0;

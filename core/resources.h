@@ -49,6 +49,9 @@ struct SlotDecl {
   TextureSize textureSize;
   BufferSize bufferSize;
   std::string doc;
+  // An output texture whose format the pass picks while it runs (PassContext::
+  // setTextureFormat); planned at the largest format, never shared with another resource.
+  bool formatChosenAtRun = false;
 
   static SlotDecl textureIn(std::string n, Format f, std::string d) {
     return {std::move(n), SlotDir::Input, ResourceKind::Texture2D, f, {}, {}, std::move(d)};
@@ -56,6 +59,11 @@ struct SlotDecl {
   static SlotDecl textureOut(std::string n, Format f, std::string d,
                              TextureSize size = TextureSize::ofOutput()) {
     return {std::move(n), SlotDir::Output, ResourceKind::Texture2D, f, size, {}, std::move(d)};
+  }
+  static SlotDecl textureOutChosenAtRun(std::string n, std::string d) {
+    SlotDecl s = textureOut(std::move(n), Format::Any, std::move(d));
+    s.formatChosenAtRun = true;
+    return s;
   }
   static SlotDecl bufferIn(std::string n, std::string d) {
     return {std::move(n), SlotDir::Input, ResourceKind::Buffer, Format::Any, {}, {}, std::move(d)};

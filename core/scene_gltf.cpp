@@ -303,7 +303,12 @@ class GltfFlattener {
         const glm::vec3 n = normals.empty()
                                 ? glm::vec3(0, 0, 1)
                                 : glm::vec3(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
-        v.normal = glm::normalize(normalToWorld * n);
+        const glm::vec3 worldNormal = normalToWorld * n;
+        // A zero or broken normal would shade NaN: fall back to +z.
+        v.normal = glm::dot(worldNormal, worldNormal) > 1e-24f &&
+                           std::isfinite(worldNormal.x + worldNormal.y + worldNormal.z)
+                       ? glm::normalize(worldNormal)
+                       : glm::vec3(0, 0, 1);
         if (!uvs.empty()) v.uv = glm::vec2(uvs[i * 2], uvs[i * 2 + 1]);
         if (!tangents.empty()) {
           const glm::vec3 t(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
@@ -311,15 +316,32 @@ class GltfFlattener {
         }
         scene_.vertices.push_back(v);
       }
+      // A triangle with a NaN or infinite corner has no place in the picture: drop it, say so.
       const uint32_t first = static_cast<uint32_t>(scene_.indices.size());
-      for (uint32_t i : indices) scene_.indices.push_back(base + i);
+      size_t dropped = 0;
+      for (size_t t = 0; t < indices.size(); t += 3) {
+        bool finite = true;
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec3& p = scene_.vertices[base + indices[t + k]].position;
+          finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+        }
+        if (!finite) {
+          ++dropped;
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) scene_.indices.push_back(base + indices[t + k]);
+      }
+      if (dropped)
+        std::cerr << "warning: " << path_ << ": " << dropped
+                  << " triangle(s) with non-finite vertex positions dropped\n";
       if (tangents.empty() && !uvs.empty())
         generateTangents(scene_.vertices, {scene_.indices.begin() + first, scene_.indices.end()},
                          base);
       int material = prim.material;
       if (material < 0 || static_cast<size_t>(material) >= model_.materials.size())
         material = static_cast<int>(scene_.materials.size()) - 1;
-      scene_.draws.push_back({first, static_cast<uint32_t>(indices.size()), material});
+      scene_.draws.push_back(
+          {first, static_cast<uint32_t>(scene_.indices.size()) - first, material});
     }
   }
 

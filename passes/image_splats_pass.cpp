@@ -33,7 +33,7 @@ class ImageSplatsPass : public Pass {
                        GL_RGBA32F);
     glUseProgram(program);
     dispatchPerPixel(size);
-    reportSplatCount(ctx);
+    reportSplatList(ctx);
   }
 
  private:

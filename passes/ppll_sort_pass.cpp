@@ -50,7 +50,7 @@ class PpllSortPass : public Pass {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
-    reportSplatCount(ctx);
+    reportSplatList(ctx);
   }
 
  private:

@@ -2,13 +2,14 @@
 // The splat list that ppll_sort and image_splats write and splat draws
 // (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat.
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "pass.h"
 
 namespace dof {
 
-constexpr size_t kSplatHeaderBytes = 16;
+constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, then the largest |CoC|
 constexpr size_t kSplatBytes = 16;
 
 inline SlotDecl splatListSlot() {
@@ -24,23 +25,38 @@ inline SlotDecl sharpSlot() {
 inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) {
   ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
   const GLuint buffer = ctx.resource("splats").buffer.id();
-  const uint32_t header[4] = {6, 0, 0, 0};  // six vertices a quad, no instances yet
+  const uint32_t header[8] = {6, 0, 0, 0, 0, 0, 0, 0};  // six vertices a quad, no instances yet
   glNamedBufferSubData(buffer, 0, sizeof(header), header);
   glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
                       static_cast<GLuint>(capacity));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer);
 }
 
-// Waits for the producer and reports how many splats it wrote.
-inline uint32_t reportSplatCount(PassContext& ctx) {
+struct SplatListStats {
+  uint32_t count = 0;
+  float maxCoc = 0.0f;
+};
+
+// Reads a splat list's header back (waits for its producer).
+inline SplatListStats readSplatStats(GLuint buffer) {
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  uint32_t header[8] = {};
+  glGetNamedBufferSubData(buffer, 0, sizeof(header), header);
+  SplatListStats s;
+  s.count = header[1];
+  std::memcpy(&s.maxCoc, &header[4], 4);
+  return s;
+}
+
+// Waits for the producer and reports how many splats it wrote and their largest CoC.
+inline void reportSplatList(PassContext& ctx) {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                   GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT);
-  uint32_t header[4] = {};
-  glGetNamedBufferSubData(ctx.resource("splats").buffer.id(), 0, sizeof(header), header);
-  ctx.report("splats", header[1]);
+  const SplatListStats s = readSplatStats(ctx.resource("splats").buffer.id());
+  ctx.report("splats", s.count);
+  ctx.report("max_coc_px", s.maxCoc);
   ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
-  return header[1];
 }
 
 inline void dispatchPerPixel(glm::ivec2 size) {

@@ -8,17 +8,30 @@ namespace {
 
 class SplatPass : public Pass {
  public:
-  explicit SplatPass(const ParamValues& p) : format_(parseFormat(p.getString("format"))) {}
+  explicit SplatPass(const ParamValues& p)
+      : format_(parseFormat(p.getString("format"))),
+        autoThreshold_(p.getFloat("auto_threshold_px")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
             SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
             SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
-            SlotDecl::textureOut("accum", format_, "Σ colour × weight, Σ weight")};
+            format_ == Format::Any
+                ? SlotDecl::textureOutChosenAtRun(
+                      "accum", "Σ colour × weight, Σ weight; format by the largest CoC")
+                : SlotDecl::textureOut("accum", format_, "Σ colour × weight, Σ weight")};
   }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
+    if (format_ == Format::Any) {
+      // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
+      // threshold the sums need 32 bits (docs/splat_precision.md measures where).
+      const float largest = readSplatStats(ctx.resource("splats").buffer.id()).maxCoc;
+      const Format chosen = largest > autoThreshold_ ? Format::RGBA32F : Format::RGBA16F;
+      ctx.setTextureFormat("accum", chosen);
+      ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
+    }
     const RenderTarget target({ctx.resource("accum").id()}, 0, size.x, size.y);
     const GLuint copy = ctx.program({"fullscreen.vert", "copy.frag"});
     glUseProgram(copy);
@@ -47,7 +60,8 @@ class SplatPass : public Pass {
   }
 
  private:
-  Format format_;
+  Format format_;  // Any: chosen from the largest CoC
+  double autoThreshold_;
 };
 
 PassType makeSplatPassType() {
@@ -58,8 +72,16 @@ PassType makeSplatPassType() {
             "rgba32f",
             {},
             {},
-            {"rgba32f", "rgba16f"},
-            "accumulation target (the thesis: 16-bit, with 32-bit alpha for CoC near 128)"}},
+            {"rgba32f", "rgba16f", "auto"},
+            "accumulation target (the thesis: 16-bit, with 32-bit alpha for CoC near 128); auto: "
+            "rgba16f unless the largest CoC passes auto_threshold_px"},
+           {"auto_threshold_px",
+            ParamType::Float,
+            8.0,
+            1.0,
+            16384.0,
+            {},
+            "with format auto, a largest CoC above this takes rgba32f"}},
           [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -17,6 +17,7 @@ add_executable(dofgraph_tests
   accumulation_pass_test.cpp
   cli_test.cpp
   dof_graphs_test.cpp
+  extremes_test.cpp
   gltf_loading_test.cpp
   graph_compiler_test.cpp
   graph_validation_test.cpp

@@ -29,7 +29,11 @@ uint32_t half(float v) {  // float → IEEE half, for the values these tests use
 ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
              const char* format = "rgba32f") {
   PassHarness pass("splat", {{"format", format}}, {kSize, kSize});
-  std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0};
+  float largest = 0.0f;
+  for (const auto& s : splats) largest = std::max(largest, std::abs(s.coc));
+  uint32_t largestBits;
+  std::memcpy(&largestBits, &largest, 4);
+  std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);

@@ -1,8 +1,10 @@
 // The splat list: what the splat pass draws, one instanced quad a splat. Written by
-// ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}.
+// ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}, then
+// the largest |CoC| of the list (float bits: for positive floats uint order is float order).
 // An entry: pixel (x | y << 16), half-float rgb and weight, signed CoC in pixels.
 layout(std430, binding = 1) buffer SplatList {
   uvec4 splatHeader;
+  uvec4 splatStats;
   uvec4 splats[];
 };
 uniform uint u_splatCapacity;
@@ -14,6 +16,7 @@ bool appendSplat(ivec2 pixel, vec3 color, float weight, float coc) {
     atomicAdd(splatHeader.y, 0xFFFFFFFFu);  // undo: the count stays the number stored
     return false;
   }
+  atomicMax(splatStats.x, floatBitsToUint(abs(coc)));
   splats[i] = uvec4(uint(pixel.x) | (uint(pixel.y) << 16), packHalf2x16(color.rg),
                     packHalf2x16(vec2(color.b, weight)), floatBitsToUint(coc));
   return true;

@@ -1,5 +1,6 @@
 #include "pass_harness.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -69,8 +70,40 @@ void PassHarness::share(const std::string& slot, Resource& resource) {
   shared_[slot] = &resource;
 }
 
+namespace {
+constexpr uint8_t kGuardByte = 0xA5;
+
+// The executor's context, but a buffer the pass sizes gets a guard region after it.
+class GuardedContext : public ExecutionContext {
+ public:
+  GuardedContext(size_t guard, glm::ivec2 size, const Camera& camera, GpuScene& scene,
+                 ShaderLibrary& shaders, std::vector<PassReport>& reports)
+      : ExecutionContext("harness", size, camera, scene, shaders, reports), guard_(guard) {}
+
+  void resizeBuffer(const std::string& slot, size_t bytes) override {
+    ExecutionContext::resizeBuffer(slot, bytes + guard_);
+    Resource& r = resource(slot);
+    if (guard_) {
+      const std::vector<uint8_t> pattern(guard_, kGuardByte);
+      glNamedBufferSubData(r.buffer.id(), GLintptr(bytes), GLsizeiptr(guard_), pattern.data());
+    }
+    r.bytes = bytes;  // the pass sees what it asked for
+  }
+
+ private:
+  size_t guard_;
+};
+}  // namespace
+
+bool PassHarness::guardIntact(const std::string& slot) {
+  const Resource& r = resource(slot);
+  std::vector<uint8_t> guard(guardBytes_);
+  glGetNamedBufferSubData(r.buffer.id(), GLintptr(r.bytes), GLsizeiptr(guardBytes_), guard.data());
+  return std::all_of(guard.begin(), guard.end(), [](uint8_t b) { return b == kGuardByte; });
+}
+
 void PassHarness::run() {
-  ExecutionContext context("harness", size_, camera_, *gpuScene_, shaders_, reports_);
+  GuardedContext context(guardBytes_, size_, camera_, *gpuScene_, shaders_, reports_);
   for (const auto& s : slots_) {
     if (auto sh = shared_.find(s.name); sh != shared_.end()) {
       context.bind(s.name, sh->second);

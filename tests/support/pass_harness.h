@@ -27,6 +27,11 @@ class PassHarness {
   void share(const std::string& slot, Resource& resource);
   Camera& camera() { return camera_; }
 
+  // Every buffer the pass sizes itself gets `bytes` more, filled with a pattern that
+  // guardIntact checks: nothing may be written past what the pass asked for.
+  void guardBuffers(size_t bytes) { guardBytes_ = bytes; }
+  bool guardIntact(const std::string& slot);
+
   void run();
   ImageF texture(const std::string& slot);
   std::vector<uint8_t> buffer(const std::string& slot);
@@ -47,6 +52,7 @@ class PassHarness {
   std::map<std::string, Resource> resources_;
   std::map<std::string, Resource*> shared_;
   std::vector<PassReport> reports_;
+  size_t guardBytes_ = 0;
 };
 
 }  // namespace dof::test
