@@ -10,9 +10,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DOFGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DOFGRAPH_FUZZ "Build the libFuzzer targets (clang), with ASan and UBSan" OFF)
+if(DOFGRAPH_FUZZ)
+  # Everything instrumented for the fuzzers' coverage; the targets themselves add -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(DOFGRAPH_SANITIZE ON)
+endif()
 if(DOFGRAPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize=vptr: the vptr check's type cache lives in the UBSan runtime, unfreed at exit.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -29,6 +37,11 @@ find_package(GTest REQUIRED)
 
 # Warnings are errors in the project's own code only; third-party headers come in as SYSTEM.
 set(DOFGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+if(DOFGRAPH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports std::regex and std::function internals as maybe-uninitialized once the
+  # sanitizers instrument them: false positives in the standard library's headers.
+  list(APPEND DOFGRAPH_WARNINGS -Wno-maybe-uninitialized)
+endif()
 
 set(DOFGRAPH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders")
 set(DOFGRAPH_ASSET_DIR "${CMAKE_SOURCE_DIR}/../shared/assets")

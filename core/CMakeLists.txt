@@ -1,6 +1,7 @@
 add_library(dofgraph_core STATIC
   aperture_samples.cpp
   context_egl.cpp
+  context_glfw.cpp
   executor.cpp
   gpu_scene.cpp
   graph.cpp
@@ -26,4 +27,4 @@ target_compile_definitions(dofgraph_core PRIVATE DOFGRAPH_SHADER_DIR="${DOFGRAPH
 target_compile_options(dofgraph_core PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_core
   PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyexr::tinyexr ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::EGL PkgConfig::GLFW PkgConfig::STB TinyGLTF::TinyGLTF tinyexr::tinyexr ${CMAKE_DL_LIBS})

@@ -4,6 +4,8 @@
 #include <memory>
 #include <string>
 
+struct GLFWwindow;  // GLFW's, at global scope as glfw3.h declares it
+
 namespace dof {
 
 struct GlInfo {
@@ -29,5 +31,15 @@ class GlContext {
 
 // Throws std::runtime_error when neither EGL platform gives a 4.5 core context.
 std::unique_ptr<GlContext> createHeadlessContext(bool verbose);
+
+// A GLFW window with its 4.5 core context current: graphs render in it exactly as headless.
+class WindowContext : public GlContext {
+ public:
+  virtual GLFWwindow* window() const = 0;
+};
+
+// Throws std::runtime_error where there is no display or no 4.5 core context.
+std::unique_ptr<WindowContext> createWindowContext(int width, int height, const std::string& title,
+                                                   bool visible, bool verbose);
 
 }  // namespace dof

@@ -65,6 +65,9 @@ GraphFile parseGraphText(const std::string& text, const std::string& path) {
     const auto cut = what.find("parse error");
     fail(where, "malformed JSON at " + lineColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": " +
                     (cut == std::string::npos ? what : what.substr(cut)));
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double, say: not a syntax error, still not a graph file.
+    fail(where, std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object()) fail(where, "a graph file is a JSON object");
   for (const auto& [key, value] : doc.items())

@@ -82,6 +82,10 @@ struct SceneLoadOptions {
 // `spec` is a .gltf/.glb path or builtin:NAME. Throws InputError naming the file.
 Scene loadScene(const std::string& spec, const SceneLoadOptions& options = {});
 Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options);
+// A .gltf (JSON) or .glb held in memory; `name` names it in messages. External files it
+// refers to are not read: buffers and images must be embedded (data URIs, GLB chunk).
+Scene loadGltfSceneFromMemory(const std::string& bytes, const std::string& name,
+                              const SceneLoadOptions& options = {});
 Scene makeBuiltinScene(const std::string& name);
 std::vector<std::string> builtinSceneNames();
 

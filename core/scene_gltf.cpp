@@ -404,6 +404,22 @@ class GltfFlattener {
 
 }  // namespace
 
+namespace {
+void throwIfFailed(bool ok, std::string err, const std::string& name) {
+  if (ok && err.empty()) return;
+  while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+  throw InputError(name + ": cannot load glTF: " + (err.empty() ? "unknown error" : err));
+}
+
+bool refuseRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  if (err) *err += "external file " + path + " is not read from memory input\n";
+  return false;
+}
+std::string sameName(const std::string& path, void*) {
+  return path;
+}
+}  // namespace
+
 Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
@@ -411,11 +427,30 @@ Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
   const bool binary = path.size() > 4 && path.substr(path.size() - 4) == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!ok || !err.empty()) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw InputError(path + ": cannot load glTF: " + (err.empty() ? "unknown error" : err));
-  }
+  throwIfFailed(ok, err, path);
   return GltfFlattener(model, path, options).run();
+}
+
+Scene loadGltfSceneFromMemory(const std::string& bytes, const std::string& name,
+                              const SceneLoadOptions& options) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::FsCallbacks noFiles{};
+  noFiles.FileExists = [](const std::string&, void*) { return false; };
+  noFiles.ExpandFilePath = sameName;
+  noFiles.ReadWholeFile = refuseRead;
+  noFiles.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&,
+                              void*) { return false; };
+  loader.SetFsCallbacks(noFiles);
+  tinygltf::Model model;
+  std::string err, warn;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(bytes.size()), "")
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                          "");
+  throwIfFailed(ok, err, name);
+  return GltfFlattener(model, name, options).run();
 }
 
 }  // namespace dof

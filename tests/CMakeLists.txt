@@ -48,3 +48,26 @@ foreach(plugin no_entry_plugin wrong_version_plugin)
 endforeach()
 
 add_test(NAME graph_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_graph_schema.py ${CMAKE_SOURCE_DIR})
+
+# Fuzzers (clang, libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer): configure a
+# separate build with -DDOFGRAPH_FUZZ=ON and CXX=clang++. Each runs for DOFGRAPH_FUZZ_SECONDS.
+if(DOFGRAPH_FUZZ)
+  set(DOFGRAPH_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzzer runs under ctest")
+  foreach(fuzzer graph_file gltf)
+    add_executable(${fuzzer}_fuzzer fuzz/${fuzzer}_fuzzer.cpp)
+    target_compile_options(${fuzzer}_fuzzer PRIVATE ${DOFGRAPH_WARNINGS} -fsanitize=fuzzer)
+    target_link_options(${fuzzer}_fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${fuzzer}_fuzzer PRIVATE dofgraph_passes dofgraph_core)
+    # New inputs go to a scratch corpus in the build tree; the checked-in one only seeds it.
+    add_test(NAME fuzz_${fuzzer}
+             COMMAND sh -c "mkdir -p corpus-${fuzzer} && exec $<TARGET_FILE:${fuzzer}_fuzzer> -max_total_time=${DOFGRAPH_FUZZ_SECONDS} -rss_limit_mb=4096 -print_final_stats=1 corpus-${fuzzer} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${fuzzer}"
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(fuzz_${fuzzer} PROPERTIES TIMEOUT 600 LABELS fuzz)
+  endforeach()
+endif()
+
+# The window context needs an X server: ctest runs it in Xvfb.
+add_executable(dofgraph_window_tests window_context_test.cpp)
+target_compile_options(dofgraph_window_tests PRIVATE ${DOFGRAPH_WARNINGS})
+target_link_libraries(dofgraph_window_tests PRIVATE dofgraph_passes dofgraph_test_support GTest::gtest_main)
+add_test(NAME window_context COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:dofgraph_window_tests>)

@@ -122,3 +122,27 @@ TEST(GltfLoading, CameraNodeGivesPlacementAndFov) {
 
 }  // namespace
 }  // namespace dof::test
+
+namespace dof::test {
+namespace {
+
+TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
+  std::ifstream in(sourceDir() + "/tests/fuzz/corpus/gltf/indexed_quad.gltf");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const Scene s = loadGltfSceneFromMemory(text, "quad.gltf");
+  EXPECT_EQ(s.triangleCount(), 2u);
+  EXPECT_FLOAT_EQ(s.boundsMin.z, -3.0f);  // the node's translation
+  std::string external = text;
+  const auto uri = external.find("data:application");
+  external.replace(uri, external.find('"', uri) - uri, "quad.bin");
+  try {
+    loadGltfSceneFromMemory(external, "external.gltf");
+    ADD_FAILURE() << "an external buffer was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("external.gltf: cannot load glTF"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dof::test

@@ -31,6 +31,14 @@ TEST(GraphValidation, MalformedJsonGivesLineAndColumn) {
   EXPECT_NE(message.find("malformed JSON at line 3, column 14"), std::string::npos) << message;
 }
 
+TEST(GraphValidation, NumberOverflowIsMalformedJsonNotACrash) {
+  // Found by tests/fuzz/graph_file_fuzzer: nlohmann throws out_of_range here, not parse_error.
+  const auto message =
+      errorOf([] { parseGraphText("{\"passes\": [], \"x\": 1e999}", "big.json"); });
+  EXPECT_NE(message.find("big.json: malformed JSON: "), std::string::npos) << message;
+  EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
+}
+
 TEST(GraphValidation, UnknownPassTypeSuggestsTheNearest) {
   const auto m =
       compileError(R"({"passes": [{"name": "p", "type": "pipee"}], "outputs": ["p.out"]})");

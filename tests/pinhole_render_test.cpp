@@ -71,7 +71,8 @@ TEST(PinholeRender, BackgroundColorAndEnvironment) {
   const glm::ivec2 size(64, 64);
   Renderer colored(pinhole(size, {"background.color=[0.25,0.5,1]"}), gl());
   colored.render();
-  const float* sky = colored.output().at(32, 0);
+  const ImageF coloredImage = colored.output();
+  const float* sky = coloredImage.at(32, 0);
   EXPECT_FLOAT_EQ(sky[0], 0.25f);
   EXPECT_FLOAT_EQ(sky[1], 0.5f);
   EXPECT_FLOAT_EQ(sky[2], 1.0f);
@@ -87,7 +88,8 @@ TEST(PinholeRender, BackgroundColorAndEnvironment) {
   ASSERT_TRUE(stbi_write_hdr(hdr.c_str(), 16, 8, 3, env.data()));
   Renderer withEnv(pinhole(size, {"background.environment=" + hdr}), gl());
   withEnv.render();
-  const float* e = withEnv.output().at(32, 0);
+  const ImageF envImage = withEnv.output();
+  const float* e = envImage.at(32, 0);
   EXPECT_NEAR(e[0], 2.0f, 0.02f);
   EXPECT_NEAR(e[1], 0.5f, 0.01f);
   EXPECT_NEAR(e[2], 0.125f, 0.005f);
