@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "aperture_samples.h"
-#include "gpu_scene.h"
+#include "pinhole_render.h"
 #include "registry.h"
 
 namespace dof {
@@ -35,8 +35,6 @@ class AccumulationPass : public Pass {
 
   void execute(PassContext& ctx) override {
     const Camera& camera = ctx.camera();
-    const GLuint program = ctx.program({"scene.vert", "forward.frag"});
-    glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"), ambient_);
     const GLuint accumulate = ctx.program({"fullscreen.vert", "accumulate.frag"});
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
@@ -48,7 +46,7 @@ class AccumulationPass : public Pass {
     const bool showProgress = progress_ && isatty(2);
     std::vector<LensSample> lens =
         apertureSamples(std::max(n, 1), camera.apertureBlades, camera.apertureRotationDeg);
-    renderSample(ctx, program, lens[0]);
+    renderSample(ctx, lens[0]);
     if (autoSamples_) {
       const double maxCoc = largestCoc(ctx);
       n = samplesForCoc(maxCoc, cap_);
@@ -57,7 +55,7 @@ class AccumulationPass : public Pass {
     }
     ctx.report("samples", n);
     for (int i = 0; i < n; ++i) {
-      if (i > 0) renderSample(ctx, program, lens[i]);
+      if (i > 0) renderSample(ctx, lens[i]);
       add(ctx, accumulate, 1.0f / n);
       if (showProgress) printProgress(i + 1, n, start);
     }
@@ -65,7 +63,7 @@ class AccumulationPass : public Pass {
   }
 
  private:
-  void renderSample(PassContext& ctx, GLuint program, const LensSample& s) {
+  void renderSample(PassContext& ctx, const LensSample& s) {
     const glm::ivec2 size = ctx.outputSize();
     const Camera& camera = ctx.camera();
     const double aperture = camera.focalLengthMm * 1e-3 / camera.fNumber;
@@ -79,18 +77,7 @@ class AccumulationPass : public Pass {
     const glm::dmat4 toWorld = glm::inverse(viewMatrix(camera));
     view.cameraPosition = glm::vec3(toWorld * glm::dvec4(offset, 0.0, 1.0));
 
-    const RenderTarget target({ctx.resource("sample").id()}, ctx.resource("depth").id(), size.x,
-                              size.y);
-    const glm::vec3 bg = ctx.scene().background().color * view.exposure;
-    const float clear[4] = {bg.r, bg.g, bg.b, 1.0f}, far = 0.0f;
-    glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clear);
-    glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &far);
-    ctx.scene().drawEnvironment(ctx, view);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);
-    ctx.scene().setViewUniforms(program, view);
-    ctx.scene().draw(program);
-    glDisable(GL_DEPTH_TEST);
+    renderPinhole(ctx, view, ctx.resource("sample").id(), ctx.resource("depth").id(), ambient_);
   }
 
   void add(PassContext& ctx, GLuint program, float weight) {
