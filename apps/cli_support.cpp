@@ -23,7 +23,7 @@ glm::ivec2 parseSize(const std::string& text) {
 
 namespace {
 
-std::string slotLine(const SlotDecl& s, const Pass&) {
+std::string slotLine(const SlotDecl& s) {
   std::ostringstream line;
   line << (s.dir == SlotDir::Input ? "in  " : "out ") << std::left << std::setw(18) << s.name
        << kindName(s.kind);
@@ -69,7 +69,7 @@ int listPasses(const std::vector<std::string>& pluginPaths) {
     }
     const auto pass = type.create(checkParams(type.params, nlohmann::json::object(), {}));
     std::cout << "  slots:\n";
-    for (const auto& s : pass->slots()) std::cout << "    " << slotLine(s, *pass) << "\n";
+    for (const auto& s : pass->slots()) std::cout << "    " << slotLine(s) << "\n";
   }
   return 0;
 }

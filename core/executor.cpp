@@ -54,11 +54,10 @@ void GraphExecutor::allocate() {
   physical_.resize(graph_.physicalCount);
   for (const auto& r : graph_.resources) {
     if (physical_[r.physical]) continue;
-    // A format chosen while running starts at the largest; the pass may pick another.
-    const Format format = r.decl.formatChosenAtRun ? Format::RGBA32F : r.decl.format;
     physical_[r.physical] = std::make_unique<Resource>(
-        r.decl.kind == ResourceKind::Texture2D ? createTextureResource(format, r.width, r.height)
-                                               : createBufferResource(r.decl.kind, r.bytes));
+        r.decl.kind == ResourceKind::Texture2D
+            ? createTextureResource(r.decl.allocationFormat(), r.width, r.height)
+            : createBufferResource(r.decl.kind, r.bytes));
   }
 }
 

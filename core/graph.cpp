@@ -260,32 +260,16 @@ class GraphCompiler {
     if (d.kind == ResourceKind::Texture2D) {
       if (d.format == Format::Any && !d.formatChosenAtRun)
         fail(at, "an output texture needs a concrete format");
-      r.width = d.textureSize.relative
-                    ? static_cast<int>(std::lround(options_.size.x * d.textureSize.scale))
-                    : d.textureSize.width;
-      r.height = d.textureSize.relative
-                     ? static_cast<int>(std::lround(options_.size.y * d.textureSize.scale))
-                     : d.textureSize.height;
+      const glm::ivec2 extent = d.textureSize.extent(options_.size);
+      r.width = extent.x;
+      r.height = extent.y;
       if (r.width < 1 || r.height < 1 || r.width > options_.maxTextureSize ||
           r.height > options_.maxTextureSize)
         fail(at, "texture size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                      " is outside 1.." + std::to_string(options_.maxTextureSize));
-      // A format chosen while running is planned at the largest it may take.
-      r.bytes = bytesPerTexel(d.formatChosenAtRun ? Format::RGBA32F : d.format) *
-                static_cast<size_t>(r.width) * r.height;
+      r.bytes = bytesPerTexel(d.allocationFormat()) * static_cast<size_t>(r.width) * r.height;
     } else {
-      const size_t pixels = static_cast<size_t>(options_.size.x) * options_.size.y;
-      switch (d.bufferSize.rule) {
-        case BufferSize::Rule::Fixed:
-          r.bytes = d.bufferSize.bytes;
-          break;
-        case BufferSize::Rule::PerPixel:
-          r.bytes = d.bufferSize.bytes * pixels;
-          break;
-        case BufferSize::Rule::Dynamic:
-          r.bytes = 0;
-          break;
-      }
+      r.bytes = d.bufferSize.bytesFor(options_.size);
     }
   }
 

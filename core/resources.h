@@ -1,7 +1,9 @@
 #pragma once
 // Resources a pass declares by slot (2D textures, buffers, atomic counters) and the GL objects
 // that back them.
+#include <cmath>
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <string>
 
 #include "gl.h"
@@ -26,6 +28,12 @@ struct TextureSize {
 
   static TextureSize ofOutput(double s = 1.0) { return {true, s, 0, 0}; }
   static TextureSize absolute(int w, int h) { return {false, 1.0, w, h}; }
+
+  glm::ivec2 extent(glm::ivec2 output) const {
+    if (!relative) return {width, height};
+    return {static_cast<int>(std::lround(output.x * scale)),
+            static_cast<int>(std::lround(output.y * scale))};
+  }
 };
 
 // A buffer's size rule: fixed bytes, bytes per output pixel, or set by the pass while it runs
@@ -37,6 +45,19 @@ struct BufferSize {
   static BufferSize fixed(size_t b) { return {Rule::Fixed, b}; }
   static BufferSize perPixel(size_t b) { return {Rule::PerPixel, b}; }
   static BufferSize dynamic() { return {Rule::Dynamic, 0}; }
+
+  // Bytes for a graph output of `output` pixels; 0 for Dynamic (the pass sizes it).
+  size_t bytesFor(glm::ivec2 output) const {
+    switch (rule) {
+      case Rule::Fixed:
+        return bytes;
+      case Rule::PerPixel:
+        return bytes * static_cast<size_t>(output.x) * static_cast<size_t>(output.y);
+      case Rule::Dynamic:
+        return 0;
+    }
+    return 0;
+  }
 };
 
 enum class SlotDir { Input, Output };
@@ -52,6 +73,10 @@ struct SlotDecl {
   // An output texture whose format the pass picks while it runs (PassContext::
   // setTextureFormat); planned at the largest format, never shared with another resource.
   bool formatChosenAtRun = false;
+
+  // The format an output texture is allocated with: a format chosen while running starts at
+  // the largest it may take.
+  Format allocationFormat() const { return formatChosenAtRun ? Format::RGBA32F : format; }
 
   static SlotDecl textureIn(std::string n, Format f, std::string d) {
     return {std::move(n), SlotDir::Input, ResourceKind::Texture2D, f, {}, {}, std::move(d)};

@@ -4,6 +4,7 @@
 // occlusion reveals the sky, as the thesis asks of a skybox).
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
+#include "include/environment.glsl"
 
 in vec2 v_ndc;
 
@@ -15,9 +16,6 @@ uniform uint u_capacity;
 uniform bool u_hasEnvironment;
 uniform vec3 u_backgroundColor;
 uniform float u_exposure;
-uniform mat4 u_inverseViewProjection;
-
-const float kPi = 3.14159265358979;
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -28,12 +26,7 @@ void main() {
 #ifndef COUNT_ONLY
   if (node < u_capacity) {
     vec3 color = u_backgroundColor;
-    if (u_hasEnvironment) {
-      vec4 far = u_inverseViewProjection * vec4(v_ndc, 0.5, 1.0);
-      vec3 d = normalize(far.xyz / far.w);
-      vec2 uv = vec2(atan(d.x, -d.z) / (2.0 * kPi) + 0.5, asin(clamp(d.y, -1.0, 1.0)) / kPi + 0.5);
-      color = textureLod(u_environment, uv, 0.0).rgb;
-    }
+    if (u_hasEnvironment) color = environmentAt(u_environment, v_ndc);
     uint next = imageAtomicExchange(u_heads, p, node);
     nodes[node] = packNode(color * u_exposure, weight, kSkyDepth, next);
   }

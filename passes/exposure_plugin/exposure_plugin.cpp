@@ -20,17 +20,11 @@ class ExposurePass : public dof::Pass {
   void execute(dof::PassContext& ctx) override {
     const GLuint program = ctx.program({"fullscreen.vert", "exposure.frag"}, "");
     const glm::ivec2 size = ctx.outputSize();
-    GLuint fbo = 0;
-    glCreateFramebuffers(1, &fbo);
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, ctx.resource("color_out").id(), 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, size.x, size.y);
+    const dof::RenderTarget target({ctx.resource("color_out").id()}, 0, size.x, size.y);
     glUseProgram(program);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_scale"), std::exp2(stops_));
     glBindTextureUnit(0, ctx.resource("color").id());
     dof::drawFullscreenTriangle();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo);
   }
 
  private:

@@ -24,19 +24,10 @@ PassHarness::PassHarness(const std::string& type, const nlohmann::json& params, 
   for (const auto& s : slots_) {
     if (s.dir != SlotDir::Output) continue;
     if (s.kind == ResourceKind::Texture2D) {
-      const int w = s.textureSize.relative
-                        ? static_cast<int>(std::lround(size.x * s.textureSize.scale))
-                        : s.textureSize.width;
-      const int h = s.textureSize.relative
-                        ? static_cast<int>(std::lround(size.y * s.textureSize.scale))
-                        : s.textureSize.height;
-      resources_.emplace(s.name, createTextureResource(s.format, w, h));
+      const glm::ivec2 extent = s.textureSize.extent(size);
+      resources_.emplace(s.name, createTextureResource(s.allocationFormat(), extent.x, extent.y));
     } else {
-      const size_t pixels = static_cast<size_t>(size.x) * size.y;
-      const size_t bytes = s.bufferSize.rule == BufferSize::Rule::PerPixel
-                               ? s.bufferSize.bytes * pixels
-                               : s.bufferSize.bytes;
-      resources_.emplace(s.name, createBufferResource(s.kind, bytes));
+      resources_.emplace(s.name, createBufferResource(s.kind, s.bufferSize.bytesFor(size)));
     }
   }
 }

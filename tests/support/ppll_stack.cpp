@@ -24,6 +24,14 @@ glm::vec3 unpackHalf3(uint32_t rg, uint32_t ba) {
   return {half(uint16_t(rg & 0xFFFF)), half(uint16_t(rg >> 16)), half(uint16_t(ba & 0xFFFF))};
 }
 
+// The head pointers as they are: r32ui, 0xFFFFFFFF for an empty list.
+std::vector<uint32_t> readHeads(const Resource& heads) {
+  std::vector<uint32_t> out(size_t(heads.width) * heads.height);
+  glGetTextureImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(out.size() * 4),
+                    out.data());
+  return out;
+}
+
 }  // namespace
 
 PpllStack::PpllStack(double phi, double maxNodesPerPixel)
@@ -40,9 +48,7 @@ PpllStack::PpllStack(double phi, double maxNodesPerPixel)
 }
 
 std::map<int, std::vector<ListNode>> PpllStack::lists() {
-  std::vector<uint32_t> heads(64 * 64);
-  glGetTextureImage(build.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                    GLsizei(heads.size() * 4), heads.data());
+  const std::vector<uint32_t> heads = readHeads(build.resource("heads"));
   const std::vector<uint8_t> pool = build.buffer("nodes");
   const size_t capacity = pool.size() / 16;
   std::map<int, std::vector<ListNode>> out;
@@ -68,9 +74,7 @@ std::map<int, std::vector<ListNode>> PpllStack::lists() {
 }
 
 double PpllStack::totalNodes() {
-  std::vector<uint32_t> heads(64 * 64);
-  glGetTextureImage(build.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                    GLsizei(heads.size() * 4), heads.data());
+  const std::vector<uint32_t> heads = readHeads(build.resource("heads"));
   const std::vector<uint8_t> pool = build.buffer("nodes");
   double total = 0;
   for (uint32_t head : heads)
