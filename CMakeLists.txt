@@ -42,6 +42,10 @@ if(DOFGRAPH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # sanitizers instrument them: false positives in the standard library's headers.
   list(APPEND DOFGRAPH_WARNINGS -Wno-maybe-uninitialized)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # At -O3, GCC 12 reports std::string's own inlined memcpy as overlapping (GCC bug 105329).
+  list(APPEND DOFGRAPH_WARNINGS -Wno-restrict)
+endif()
 
 set(DOFGRAPH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders")
 set(DOFGRAPH_ASSET_DIR "${CMAKE_SOURCE_DIR}/../shared/assets")

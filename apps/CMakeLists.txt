@@ -1,4 +1,19 @@
+# The viewer's parts, a library of their own so the tests reach them too.
+add_library(dofgraph_viewer STATIC
+  viewer/camera_controls.cpp
+  viewer/controls.cpp
+  viewer/event_script.cpp
+  viewer/file_watcher.cpp
+  viewer/overlay.cpp
+  viewer/resource_view.cpp
+  viewer/title.cpp
+  viewer/viewer.cpp
+)
+target_include_directories(dofgraph_viewer PUBLIC viewer)
+target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
+target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
+
 add_executable(dofgraph dofgraph.cpp bench.cpp cli_support.cpp plot.cpp)
 target_compile_options(dofgraph PRIVATE ${DOFGRAPH_WARNINGS})
-target_link_libraries(dofgraph PRIVATE dofgraph_passes dofgraph_core CLI11::CLI11 PkgConfig::STB)
+target_link_libraries(dofgraph PRIVATE dofgraph_passes dofgraph_viewer dofgraph_core CLI11::CLI11 PkgConfig::STB)
 set_target_properties(dofgraph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

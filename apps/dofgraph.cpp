@@ -8,10 +8,12 @@
 
 #include "bench.h"
 #include "cli_support.h"
+#include "controls.h"
 #include "error.h"
 #include "metrics.h"
 #include "renderer.h"
 #include "text.h"
+#include "viewer.h"
 
 namespace dof {
 namespace {
@@ -22,6 +24,22 @@ void addGraphOptions(CLI::App& cmd, RenderRequest& request) {
                  "PASS.PARAM=VALUE, camera.FIELD=VALUE or background.FIELD=VALUE; VALUE is JSON "
                  "where it parses (camera.position=[0,1,5]), a string otherwise")
       ->take_all();
+}
+
+// The scene, size and camera options `render` and `view` share.
+void addSceneOptions(CLI::App& cmd, std::string& scene, std::string& sizeText,
+                     RenderRequest& request) {
+  cmd.add_option("--scene", scene,
+                 "FILE.gltf|FILE.glb|builtin:NAME (" + join(builtinSceneNames(), ", ") + ")");
+  cmd.add_option("--size", sizeText, "output size WxH")->capture_default_str();
+  cmd.add_option("--camera-index", request.cameraIndex, "which glTF camera to use");
+}
+
+std::string indented(const std::string& lines) {
+  std::istringstream in(lines);
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += "  " + line + "\n";
+  return out;
 }
 
 void printStatistics(Renderer& renderer) {
@@ -91,14 +109,25 @@ int main(int argc, char** argv) {
 
   auto* render = app.add_subcommand("render", "render a graph file to an image");
   addGraphOptions(*render, request);
-  render->add_option("--scene", scene,
-                     "FILE.gltf|FILE.glb|builtin:NAME (" + join(builtinSceneNames(), ", ") + ")");
-  render->add_option("--size", sizeText, "output size WxH")->capture_default_str();
-  render->add_option("--camera-index", request.cameraIndex, "which glTF camera to use");
+  addSceneOptions(*render, scene, sizeText, request);
   render->add_option("--out", out, "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
       ->required();
   render->add_flag("--timings", timings, "per-pass times, memory and pass statistics");
   render->add_flag("--verbose", verbose, "print GL_RENDERER, GL_VERSION and GL debug messages");
+
+  auto* viewCmd = app.add_subcommand(
+      "view", "show a graph file live in a window, following edits to it and its shaders");
+  viewer::ViewOptions viewOptions;
+  addGraphOptions(*viewCmd, request);
+  addSceneOptions(*viewCmd, scene, sizeText, request);
+  viewCmd->add_option("--frames", viewOptions.frames, "stop after N frames (0: when closed)")
+      ->check(CLI::NonNegativeNumber);
+  viewCmd->add_option("--screenshot", viewOptions.screenshot,
+                      "at the end, save the window's pixels to this .png");
+  viewCmd->add_option("--events", viewOptions.eventsPath,
+                      "replay the input events in this file (see the README)");
+  viewCmd->add_flag("--verbose", viewOptions.verbose, "print GL_RENDERER and GL debug messages");
+  viewCmd->footer("controls:\n" + indented(viewer::controlsHelp()));
 
   auto* validateCmd = app.add_subcommand("validate", "check a graph file without rendering");
   addGraphOptions(*validateCmd, request);
@@ -140,8 +169,12 @@ int main(int argc, char** argv) {
 
   try {
     if (!scene.empty()) request.scene = scene;
-    if (*render || *validateCmd || *dotCmd) request.size = parseSize(sizeText);
+    if (*render || *viewCmd || *validateCmd || *dotCmd) request.size = parseSize(sizeText);
     if (*render) return dof::render(request, out, timings, verbose);
+    if (*viewCmd) {
+      viewOptions.request = request;
+      return viewer::runViewer(viewOptions);
+    }
     if (*validateCmd) return validate(request);
     if (*dotCmd) return dot(request);
     if (*passesCmd) return listPasses(pluginPaths);
@@ -157,6 +190,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "dofgraph: " << e.what() << "\n";
     return 2;
+  } catch (const viewer::NoDisplayError& e) {
+    std::cerr << "dofgraph: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "dofgraph: internal error: " << e.what() << "\n";
     return 1;

@@ -9,11 +9,19 @@
 namespace dof {
 namespace {
 
+// GLFW's own words for its last error ("X11: The DISPLAY environment variable is missing").
+std::string glfwReason() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description ? std::string(": ") + description : "";
+}
+
 class GlfwContext : public WindowContext {
  public:
   GlfwContext(int width, int height, const std::string& title, bool visible, bool verbose) {
     if (!glfwInit())
-      throw std::runtime_error("GLFW could not start (is there a display? try xvfb-run)");
+      throw std::runtime_error("GLFW could not start" + glfwReason() +
+                               " (no display? xvfb-run -a gives a virtual one)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -22,8 +30,9 @@ class GlfwContext : public WindowContext {
     glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
+      const std::string reason = glfwReason();
       glfwTerminate();
-      throw std::runtime_error("GLFW could not open an OpenGL 4.5 core window");
+      throw std::runtime_error("GLFW could not open an OpenGL 4.5 core window" + reason);
     }
     glfwMakeContextCurrent(window_);
     onCurrent(verbose);

@@ -8,13 +8,14 @@ namespace dof {
 
 ExecutionContext::ExecutionContext(std::string passName, glm::ivec2 size, const Camera& camera,
                                    GpuScene& scene, ShaderLibrary& shaders,
-                                   std::vector<PassReport>& reports)
+                                   std::vector<PassReport>& reports, RunKind runKind)
     : passName_(std::move(passName)),
       size_(size),
       camera_(camera),
       scene_(scene),
       shaders_(shaders),
-      reports_(reports) {}
+      reports_(reports),
+      runKind_(runKind) {}
 
 Resource& ExecutionContext::resource(const std::string& slot) {
   auto it = slots_.find(slot);
@@ -66,14 +67,45 @@ Resource& GraphExecutor::resource(int virtualIndex) {
   return *physical_[graph_.resources.at(virtualIndex).physical];
 }
 
-void GraphExecutor::execute(const Camera& camera, bool timed) {
+std::vector<int> GraphExecutor::passesToRun(RunKind kind) const {
+  if (kind != RunKind::ProgressiveContinue) return graph_.order;
+  // Continuing needs every earlier result intact: no resource may have been reused since.
+  if (graph_.physicalCount != static_cast<int>(graph_.resources.size()))
+    throw std::logic_error("a progressive run needs a graph compiled without memory reuse");
+  // A pass reruns when it is unfinished or reads what a rerun pass writes.
+  std::vector<bool> rerun(graph_.passes.size(), false);
+  std::vector<int> run;
+  for (int p : graph_.order) {
+    const PassNode& node = graph_.passes[p];
+    bool again = node.pass->refinement().unfinished();
+    for (size_t s = 0; s < node.slots.size() && !again; ++s) {
+      const int r = graph_.slotResource[p][s];
+      again = node.slots[s].dir == SlotDir::Input && r >= 0 && rerun[graph_.resources[r].producer];
+    }
+    rerun[p] = again;
+    if (again) run.push_back(p);
+  }
+  return run;
+}
+
+Refinement GraphExecutor::refinement() const {
+  Refinement all;
+  for (int p : graph_.order) {
+    const Refinement r = graph_.passes[p].pass->refinement();
+    all.done += r.done;
+    all.total += r.total;
+  }
+  return all;
+}
+
+void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
   if (physical_.empty()) allocate();
   timings_.clear();
   const bool gpuTimer = timed && !gl_.software;
   std::vector<GlQuery> queries;
-  for (int p : graph_.order) {
+  for (int p : passesToRun(kind)) {
     PassNode& node = graph_.passes[p];
-    ExecutionContext context(node.name, graph_.size, camera, scene_, shaders_, reports_);
+    ExecutionContext context(node.name, graph_.size, camera, scene_, shaders_, reports_, kind);
     for (size_t s = 0; s < node.slots.size(); ++s)
       context.bind(node.slots[s].name, &resource(graph_.slotResource[p][s]));
     // GL_TIME_ELAPSED under-reports on llvmpipe: there, time the CPU around a glFinish.

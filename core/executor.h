@@ -36,7 +36,8 @@ struct MemoryReport {
 class ExecutionContext : public PassContext {
  public:
   ExecutionContext(std::string passName, glm::ivec2 size, const Camera& camera, GpuScene& scene,
-                   ShaderLibrary& shaders, std::vector<PassReport>& reports);
+                   ShaderLibrary& shaders, std::vector<PassReport>& reports,
+                   RunKind runKind = RunKind::Complete);
   void bind(const std::string& slot, Resource* resource) { slots_[slot] = resource; }
 
   const std::string& passName() const override { return passName_; }
@@ -49,6 +50,7 @@ class ExecutionContext : public PassContext {
   void setTextureFormat(const std::string& slot, Format format) override;
   GLuint program(const std::vector<std::string>& files, const std::string& defines) override;
   void report(const std::string& key, double value) override;
+  RunKind runKind() const override { return runKind_; }
 
  private:
   std::string passName_;
@@ -57,6 +59,7 @@ class ExecutionContext : public PassContext {
   GpuScene& scene_;
   ShaderLibrary& shaders_;
   std::vector<PassReport>& reports_;
+  RunKind runKind_;
   std::map<std::string, Resource*> slots_;
 };
 
@@ -65,7 +68,11 @@ class GraphExecutor {
   GraphExecutor(CompiledGraph& graph, GpuScene& scene, ShaderLibrary& shaders, const GlInfo& gl);
 
   // Errors from a pass carry its name; InputErrors (a shader that fails to compile) stay ones.
-  void execute(const Camera& camera, bool timed);
+  // A ProgressiveContinue run executes only the progressive passes and those downstream of
+  // them, where every resource has its own memory (the rest still hold their results).
+  void execute(const Camera& camera, bool timed, RunKind kind = RunKind::Complete);
+  // The progress of the graph's progressive passes together; total 0 where it has none.
+  Refinement refinement() const;
 
   const std::vector<PassTiming>& timings() const { return timings_; }
   const std::vector<PassReport>& reports() const { return reports_; }
@@ -75,6 +82,7 @@ class GraphExecutor {
 
  private:
   void allocate();
+  std::vector<int> passesToRun(RunKind kind) const;
 
   CompiledGraph& graph_;
   GpuScene& scene_;

@@ -89,9 +89,14 @@ class GraphCompiler {
       const Where at = where().withField("outputs");
       const int p = graph_.findPass(out.pass);
       if (p < 0) fail(at, "'" + out.text() + "': no pass named '" + out.pass + "'");
-      if (slotIndex(graph_.passes[p], out.slot, SlotDir::Output) < 0)
+      const int s = slotIndex(graph_.passes[p], out.slot, SlotDir::Output);
+      if (s < 0)
         fail(at, "'" + out.text() + "': pass '" + out.pass + "' has no output '" + out.slot + "'" +
                      suggestion(out.slot, slotNames(graph_.passes[p], SlotDir::Output)));
+      const ResourceKind kind = graph_.passes[p].slots[s].kind;
+      if (kind != ResourceKind::Texture2D)
+        fail(at, "'" + out.text() + "' is a " + kindName(kind) +
+                     "; a graph output is an image (a 2D texture)");
     }
   }
 

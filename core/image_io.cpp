@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "error.h"
@@ -37,14 +38,9 @@ std::string extensionOf(const std::string& path) {
   return ext;
 }
 
-void writePng(const std::string& path, const ImageF& image) {
-  std::vector<unsigned char> bytes(static_cast<size_t>(image.width) * image.height * 4);
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    const float v =
-        (i % 4 == 3) ? std::clamp(image.rgba[i], 0.0f, 1.0f) : srgbEncode(image.rgba[i]);
-    bytes[i] = static_cast<unsigned char>(std::lround(v * 255.0f));
-  }
-  if (!stbi_write_png(path.c_str(), image.width, image.height, 4, bytes.data(), image.width * 4))
+void writePngBytes(const std::string& path, int width, int height,
+                   const std::vector<uint8_t>& rgba) {
+  if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
     throw std::runtime_error(path + ": cannot write PNG");
 }
 
@@ -93,7 +89,46 @@ ImageF readPfm(const std::string& path) {
   return image;
 }
 
+// Writes through `write` to a temporary file in the target's directory, then renames it into
+// place (atomic there), so a failure never leaves a half-written or clobbered file. The
+// temporary keeps the extension for tools that sniff it.
+void writeAtomically(const std::string& path,
+                     const std::function<void(const std::string&)>& write) {
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const std::string temp = (target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" +
+                                                    target.filename().string()))
+                               .string();
+  try {
+    write(temp);
+    fs::rename(temp, target);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw;
+  }
+}
+
 }  // namespace
+
+std::vector<uint8_t> encodeSrgb8(const ImageF& image) {
+  std::vector<uint8_t> bytes(static_cast<size_t>(image.width) * image.height * 4);
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const float v =
+        (i % 4 == 3) ? std::clamp(image.rgba[i], 0.0f, 1.0f) : srgbEncode(image.rgba[i]);
+    bytes[i] = static_cast<uint8_t>(std::lround(v * 255.0f));
+  }
+  return bytes;
+}
+
+bool isPngPath(const std::string& path) {
+  return extensionOf(path) == ".png";
+}
+
+void writePng8(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba) {
+  if (!isPngPath(path)) throw InputError(path + ": 8-bit pixels are written as .png only");
+  writeAtomically(path, [&](const std::string& temp) { writePngBytes(temp, width, height, rgba); });
+}
 
 void checkOutputPath(const std::string& path) {
   const auto ext = extensionOf(path);
@@ -103,23 +138,12 @@ void checkOutputPath(const std::string& path) {
 
 void writeImage(const std::string& path, const ImageF& image) {
   checkOutputPath(path);
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  // Same directory, so the rename is atomic; the extension stays for tools that sniff it.
-  const std::string temp = (target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" +
-                                                    target.filename().string()))
-                               .string();
-  try {
-    const auto ext = extensionOf(path);
-    if (ext == ".png") writePng(temp, image);
+  const auto ext = extensionOf(path);
+  writeAtomically(path, [&](const std::string& temp) {
+    if (ext == ".png") writePngBytes(temp, image.width, image.height, encodeSrgb8(image));
     if (ext == ".exr") writeExr(temp, image);
     if (ext == ".pfm") writePfm(temp, image);
-    fs::rename(temp, target);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw;
-  }
+  });
 }
 
 ImageF readImage(const std::string& path) {

@@ -16,6 +16,21 @@ namespace dof {
 
 class GpuScene;
 
+// How one run of a graph relates to the run before it. The viewer runs a graph again while
+// nothing changed, so a progressive pass (accumulation) adds a few steps a run to what it has.
+enum class RunKind {
+  Complete,             // the whole result in one run (render, bench, tests)
+  ProgressiveStart,     // the first steps of a progressive result: camera or graph changed
+  ProgressiveContinue,  // a few more steps onto the previous run's result
+};
+
+// How far a progressive pass has got: `done` of `total` steps (lens samples...).
+struct Refinement {
+  int done = 0;
+  int total = 0;
+  bool unfinished() const { return done < total; }
+};
+
 // What a pass sees while it executes. Abstract, so plugins reach it through the vtable alone.
 class PassContext {
  public:
@@ -36,6 +51,7 @@ class PassContext {
                          const std::string& defines = "") = 0;
   // A statistic the pass wants shown (nodes stored, overflow, sprites drawn...).
   virtual void report(const std::string& key, double value) = 0;
+  virtual RunKind runKind() const = 0;
 };
 
 class Pass {
@@ -44,6 +60,8 @@ class Pass {
   // The resource slots of this instance (formats may follow from its parameters).
   virtual std::vector<SlotDecl> slots() const = 0;
   virtual void execute(PassContext& context) = 0;
+  // Progressive passes say how far they are after a run; the rest are done in one.
+  virtual Refinement refinement() const { return {}; }
 };
 
 struct PassType {

@@ -10,7 +10,8 @@
 // as the host (the C++ types it registers cross the boundary).
 #include <cstdint>
 
-#define DOFGRAPH_PLUGIN_API_VERSION 1u
+// 2: PassContext::runKind and Pass::refinement (the viewer's progressive runs).
+#define DOFGRAPH_PLUGIN_API_VERSION 2u
 
 extern "C" {
 struct DofgraphPluginInfo {

@@ -25,8 +25,8 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
   executor_ = std::make_unique<GraphExecutor>(graph_, *gpuScene_, shaders_, context.info());
 }
 
-void Renderer::render(bool timed) {
-  executor_->execute(camera_, timed);
+void Renderer::render(bool timed, RunKind kind) {
+  executor_->execute(camera_, timed, kind);
 }
 
 }  // namespace dof

@@ -32,7 +32,7 @@ class Renderer {
   Renderer(const Renderer&) = delete;  // the GPU scene refers to scene_
   Renderer& operator=(const Renderer&) = delete;
 
-  void render(bool timed = false);
+  void render(bool timed = false, RunKind kind = RunKind::Complete);
   ImageF output(size_t index = 0) { return executor_->readOutput(index); }
 
   const CompiledGraph& graph() const { return graph_; }
@@ -41,6 +41,7 @@ class Renderer {
   void setCamera(const Camera& camera) { camera_ = camera; }
   const Scene& scene() const { return scene_; }
   ShaderLibrary& shaders() { return shaders_; }
+  const ShaderLibrary& shaders() const { return shaders_; }
 
  private:
   PassRegistry registry_;

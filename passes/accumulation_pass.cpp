@@ -22,6 +22,7 @@ class AccumulationPass : public Pass {
       : autoSamples_(p.isAuto("samples")),
         samples_(autoSamples_ ? 0 : p.getInt("samples")),
         cap_(p.getInt("max_samples")),
+        perRun_(p.getInt("progressive_samples")),
         ambient_(static_cast<float>(p.getFloat("ambient"))),
         progress_(p.getBool("progress")),
         jitter_(p.getBool("jitter")) {}
@@ -33,36 +34,47 @@ class AccumulationPass : public Pass {
         SlotDecl::textureOut("depth", Format::Depth32F, "scratch: its depth buffer")};
   }
 
+  // A Complete run adds every sample; a progressive one adds `progressive_samples` a run,
+  // starting over on ProgressiveStart. Either way the texture holds the mean of those so far.
   void execute(PassContext& ctx) override {
-    const Camera& camera = ctx.camera();
+    if (ctx.runKind() != RunKind::ProgressiveContinue || done_ == 0) start(ctx);
+    const int until = ctx.runKind() == RunKind::Complete ? n_ : std::min(n_, done_ + perRun_);
     const GLuint accumulate = ctx.program({"fullscreen.vert", "accumulate.frag"});
-    const float zero[4] = {0, 0, 0, 0};
-    glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
-
-    // The first sample's depth tells the largest CoC in the frame, and so N for "auto";
-    // every sample then weighs 1/N (the first is added once N is known).
-    int n = samples_;
-    const auto start = std::chrono::steady_clock::now();
-    const bool showProgress = progress_ && isatty(2);
-    std::vector<LensSample> lens =
-        apertureSamples(std::max(n, 1), camera.apertureBlades, camera.apertureRotationDeg);
-    renderSample(ctx, lens[0]);
-    if (autoSamples_) {
-      const double maxCoc = largestCoc(ctx);
-      n = samplesForCoc(maxCoc, cap_);
-      ctx.report("max_coc_px", maxCoc);
-      lens = apertureSamples(n, camera.apertureBlades, camera.apertureRotationDeg);
-    }
-    ctx.report("samples", n);
-    for (int i = 0; i < n; ++i) {
-      if (i > 0) renderSample(ctx, lens[i]);
-      add(ctx, accumulate, 1.0f / n);
-      if (showProgress) printProgress(i + 1, n, start);
+    const bool showProgress = progress_ && ctx.runKind() == RunKind::Complete && isatty(2);
+    const auto begin = std::chrono::steady_clock::now();
+    for (; done_ < until; ++done_) {
+      if (done_ > 0) renderSample(ctx, lens_[done_]);
+      add(ctx, accumulate, done_ + 1);
+      if (showProgress) printProgress(done_ + 1, n_, begin);
     }
     if (showProgress) std::fputs("\n", stderr);
+    ctx.report("samples", n_);
+    ctx.report("samples_done", done_);
   }
 
+  Refinement refinement() const override { return {done_, n_}; }
+
  private:
+  // The first sample's depth tells the largest CoC in the frame, and so N for "auto".
+  void start(PassContext& ctx) {
+    const Camera& camera = ctx.camera();
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    n_ = samples_;
+    lens_ = apertureSamples(std::max(n_, 1), camera.apertureBlades, camera.apertureRotationDeg);
+    renderSample(ctx, lens_[0]);
+    if (autoSamples_) {
+      const double maxCoc = largestCoc(ctx);
+      n_ = samplesForCoc(maxCoc, cap_);
+      ctx.report("max_coc_px", maxCoc);
+      // Sample 0 stays the one rendered; the rest come from the set of n_.
+      const LensSample first = lens_[0];
+      lens_ = apertureSamples(n_, camera.apertureBlades, camera.apertureRotationDeg);
+      lens_[0] = first;
+    }
+    done_ = 0;
+  }
+
   void renderSample(PassContext& ctx, const LensSample& s) {
     const glm::ivec2 size = ctx.outputSize();
     const Camera& camera = ctx.camera();
@@ -80,12 +92,13 @@ class AccumulationPass : public Pass {
     renderPinhole(ctx, view, ctx.resource("sample").id(), ctx.resource("depth").id(), ambient_);
   }
 
-  void add(PassContext& ctx, GLuint program, float weight) {
+  // The running mean: mean_k = sample/k + mean_(k-1)·(1 − 1/k), by constant-alpha blending.
+  void add(PassContext& ctx, GLuint program, int k) {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    glProgramUniform1f(program, glGetUniformLocation(program, "u_weight"), weight);
+    glBlendColor(0.0f, 0.0f, 0.0f, 1.0f / static_cast<float>(k));
+    glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
     glUseProgram(program);
     glBindTextureUnit(0, ctx.resource("sample").id());
     drawFullscreenTriangle();
@@ -117,9 +130,13 @@ class AccumulationPass : public Pass {
   bool autoSamples_;
   int samples_;
   int cap_;
+  int perRun_;
   float ambient_;
   bool progress_;
   bool jitter_;
+  int n_ = 0;     // samples this result takes
+  int done_ = 0;  // samples in it so far
+  std::vector<LensSample> lens_;
 };
 
 PassType makeAccumulationPassType() {
@@ -134,6 +151,13 @@ PassType makeAccumulationPassType() {
         {},
         "lens samples, or auto: one per 4 px of the largest CoC's area"},
        {"max_samples", ParamType::Int, 1024, 1.0, 65536.0, {}, "cap for auto"},
+       {"progressive_samples",
+        ParamType::Int,
+        4,
+        1.0,
+        65536.0,
+        {},
+        "samples a run where the viewer refines progressively"},
        {"ambient", ParamType::Float, 0.08, 0.0, 10.0, {}, "ambient light, as the forward pass'"},
        {"progress",
         ParamType::Bool,

@@ -1,8 +1,7 @@
 #version 450 core
-// accumulation: adds one lens sample's render, weighted, into the running mean (additive
-// blending does the sum).
+// accumulation: one lens sample's render, blended into the running mean (constant-alpha
+// blending weighs it 1/k against the mean of the k − 1 before it).
 layout(binding = 0) uniform sampler2D u_sample;
-uniform float u_weight;
 layout(location = 0) out vec4 o_color;
 
-void main() { o_color = vec4(texelFetch(u_sample, ivec2(gl_FragCoord.xy), 0).rgb * u_weight, u_weight); }
+void main() { o_color = vec4(texelFetch(u_sample, ivec2(gl_FragCoord.xy), 0).rgb, 1.0); }

@@ -5,6 +5,7 @@ add_library(dofgraph_test_support STATIC
   support/gl_environment.cpp
   support/pass_harness.cpp
   support/ppll_stack.cpp
+  support/run_command.cpp
   support/test_scenes.cpp
 )
 target_include_directories(dofgraph_test_support PUBLIC support)
@@ -15,9 +16,12 @@ target_link_libraries(dofgraph_test_support PUBLIC dofgraph_core GTest::gtest)
 
 add_executable(dofgraph_tests
   accumulation_pass_test.cpp
+  camera_controls_test.cpp
   cli_test.cpp
   dof_graphs_test.cpp
+  event_script_test.cpp
   extremes_test.cpp
+  file_watcher_test.cpp
   gltf_loading_test.cpp
   graph_compiler_test.cpp
   graph_validation_test.cpp
@@ -30,11 +34,13 @@ add_executable(dofgraph_tests
   ppll_build_pass_test.cpp
   ppll_sort_pass_test.cpp
   psf_pass_test.cpp
+  resource_view_test.cpp
   splat_pass_test.cpp
+  title_test.cpp
 )
 target_compile_options(dofgraph_tests PRIVATE ${DOFGRAPH_WARNINGS})
 # The passes link directly: an OBJECT library's self-registering files reach only its direct users.
-target_link_libraries(dofgraph_tests PRIVATE dofgraph_passes dofgraph_test_support PkgConfig::STB GTest::gtest_main)
+target_link_libraries(dofgraph_tests PRIVATE dofgraph_passes dofgraph_viewer dofgraph_test_support PkgConfig::STB PkgConfig::GLFW GTest::gtest_main)
 add_dependencies(dofgraph_tests dofgraph dofgraph_exposure_plugin)
 gtest_discover_tests(dofgraph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -66,8 +72,11 @@ if(DOFGRAPH_FUZZ)
   endforeach()
 endif()
 
-# The window context needs an X server: ctest runs it in Xvfb.
-add_executable(dofgraph_window_tests window_context_test.cpp)
+# The window context and the viewer need an X server: each test runs in an Xvfb of its own.
+set(DOFGRAPH_XVFB xvfb-run -a -s "-screen 0 640x480x24")
+add_executable(dofgraph_window_tests window_context_test.cpp viewer_test.cpp)
 target_compile_options(dofgraph_window_tests PRIVATE ${DOFGRAPH_WARNINGS})
-target_link_libraries(dofgraph_window_tests PRIVATE dofgraph_passes dofgraph_test_support GTest::gtest_main)
-add_test(NAME window_context COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:dofgraph_window_tests>)
+target_link_libraries(dofgraph_window_tests PRIVATE dofgraph_passes dofgraph_viewer dofgraph_test_support PkgConfig::STB GTest::gtest_main)
+add_dependencies(dofgraph_window_tests dofgraph)
+set_target_properties(dofgraph_window_tests PROPERTIES CROSSCOMPILING_EMULATOR "${DOFGRAPH_XVFB}")
+gtest_discover_tests(dofgraph_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS window)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "aperture_samples.h"
 #include "gl_environment.h"
@@ -112,6 +113,80 @@ TEST(AccumulationPass, APointSpreadsToThePredictedCoc) {
   EXPECT_NEAR(measured, predicted, 1.0);
   EXPECT_NEAR(mx, 64.0, 0.5);  // on the axis
   EXPECT_NEAR(my, 64.0, 0.5);
+}
+
+TEST(AccumulationPass, ProgressiveRunsReachTheCompleteResult) {
+  // 24 samples, 5 a run: 5 runs, the last adding 4, then the same mean as one complete run.
+  RenderRequest r;
+  r.graphPath = sourceDir() + "/graphs/accumulation.json";
+  r.scene = "builtin:cubes";
+  r.size = {48, 48};
+  r.overrides = {"accumulation.samples=24", "accumulation.progressive_samples=5",
+                 "accumulation.progress=false"};
+  r.keepIntermediates = true;
+  Renderer progressive(r, gl());
+  progressive.render(false, RunKind::ProgressiveStart);
+  EXPECT_EQ(progressive.executor().refinement().done, 5);
+  EXPECT_EQ(progressive.executor().refinement().total, 24);
+  const ImageF afterOne = progressive.output();
+  int runs = 1;
+  while (progressive.executor().refinement().unfinished()) {
+    progressive.render(false, RunKind::ProgressiveContinue);
+    ++runs;
+  }
+  EXPECT_EQ(runs, 5);
+  EXPECT_EQ(progressive.executor().refinement().done, 24);
+
+  Renderer complete(r, gl());
+  complete.render();
+  const ImageF a = progressive.output(), b = complete.output();
+  double worst = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+    worst = std::max<double>(worst, std::abs(a.rgba[i] - b.rgba[i]));
+  EXPECT_LT(worst, 1e-6);
+  // The first run is already a mean of its 5 samples: no darker, no brighter on the whole.
+  double meanFirst = 0, meanAll = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4) {
+    meanFirst += afterOne.rgba[i];
+    meanAll += a.rgba[i];
+  }
+  EXPECT_NEAR(meanFirst / meanAll, 1.0, 0.05);
+  EXPECT_GT(compareImages(afterOne, b).mae, 1e-4);  // and it is not yet the result
+
+  // A new start begins again.
+  progressive.render(false, RunKind::ProgressiveStart);
+  EXPECT_EQ(progressive.executor().refinement().done, 5);
+}
+
+TEST(AccumulationPass, ContinuingRunsOnlyWhatDependsOnTheRefinement) {
+  // accumulation → exposure (the sample plugin) and a forward pass apart: continuing reruns
+  // the first two only.
+  const std::string graph = binaryDir() + "/plugins/progressive.json";
+  std::ofstream(graph) << R"({"name": "progressive", "plugins": ["exposure_plugin.so"],
+    "passes": [
+      {"name": "acc", "type": "accumulation", "params": {"samples": 8, "progressive_samples": 2,
+                                                         "progress": false}},
+      {"name": "brighter", "type": "exposure", "params": {"stops": 1}},
+      {"name": "apart", "type": "forward"}],
+    "connections": [{"from": "acc.color", "to": "brighter.color"}],
+    "outputs": ["brighter.color_out", "apart.color"]})";
+  RenderRequest r{graph, "builtin:cubes", {32, 32}, {}, 0, true};
+  Renderer renderer(r, gl());
+  auto ran = [&] {
+    std::vector<std::string> names;
+    for (const auto& t : renderer.executor().timings()) names.push_back(t.pass);
+    return names;
+  };
+  renderer.render(true, RunKind::ProgressiveStart);
+  EXPECT_EQ(ran(), (std::vector<std::string>{"acc", "brighter", "apart"}));
+  renderer.render(true, RunKind::ProgressiveContinue);
+  EXPECT_EQ(ran(), (std::vector<std::string>{"acc", "brighter"}));
+
+  RenderRequest reusing = r;
+  reusing.keepIntermediates = false;
+  Renderer aliased(reusing, gl());
+  aliased.render(false, RunKind::ProgressiveStart);
+  EXPECT_THROW(aliased.render(false, RunKind::ProgressiveContinue), std::logic_error);
 }
 
 TEST(ApertureSamples, StayInsideTheApertureAndCentred) {

@@ -1,7 +1,6 @@
 // The dofgraph command line: exit code 2 with one message for each bad input, and no output
 // file written or clobbered.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,26 +8,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_command.h"
 #include "test_paths.h"
 
 namespace dof::test {
 namespace {
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int code;
-  std::string output;
-};
-
-CommandResult dofgraph(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + dofgraphExe() + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 std::string graph(const std::string& name) {
   return sourceDir() + "/graphs/" + name;
@@ -111,6 +96,33 @@ TEST_F(Cli, BadCommandLine) {
   EXPECT_NE(r.output.find("must end in .png, .exr or .pfm"), std::string::npos) << r.output;
   EXPECT_EQ(dofgraph("render --bogus").code, 2);
   EXPECT_EQ(dofgraph("").code, 2);
+}
+
+TEST_F(Cli, ViewChecksItsInputBeforeOpeningAWindow) {
+  // No display is needed to refuse these: they are checked first, and exit 2.
+  const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+  const std::string events = write("ev.txt", "wait 1\nclick left 3\n");
+  CommandResult r = dofgraph("view " + graph("pinhole.json") + " --events " + events, noDisplay);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("ev.txt:2: expected a pixel y"), std::string::npos) << r.output;
+  r = dofgraph("view " + graph("pinhole.json") + " --events " + dir_ + "/none.txt", noDisplay);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("none.txt: cannot read the events file"), std::string::npos);
+  r = dofgraph("view " + graph("pinhole.json") + " --screenshot " + dir_ + "/x.jpg", noDisplay);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("x.jpg: the screenshot is a .png"), std::string::npos) << r.output;
+  r = dofgraph("view " + graph("pinhole.json") + " --frames -1", noDisplay);
+  EXPECT_EQ(r.code, 2);
+  // Without a display: one line saying so, exit 1.
+  r = dofgraph("view " + graph("pinhole.json") + " --frames 1", noDisplay);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("dofgraph: view needs a display"), std::string::npos) << r.output;
+  // The controls are in --help.
+  r = dofgraph("view --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("right click, F      focus at the depth under the cursor"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, ShaderCompileErrorNamesFileAndLine) {

@@ -71,9 +71,12 @@ TEST(GraphCompiler, MarkedOutputsAndLiveInputsAreNeverShared) {
 }
 
 TEST(GraphCompiler, BufferSizesFollowTheirRule) {
-  const auto g = compileFake(
-      R"({"passes": [{"name": "b", "type": "buffer_source"}], "outputs": ["b.out"]})", {10, 20});
-  EXPECT_EQ(g.resources[0].bytes, 10u * 20u * 16u);
+  const auto g = compileFake(R"({"passes": [{"name": "b", "type": "buffer_source"},
+                                            {"name": "s", "type": "buffer_sink"}],
+                                 "connections": [{"from": "b.out", "to": "s.in"}],
+                                 "outputs": ["s.out"]})",
+                             {10, 20});
+  EXPECT_EQ(g.resources[g.resourceOf({"b", "out"})].bytes, 10u * 20u * 16u);
 }
 
 }  // namespace

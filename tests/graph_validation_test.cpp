@@ -141,6 +141,11 @@ TEST(GraphValidation, NoMarkedOutput) {
   const auto wrong =
       compileError(R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.color"]})");
   EXPECT_NE(wrong.find("'s.color': pass 's' has no output 'color'"), std::string::npos) << wrong;
+  const auto buffer =
+      compileError(R"({"passes": [{"name": "b", "type": "buffer_source"}], "outputs": ["b.out"]})");
+  EXPECT_NE(buffer.find("field 'outputs': 'b.out' is a buffer; a graph output is an image"),
+            std::string::npos)
+      << buffer;
 }
 
 TEST(GraphValidation, SizeZeroOrOverTheLimit) {

@@ -57,7 +57,7 @@ TEST(Plugin, MissingNotALibraryNoEntryWrongVersion) {
   EXPECT_NE(loadError(noEntry).find("has no dofgraph_plugin_entry entry point"), std::string::npos)
       << loadError(noEntry);
   const std::string future = binaryDir() + "/plugins/wrong_version_plugin.so";
-  EXPECT_NE(loadError(future).find("plugin API version 2, this dofgraph needs 1"),
+  EXPECT_NE(loadError(future).find("plugin API version 3, this dofgraph needs 2"),
             std::string::npos)
       << loadError(future);
 }

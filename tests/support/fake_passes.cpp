@@ -34,6 +34,8 @@ PassRegistry fakeRegistry() {
              {SlotDecl::textureIn("a", Format::Any, ""), SlotDecl::textureIn("b", Format::Any, ""),
               SlotDecl::textureOut("out", Format::R32F, "")}));
   r.add(fake("buffer_source", {SlotDecl::bufferOut("out", BufferSize::perPixel(16), "")}));
+  r.add(fake("buffer_sink",
+             {SlotDecl::bufferIn("in", ""), SlotDecl::textureOut("out", Format::R32F, "")}));
   r.add(fake("color_pipe", {SlotDecl::textureIn("in", Format::RGBA16F, ""),
                             SlotDecl::textureOut("out", Format::RGBA16F, "")}));
   return r;

@@ -1,0 +1,32 @@
+#pragma once
+// Tells when any of a set of files changed, by polling their modification time and size (an
+// editor's save-by-rename shows as well as an in-place write; no platform API needed).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dof::viewer {
+
+class FileWatcher {
+ public:
+  // Starts over with these files, as they are now.
+  void watch(const std::vector<std::string>& paths);
+  // The first file that differs from when it was last seen (then seen as it is now).
+  std::optional<std::string> changed();
+  const std::vector<std::string>& paths() const;
+
+ private:
+  struct Stamp {
+    bool exists = false;
+    std::filesystem::file_time_type time{};
+    std::uintmax_t size = 0;
+    bool operator==(const Stamp&) const = default;
+  };
+  static Stamp stampOf(const std::string& path);
+
+  std::vector<std::string> paths_;
+  std::vector<Stamp> stamps_;
+};
+
+}  // namespace dof::viewer

@@ -1,0 +1,28 @@
+#pragma once
+// `dofgraph view`: a graph file live in a GLFW window. It runs the graph only when something
+// changed (camera, lens, files) or a progressive pass is still refining, follows edits to the
+// graph, scene, plugin and shader files, and keeps the last good picture through a broken edit.
+#include <stdexcept>
+#include <string>
+
+#include "renderer.h"
+
+namespace dof::viewer {
+
+struct ViewOptions {
+  RenderRequest request;
+  int frames = 0;          // stop after this many frames; 0 runs until the window closes
+  std::string screenshot;  // the window's pixels at the end, as a PNG
+  std::string eventsPath;  // an input script (event_script.h)
+  bool verbose = false;
+};
+
+// No window could open: no display, or no OpenGL 4.5 core context on it.
+struct NoDisplayError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Returns the exit code. Throws InputError for a bad option, graph or scene at the start.
+int runViewer(ViewOptions options);
+
+}  // namespace dof::viewer

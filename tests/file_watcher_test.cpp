@@ -1,0 +1,40 @@
+// The viewer's file watcher: a write, a save-by-rename and a removal each count as a change,
+// once; files as they were do not.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "file_watcher.h"
+#include "test_paths.h"
+
+namespace dof::test {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(FileWatcher, SeesWritesRenamesAndRemovalsOnce) {
+  const std::string dir = scratchDir("file-watcher");
+  const std::string a = dir + "/a.json", b = dir + "/b.glsl";
+  std::ofstream(a) << "{}";
+  std::ofstream(b) << "void main() {}";
+  viewer::FileWatcher watcher;
+  watcher.watch({a, b, dir + "/missing"});
+  EXPECT_EQ(watcher.changed(), std::nullopt);
+
+  std::ofstream(b, std::ios::app) << "\n";  // the size changes even where the clock is coarse
+  EXPECT_EQ(watcher.changed(), b);
+  EXPECT_EQ(watcher.changed(), std::nullopt);
+
+  std::ofstream(dir + "/a.tmp") << "{\"name\": \"x\"}";
+  fs::rename(dir + "/a.tmp", a);
+  EXPECT_EQ(watcher.changed(), a);
+
+  fs::remove(a);
+  EXPECT_EQ(watcher.changed(), a);
+  EXPECT_EQ(watcher.changed(), std::nullopt);
+  std::ofstream(dir + "/missing") << "now here";
+  EXPECT_EQ(watcher.changed(), dir + "/missing");
+}
+
+}  // namespace
+}  // namespace dof::test

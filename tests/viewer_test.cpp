@@ -1,0 +1,298 @@
+// `dofgraph view` in a real X server (ctest starts Xvfb): its pixels match `dofgraph render`,
+// a right click focuses, Tab shows the graph's textures, the accumulation graph refines, and
+// edits to the graph and shader files re-render while a broken edit keeps the last picture.
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "executor.h"
+#include "gl_environment.h"
+#include "renderer.h"
+#include "resource_view.h"
+#include "run_command.h"
+#include "test_paths.h"
+
+namespace dof::test {
+namespace {
+namespace fs = std::filesystem;
+
+struct Png {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;
+  const uint8_t* at(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+Png readPng(const std::string& path) {
+  Png png;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &png.width, &png.height, &channels, 4);
+  if (!data) throw std::runtime_error(path + ": cannot read the PNG");
+  png.rgba.assign(data, data + size_t(png.width) * png.height * 4);
+  stbi_image_free(data);
+  return png;
+}
+
+// The largest difference of an RGB channel, in 8-bit steps, over rows [top, bottom).
+int largestStep(const Png& a, const Png& b, int top = 0, int bottom = -1) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  if (bottom < 0) bottom = a.height;
+  int worst = 0;
+  for (int y = top; y < bottom; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a.at(x, y)[c] - b.at(x, y)[c]));
+  return worst;
+}
+
+Png fromImage(const ImageF& image) {
+  return {image.width, image.height, encodeSrgb8(image)};
+}
+
+std::string graph(const std::string& name) {
+  return sourceDir() + "/graphs/" + name;
+}
+
+class Viewer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = scratchDir(std::string("viewer-") +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(path(name)) << text;
+    return path(name);
+  }
+  // `dofgraph view ARGS` run from the scratch directory.
+  CommandResult view(const std::string& args, const std::string& env = "") {
+    return runCommand("cd " + dir_ + " && " + env + " " + dofgraphExe() + " view " + args);
+  }
+  std::string dir_;
+};
+
+TEST_F(Viewer, ShowsWhatRenderWrites) {
+  for (const std::string g : {"pinhole.json", "ppll_dof.json"}) {
+    const CommandResult v =
+        view(graph(g) + " --size 96x80 --frames 2 --screenshot " + path("view.png"));
+    ASSERT_EQ(v.code, 0) << v.output;
+    const CommandResult r =
+        dofgraph("render " + graph(g) + " --size 96x80 --out " + path("render.png"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_LE(largestStep(readPng(path("view.png")), readPng(path("render.png"))), 1) << g;
+    EXPECT_NE(v.output.find("2 frames, 1 graph runs"), std::string::npos) << v.output;
+  }
+}
+
+TEST_F(Viewer, ABadGraphAtTheStartFailsAsRenderDoes) {
+  const std::string bad = write("bad.json", R"({"passes": [{"name": "f", "type": "forwrd"}],
+                                               "outputs": ["f.color"]})");
+  const CommandResult v = view(bad + " --frames 1 --screenshot " + path("never.png"));
+  EXPECT_EQ(v.code, 2);
+  EXPECT_NE(v.output.find("dofgraph: " + bad +
+                          ": pass 'f': field 'type': unknown pass type 'forwrd' (did you mean "
+                          "'forward'?)"),
+            std::string::npos)
+      << v.output;
+  EXPECT_FALSE(fs::exists(path("never.png")));
+}
+
+TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
+  // The nearest surface away from the border, from the graph's own depth rendered headless.
+  RenderRequest request{graph("ppll_dof.json"), "builtin:cubes", {128, 128}, {}, 0, true};
+  Renderer headless(request, gl());
+  headless.render();
+  const CompiledGraph& g = headless.graph();
+  const Resource& depthTexture =
+      headless.executor().resource(g.resourceOf({"depth", "linear_depth"}));
+  const ImageF depth = readTexture(depthTexture);
+  glm::ivec2 nearest{0};
+  float z = 1e30f;
+  for (int y = 24; y < 104; ++y)
+    for (int x = 24; x < 104; ++x)
+      if (depth.at(x, y)[0] < z) {
+        z = depth.at(x, y)[0];
+        nearest = {x, y};
+      }
+  ASSERT_LT(z, headless.camera().focusDistanceM * 0.7) << "no near object to focus on";
+
+  const std::string events =
+      write("focus.txt", "wait 1\nscreenshot " + path("before.png") + "\nclick right " +
+                             std::to_string(nearest.x) + " " + std::to_string(nearest.y) +
+                             "\nwait 2\nscreenshot " + path("after.png") + "\nquit\n");
+  const CommandResult v = view(graph("ppll_dof.json") + " --size 128x128 --events " + events);
+  ASSERT_EQ(v.code, 0) << v.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      v.output, m, std::regex(R"(focus ([0-9.e+-]+) m \(depth\.linear_depth at (\d+),(\d+)\))")))
+      << v.output;
+  EXPECT_NEAR(std::stod(m[1]), z, 1e-4 * z);
+  EXPECT_EQ(std::stoi(m[2]), nearest.x);
+  EXPECT_EQ(std::stoi(m[3]), nearest.y);
+
+  // Sharp now: the high frequencies around the object (the squared Laplacian of green) grow.
+  auto contrast = [&](const Png& png) {
+    double sum = 0;
+    for (int y = std::max(1, nearest.y - 8); y < std::min(127, nearest.y + 8); ++y)
+      for (int x = std::max(1, nearest.x - 8); x < std::min(127, nearest.x + 8); ++x) {
+        const double laplacian = 4.0 * png.at(x, y)[1] - png.at(x - 1, y)[1] - png.at(x + 1, y)[1] -
+                                 png.at(x, y - 1)[1] - png.at(x, y + 1)[1];
+        sum += laplacian * laplacian;
+      }
+    return sum;
+  };
+  const double before = contrast(readPng(path("before.png")));
+  const double after = contrast(readPng(path("after.png")));
+  EXPECT_GT(after, 2.0 * before) << "before " << before << ", after " << after;
+}
+
+TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
+  const std::string events =
+      write("tab.txt", "key Tab\nwait 1\nscreenshot " + path("depth.png") +
+                           "\nkey Tab\nkey Tab\nwait 1\nscreenshot " + path("occlusion.png") +
+                           "\nkey shift+Tab\nkey shift+Tab\nkey shift+Tab\nwait 1\nscreenshot " +
+                           path("output.png") + "\nquit\n");
+  const CommandResult v = view(graph("ppll_dof.json") + " --size 96x96 --events " + events);
+  ASSERT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find("showing depth.linear_depth: r32f, false colour "), std::string::npos)
+      << v.output;
+  EXPECT_NE(v.output.find("showing occlusion.occlusion: r32f, false colour "), std::string::npos);
+  EXPECT_NE(v.output.find("showing normalize.color: rgba32f"), std::string::npos);
+
+  RenderRequest request{graph("ppll_dof.json"), std::nullopt, {96, 96}, {}, 0, true};
+  Renderer headless(request, gl());
+  headless.render();
+  const CompiledGraph& g = headless.graph();
+  auto expected = [&](const char* pass, const char* slot) {
+    const Resource& r = headless.executor().resource(g.resourceOf({pass, slot}));
+    return fromImage(viewer::displayTexture(readTexture(r), r.format, false).image);
+  };
+  const Png depth = readPng(path("depth.png"));
+  EXPECT_LE(largestStep(depth, expected("depth", "linear_depth")), 1);
+  EXPECT_LE(largestStep(readPng(path("occlusion.png")), expected("occlusion", "occlusion")), 1);
+  EXPECT_LE(largestStep(readPng(path("output.png")), fromImage(headless.output())), 1);
+  // False colour, not the picture: the near floor and the far cubes differ in hue.
+  EXPECT_GT(largestStep(depth, readPng(path("output.png"))), 64);
+}
+
+TEST_F(Viewer, OrbitChangesTheViewAndResetReturnsToTheFile) {
+  const std::string events =
+      write("orbit.txt", "wait 1\nscreenshot " + path("start.png") +
+                             "\ndrag left 20 40 60 40\nwait 1\nscreenshot " + path("orbited.png") +
+                             "\nscroll 2\ndrag middle 30 30 40 50\nkey ]\nkey =\nkey b\nkey r\n"
+                             "wait 1\nscreenshot " +
+                             path("reset.png") + "\nkey p\nquit\n");
+  const CommandResult v = view(graph("pinhole.json") + " --size 80x80 --events " + events);
+  ASSERT_EQ(v.code, 0) << v.output;
+  const Png start = readPng(path("start.png"));
+  EXPECT_GT(largestStep(start, readPng(path("orbited.png"))), 32);
+  EXPECT_EQ(largestStep(start, readPng(path("reset.png"))), 0);
+  for (const char* said : {"f/4", "focal length 70 mm", "aperture blades 5",
+                           "camera reset to the graph file's", "saved pinhole-forward_color-1.png"})
+    EXPECT_NE(v.output.find(said), std::string::npos) << said << "\n" << v.output;
+  EXPECT_EQ(largestStep(start, readPng(path("pinhole-forward_color-1.png"))), 0);
+}
+
+TEST_F(Viewer, AccumulationRefinesAFewSamplesAFrame) {
+  // 24 samples, 4 a run: the run at start and the first frame's hold 8, and after five
+  // frames all 24 are in, as render makes them.
+  const std::string set = " --set accumulation.samples=24 --set accumulation.progress=false";
+  const CommandResult early = view(graph("accumulation.json") + " --size 64x64 --frames 1" + set +
+                                   " --screenshot " + path("early.png"));
+  ASSERT_EQ(early.code, 0) << early.output;
+  const CommandResult done = view(graph("accumulation.json") + " --size 64x64 --frames 8" + set +
+                                  " --screenshot " + path("done.png"));
+  ASSERT_EQ(done.code, 0) << done.output;
+  // 6 runs for all 24 samples: the frames after them cost nothing.
+  EXPECT_NE(early.output.find("1 frames, 2 graph runs"), std::string::npos) << early.output;
+  EXPECT_NE(done.output.find("8 frames, 6 graph runs"), std::string::npos) << done.output;
+  const CommandResult r = dofgraph("render " + graph("accumulation.json") + " --size 64x64" + set +
+                                   " --out " + path("render.png"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_LE(largestStep(readPng(path("done.png")), readPng(path("render.png"))), 1);
+  EXPECT_GT(largestStep(readPng(path("early.png")), readPng(path("render.png"))), 4);
+}
+
+// Waits for the viewer (in another thread) to write `file`.
+bool appears(const std::string& file) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(file)) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+void replaceIn(const std::string& file, const std::string& from, const std::string& to) {
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from << " in " << file;
+  text.replace(at, from.size(), to);
+  std::ofstream(file) << text;
+}
+
+TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
+  const std::string shaders = path("shaders");
+  fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
+  fs::copy(graph("ppll_dof.json"), path("g.json"));
+  std::string script;
+  for (int step = 1; step <= 5; ++step) {
+    if (step > 1) script += "wait-file " + path("edit" + std::to_string(step)) + "\nwait 3\n";
+    script += "screenshot " + path("s" + std::to_string(step) + ".png") + "\n";
+  }
+  write("edits.txt", script + "quit\n");
+
+  CommandResult result;
+  std::thread viewer([&] {
+    result = view("g.json --size 192x192 --events edits.txt", "DOFGRAPH_SHADER_DIR=" + shaders);
+  });
+  auto edit = [&](int step, const std::function<void()>& change) {
+    if (!appears(path("s" + std::to_string(step - 1) + ".png"))) return;
+    change();
+    std::ofstream(path("edit" + std::to_string(step))) << "go";
+  };
+  const std::string normalize = shaders + "/normalize.frag";
+  std::ifstream in(normalize);
+  const std::string goodShader((std::istreambuf_iterator<char>(in)), {});
+  edit(2, [&] { replaceIn(path("g.json"), "\"f_number\": 1.0", "\"f_number\": 16.0"); });
+  edit(3, [&] { replaceIn(path("g.json"), "\"type\": \"occlusion\"", "\"type\": \"occlusoin\""); });
+  edit(4, [&] {
+    replaceIn(path("g.json"), "\"type\": \"occlusoin\"", "\"type\": \"occlusion\"");
+    replaceIn(normalize, "void main() {", "void main() {\n  float broken = vec3(1.0);");
+  });
+  edit(5, [&] { std::ofstream(normalize) << goodShader; });
+  viewer.join();
+  ASSERT_EQ(result.code, 0) << result.output;
+
+  const Png s1 = readPng(path("s1.png")), s2 = readPng(path("s2.png"));
+  const CommandResult r =
+      dofgraph("render " + path("g.json") + " --size 192x192 --out " + path("render.png"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_LE(largestStep(s2, readPng(path("render.png"))), 1) << "the edit re-rendered";
+  EXPECT_GT(largestStep(s1, s2), 16) << "f/16 is sharper than f/1";
+  EXPECT_NE(result.output.find("reloaded g.json"), std::string::npos) << result.output;
+
+  // Broken: the same message render gives, over the bottom of the last good picture.
+  EXPECT_NE(result.output.find("dofgraph: g.json: pass 'occlusion': field 'type': unknown pass "
+                               "type 'occlusoin' (did you mean 'occlusion'?)"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("normalize.frag:"), std::string::npos) << result.output;
+  for (const char* broken : {"s3.png", "s4.png"}) {
+    const Png b = readPng(path(broken));
+    EXPECT_EQ(largestStep(s2, b, 0, 96), 0) << broken << ": the picture stays";
+    EXPECT_GT(largestStep(s2, b, 150, 192), 64) << broken << ": the message shows";
+  }
+  // Fixed: the picture again, the message gone.
+  EXPECT_LE(largestStep(s2, readPng(path("s5.png"))), 1);
+}
+
+}  // namespace
+}  // namespace dof::test
