@@ -126,6 +126,11 @@ int main(int argc, char** argv) {
                       "at the end, save the window's pixels to this .png");
   viewCmd->add_option("--events", viewOptions.eventsPath,
                       "replay the input events in this file (see the README)");
+  viewCmd
+      ->add_option("--preview-ms", viewOptions.previewMs,
+                   "while a drag is held, render at half size if a full run took longer (ms; "
+                   "negative: never)")
+      ->capture_default_str();
   viewCmd->add_flag("--verbose", viewOptions.verbose, "print GL_RENDERER and GL debug messages");
   viewCmd->footer("controls:\n" + indented(viewer::controlsHelp()));
 

@@ -34,9 +34,11 @@ key shift+Tab
 screenshot out/shot.png
 wait-file flag
 quit
+press middle 5 6 shift
+release middle 7 8
 )",
                                                "ev.txt");
-  ASSERT_EQ(events.size(), 10u);
+  ASSERT_EQ(events.size(), 12u);
   using T = ScriptEvent::Type;
   EXPECT_EQ(events[0].type, T::Wait);
   EXPECT_EQ(events[0].frames, 3);
@@ -53,12 +55,17 @@ quit
   EXPECT_EQ(events[7].path, "out/shot.png");
   EXPECT_EQ(events[8].type, T::WaitFile);
   EXPECT_EQ(events[9].type, T::Quit);
+  EXPECT_EQ(events[10].type, T::Press);
+  EXPECT_EQ(events[10].button, GLFW_MOUSE_BUTTON_MIDDLE);
+  EXPECT_TRUE(events[10].shift);
+  EXPECT_EQ(events[11].type, T::Release);
+  EXPECT_EQ(events[11].from, glm::dvec2(7, 8));
 }
 
 TEST(EventScript, MistakesNameFileAndLine) {
   EXPECT_EQ(parseError("wait 1\njump 3"),
-            "ev.txt:2: unknown event 'jump' (wait, move, click, drag, scroll, key, screenshot, "
-            "wait-file, quit)");
+            "ev.txt:2: unknown event 'jump' (wait, move, click, drag, press, release, scroll, key, "
+            "screenshot, wait-file, quit)");
   EXPECT_EQ(parseError("click left 10"), "ev.txt:1: expected a pixel y");
   EXPECT_EQ(parseError("click up 1 2"),
             "ev.txt:1: unknown mouse button 'up' (left, middle, right)");

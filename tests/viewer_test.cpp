@@ -198,6 +198,51 @@ TEST_F(Viewer, OrbitChangesTheViewAndResetReturnsToTheFile) {
   EXPECT_EQ(largestStep(start, readPng(path("pinhole-forward_color-1.png"))), 0);
 }
 
+TEST_F(Viewer, AHeldDragRendersAtHalfSizeAndTheReleaseAtFullSize) {
+  // --preview-ms 0: every drag previews. The preview is the half-size render, each of its
+  // pixels 2x2 in the window; the release renders the full size, as a drag without preview.
+  const std::string events =
+      write("held.txt", "screenshot " + path("start.png") +
+                            "\npress left 20 40\nmove 60 40\nscreenshot " + path("held.png") +
+                            "\nrelease left 60 40\nwait 1\nscreenshot " + path("released.png") +
+                            "\nquit\n");
+  const CommandResult held =
+      view(graph("ppll_dof.json") + " --size 96x96 --preview-ms 0 --events " + events);
+  ASSERT_EQ(held.code, 0) << held.output;
+  EXPECT_NE(held.output.find("graph runs (1 at preview size)"), std::string::npos) << held.output;
+  const std::string plain = write(
+      "plain.txt", "drag left 20 40 60 40\nwait 1\nscreenshot " + path("plain.png") + "\nquit\n");
+  const CommandResult direct = view(graph("ppll_dof.json") + " --size 96x96 --events " + plain);
+  ASSERT_EQ(direct.code, 0) << direct.output;
+  EXPECT_EQ(direct.output.find("preview size"), std::string::npos) << direct.output;
+
+  const Png h = readPng(path("held.png")), released = readPng(path("released.png"));
+  EXPECT_EQ(largestStep(released, readPng(path("plain.png"))), 0);
+  auto blocky = [](const Png& png) {
+    for (int y = 0; y < png.height; y += 2)
+      for (int x = 0; x < png.width; x += 2)
+        for (const glm::ivec2 d : {glm::ivec2(1, 0), glm::ivec2(0, 1), glm::ivec2(1, 1)})
+          for (int c = 0; c < 3; ++c)
+            if (png.at(x, y)[c] != png.at(x + d.x, y + d.y)[c]) return false;
+    return true;
+  };
+  EXPECT_TRUE(blocky(h));
+  EXPECT_FALSE(blocky(released));
+  // The preview shows the dragged view: averaged 2x2, the full picture of it is nearer the
+  // preview than the picture before the drag is.
+  auto distance = [&](const Png& full) {
+    double sum = 0;
+    for (int y = 0; y < h.height; y += 2)
+      for (int x = 0; x < h.width; x += 2) {
+        double mean = 0;
+        for (int k = 0; k < 4; ++k) mean += full.at(x + k % 2, y + k / 2)[1] / 4.0;
+        sum += std::abs(mean - h.at(x, y)[1]);
+      }
+    return sum;
+  };
+  EXPECT_LT(distance(released), 0.6 * distance(readPng(path("start.png"))));
+}
+
 TEST_F(Viewer, AccumulationRefinesAFewSamplesAFrame) {
   // 24 samples, 4 a run: the run at start and the first frame's hold 8, and after five
   // frames all 24 are in, as render makes them.

@@ -83,6 +83,11 @@ ScriptEvent parseLine(LineReader& r, const std::string& command) {
     e.from = r.point();
     e.to = r.point();
     e.shift = r.shiftFlag();
+  } else if (command == "press" || command == "release") {
+    e.type = command == "press" ? T::Press : T::Release;
+    e.button = r.button(false);
+    e.from = r.point();
+    if (e.type == T::Press) e.shift = r.shiftFlag();
   } else if (command == "scroll") {
     e.type = T::Scroll;
     e.steps = r.number("wheel steps");
@@ -103,7 +108,8 @@ ScriptEvent parseLine(LineReader& r, const std::string& command) {
     e.type = T::Quit;
   } else {
     throw InputError(r.where() + ": unknown event '" + command +
-                     "' (wait, move, click, drag, scroll, key, screenshot, wait-file, quit)");
+                     "' (wait, move, click, drag, press, release, scroll, key, screenshot, "
+                     "wait-file, quit)");
   }
   r.end();
   return e;

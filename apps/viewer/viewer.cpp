@@ -83,8 +83,12 @@ class Viewer {
   void watchFiles(const Renderer* failed);
   void checkFiles();
   void renderIfDue();
+  bool previewDue() const;
+  double runMilliseconds() const;
+  void renderPreview();
   void showResource(size_t index);
   void refreshDisplay();
+  void show(TextureDisplay display);
   void drawFrame();
   void saveWindow(const std::string& path);
   void saveShown();
@@ -109,6 +113,14 @@ class Viewer {
   CameraEdits edits_;
   bool dirty_ = false;
   int runs_ = 0;  // graph runs, to show that an unchanged frame costs none
+  int previewRuns_ = 0;
+  double lastRunMs_ = 0.0;  // the last full-size run
+
+  // While a drag is held and a full run is slow, the same graph at half the size follows the
+  // mouse; the full size renders on release.
+  std::unique_ptr<Renderer> preview_;
+  bool previewFailed_ = false;
+  bool previewShown_ = false;
 
   std::vector<ViewableTexture> views_;
   size_t shown_ = 0;
@@ -181,7 +193,9 @@ int Viewer::run() {
     drawFrame();
     saveWindow(options_.screenshot);
   }
-  std::cout << frame << " frames, " << runs_ << " graph runs" << std::endl;
+  std::cout << frame << " frames, " << runs_ << " graph runs";
+  if (previewRuns_) std::cout << " (" << previewRuns_ << " at preview size)";
+  std::cout << std::endl;
   return 0;
 }
 
@@ -198,7 +212,9 @@ void Viewer::onKey(int key, int action, int mods) {
 
 void Viewer::onMouseButton(int button, int action, int mods) {
   if (action == GLFW_RELEASE) {
-    if (button == dragButton_) dragButton_ = -1;
+    if (button != dragButton_) return;
+    dragButton_ = -1;
+    if (previewShown_) dirty_ = true;  // the full size, where the drag ended
     return;
   }
   if (button == GLFW_MOUSE_BUTTON_RIGHT) {
@@ -346,6 +362,12 @@ void Viewer::playScript() {
         onMouseButton(e.button, GLFW_RELEASE, mods);
         break;
       }
+      case T::Press:
+      case T::Release:
+        onCursor(e.from);
+        onMouseButton(e.button, e.type == T::Press ? GLFW_PRESS : GLFW_RELEASE,
+                      e.shift ? GLFW_MOD_SHIFT : 0);
+        break;
       case T::Scroll:
         onScroll(e.steps);
         break;
@@ -382,6 +404,10 @@ void Viewer::reload(bool firstTime) {
     next->render(true, RunKind::ProgressiveStart);
     const std::string shownName = views_.empty() ? "" : views_[shown_].name;
     renderer_ = std::move(next);
+    lastRunMs_ = runMilliseconds();
+    preview_.reset();
+    previewFailed_ = false;
+    previewShown_ = false;
     fileCamera_ = file;
     camera_ = camera;
     dirty_ = false;
@@ -438,17 +464,60 @@ void Viewer::checkFiles() {
 }
 
 void Viewer::renderIfDue() {
-  const bool refining = renderer_->executor().refinement().unfinished();
+  const bool refining = !previewShown_ && renderer_->executor().refinement().unfinished();
   if (!dirty_ && !refining) return;
   try {
-    renderer_->setCamera(camera_);
-    ++runs_;
-    renderer_->render(true, dirty_ ? RunKind::ProgressiveStart : RunKind::ProgressiveContinue);
-    refreshDisplay();
+    if (dirty_ && previewDue()) {
+      renderPreview();
+    } else {
+      renderer_->setCamera(camera_);
+      ++runs_;
+      renderer_->render(true, dirty_ ? RunKind::ProgressiveStart : RunKind::ProgressiveContinue);
+      if (dirty_) lastRunMs_ = runMilliseconds();
+      previewShown_ = false;
+      refreshDisplay();
+    }
   } catch (const InputError& e) {
     setError(e.what());
   }
   dirty_ = false;
+}
+
+bool Viewer::previewDue() const {
+  return dragButton_ >= 0 && views_[shown_].output && !previewFailed_ && options_.previewMs >= 0 &&
+         lastRunMs_ > options_.previewMs;
+}
+
+void Viewer::renderPreview() {
+  if (!preview_) {
+    RenderRequest half = options_.request;
+    half.size = glm::max(half.size / 2, glm::ivec2(1));
+    half.keepIntermediates = false;  // the output alone is shown
+    try {
+      preview_ = std::make_unique<Renderer>(half, *window_);
+    } catch (const std::exception& e) {
+      previewFailed_ = true;  // full size then, as without a preview
+      std::cerr << "dofgraph: no half-size preview: " << e.what() << std::endl;
+      renderer_->setCamera(camera_);
+      ++runs_;
+      renderer_->render(true, RunKind::ProgressiveStart);
+      return refreshDisplay();
+    }
+  }
+  preview_->setCamera(camera_);
+  ++runs_;
+  ++previewRuns_;
+  preview_->render(false, RunKind::ProgressiveStart);
+  previewShown_ = true;
+  TextureDisplay d = displayTexture(preview_->output(), Format::RGBA32F, true);
+  d.legend += ", preview at half size";
+  show(std::move(d));
+}
+
+double Viewer::runMilliseconds() const {
+  double total = 0.0;
+  for (const auto& t : renderer_->executor().timings()) total += t.milliseconds;
+  return total;
 }
 
 void Viewer::showResource(size_t index) {
@@ -460,7 +529,11 @@ void Viewer::showResource(size_t index) {
 void Viewer::refreshDisplay() {
   const ViewableTexture& view = views_[shown_];
   const Resource& texture = renderer_->executor().resource(view.resource);
-  display_ = displayTexture(readTexture(texture), texture.format, view.output);
+  show(displayTexture(readTexture(texture), texture.format, view.output));
+}
+
+void Viewer::show(TextureDisplay display) {
+  display_ = std::move(display);
   const int w = display_.image.width, h = display_.image.height;
   if (displaySize_ != glm::ivec2(w, h)) {
     displayTexture_ = createTexture2D(GL_RGBA8, w, h);

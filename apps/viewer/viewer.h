@@ -14,6 +14,9 @@ struct ViewOptions {
   int frames = 0;          // stop after this many frames; 0 runs until the window closes
   std::string screenshot;  // the window's pixels at the end, as a PNG
   std::string eventsPath;  // an input script (event_script.h)
+  // While a drag is held, render at half size where a full-size run took longer than this;
+  // negative: never.
+  double previewMs = 150.0;
   bool verbose = false;
 };
 
