@@ -18,10 +18,12 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
   graph_ = compileGraph(std::move(file), registry_,
                         {request.size, context.info().maxTextureSize, !request.keepIntermediates});
   const std::string sceneSpec = request.scene.value_or(graph_.file.scene.value_or("builtin:cubes"));
-  scene_ = loadScene(sceneSpec, {request.cameraIndex});
-  camera_ = resolveCamera(graph_.file.camera, scene_, request.size, graph_.file.where());
+  scene_ = request.sceneCache
+               ? request.sceneCache->load(sceneSpec, {request.cameraIndex})
+               : std::make_shared<const Scene>(loadScene(sceneSpec, {request.cameraIndex}));
+  camera_ = resolveCamera(graph_.file.camera, *scene_, request.size, graph_.file.where());
   const Background background = resolveBackground(graph_.file.background, graph_.file.where());
-  gpuScene_ = std::make_unique<GpuScene>(scene_, background);
+  gpuScene_ = std::make_unique<GpuScene>(*scene_, background);
   executor_ = std::make_unique<GraphExecutor>(graph_, *gpuScene_, shaders_, context.info());
 }
 

@@ -22,14 +22,15 @@ struct RenderRequest {
   glm::ivec2 size{512, 512};
   std::vector<std::string> overrides;  // --set assignments, in order
   int cameraIndex = 0;
-  bool keepIntermediates = false;  // no memory reuse: every resource readable after a run
+  bool keepIntermediates = false;    // no memory reuse: every resource readable after a run
+  SceneCache* sceneCache = nullptr;  // where set, scenes come through it
 };
 
 class Renderer {
  public:
   Renderer(const RenderRequest& request, const GlContext& context);
 
-  Renderer(const Renderer&) = delete;  // the GPU scene refers to scene_
+  Renderer(const Renderer&) = delete;  // the GPU scene refers to *scene_
   Renderer& operator=(const Renderer&) = delete;
 
   void render(bool timed = false, RunKind kind = RunKind::Complete);
@@ -39,14 +40,14 @@ class Renderer {
   GraphExecutor& executor() { return *executor_; }
   const Camera& camera() const { return camera_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
-  const Scene& scene() const { return scene_; }
+  const Scene& scene() const { return *scene_; }
   ShaderLibrary& shaders() { return shaders_; }
   const ShaderLibrary& shaders() const { return shaders_; }
 
  private:
   PassRegistry registry_;
   CompiledGraph graph_;
-  Scene scene_;
+  std::shared_ptr<const Scene> scene_;
   Camera camera_;
   ShaderLibrary shaders_;
   std::unique_ptr<GpuScene> gpuScene_;

@@ -67,4 +67,15 @@ Scene loadScene(const std::string& spec, const SceneLoadOptions& options) {
   return loadGltfScene(spec, options);
 }
 
+std::shared_ptr<const Scene> SceneCache::load(const std::string& spec,
+                                              const SceneLoadOptions& options) {
+  if (!scene_ || spec != spec_ || options.cameraIndex != cameraIndex_) {
+    scene_.reset();  // a failed load leaves nothing stale behind
+    scene_ = std::make_shared<const Scene>(loadScene(spec, options));
+    spec_ = spec;
+    cameraIndex_ = options.cameraIndex;
+  }
+  return scene_;
+}
+
 }  // namespace dof

@@ -3,6 +3,7 @@
 // lights, and the camera the file names, if any.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,6 +88,20 @@ Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options);
 Scene loadGltfSceneFromMemory(const std::string& bytes, const std::string& name,
                               const SceneLoadOptions& options = {});
 Scene makeBuiltinScene(const std::string& name);
+
+// The last scene loaded, kept while its spec and options stay the same: rebuilding a graph
+// (the viewer's reloads after a graph or shader edit) does not load and decode it again.
+class SceneCache {
+ public:
+  std::shared_ptr<const Scene> load(const std::string& spec, const SceneLoadOptions& options);
+  // The next load reads the file again (it changed).
+  void forget() { scene_.reset(); }
+
+ private:
+  std::string spec_;
+  int cameraIndex_ = 0;
+  std::shared_ptr<const Scene> scene_;
+};
 std::vector<std::string> builtinSceneNames();
 
 // Tangents from UV derivatives, for meshes whose file gives none.

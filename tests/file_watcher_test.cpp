@@ -19,21 +19,21 @@ TEST(FileWatcher, SeesWritesRenamesAndRemovalsOnce) {
   std::ofstream(b) << "void main() {}";
   viewer::FileWatcher watcher;
   watcher.watch({a, b, dir + "/missing"});
-  EXPECT_EQ(watcher.changed(), std::nullopt);
+  using Paths = std::vector<std::string>;
+  EXPECT_EQ(watcher.changed(), Paths{});
 
   std::ofstream(b, std::ios::app) << "\n";  // the size changes even where the clock is coarse
-  EXPECT_EQ(watcher.changed(), b);
-  EXPECT_EQ(watcher.changed(), std::nullopt);
+  EXPECT_EQ(watcher.changed(), Paths{b});
+  EXPECT_EQ(watcher.changed(), Paths{});
 
   std::ofstream(dir + "/a.tmp") << "{\"name\": \"x\"}";
   fs::rename(dir + "/a.tmp", a);
-  EXPECT_EQ(watcher.changed(), a);
+  EXPECT_EQ(watcher.changed(), Paths{a});
 
   fs::remove(a);
-  EXPECT_EQ(watcher.changed(), a);
-  EXPECT_EQ(watcher.changed(), std::nullopt);
   std::ofstream(dir + "/missing") << "now here";
-  EXPECT_EQ(watcher.changed(), dir + "/missing");
+  EXPECT_EQ(watcher.changed(), (Paths{a, dir + "/missing"}));
+  EXPECT_EQ(watcher.changed(), Paths{});
 }
 
 }  // namespace

@@ -82,6 +82,19 @@ std::string loadError(const std::string& path) {
   return "";
 }
 
+TEST(SceneCache, KeepsTheLastSceneUntilTheSpecChangesOrItIsForgotten) {
+  SceneCache cache;
+  const auto plant = cache.load("builtin:plant", {});
+  EXPECT_EQ(cache.load("builtin:plant", {}), plant);
+  EXPECT_NE(cache.load("builtin:plant", {1}), plant);  // another camera index, another scene
+  const auto cubes = cache.load("builtin:cubes", {});
+  EXPECT_EQ(cubes->triangleCount(), makeBuiltinScene("cubes").triangleCount());
+  cache.forget();
+  EXPECT_NE(cache.load("builtin:cubes", {}), cubes);
+  EXPECT_THROW(cache.load("builtin:nope", {}), InputError);
+  EXPECT_NE(cache.load("builtin:cubes", {}), nullptr);
+}
+
 TEST(GltfLoading, MissingMalformedAndTruncatedFilesAreClearErrors) {
   const std::string dir = scratchDir("gltf-errors");
   EXPECT_NE(loadError(dir + "/none.gltf").find("none.gltf: scene file not found"),

@@ -18,15 +18,15 @@ void FileWatcher::watch(const std::vector<std::string>& paths) {
   for (const auto& p : paths_) stamps_.push_back(stampOf(p));
 }
 
-std::optional<std::string> FileWatcher::changed() {
-  std::optional<std::string> first;
+std::vector<std::string> FileWatcher::changed() {
+  std::vector<std::string> changed;
   for (size_t i = 0; i < paths_.size(); ++i) {
     const Stamp now = stampOf(paths_[i]);
     if (now == stamps_[i]) continue;
     stamps_[i] = now;
-    if (!first) first = paths_[i];
+    changed.push_back(paths_[i]);
   }
-  return first;
+  return changed;
 }
 
 const std::vector<std::string>& FileWatcher::paths() const {

@@ -2,7 +2,6 @@
 // Tells when any of a set of files changed, by polling their modification time and size (an
 // editor's save-by-rename shows as well as an in-place write; no platform API needed).
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,8 +11,8 @@ class FileWatcher {
  public:
   // Starts over with these files, as they are now.
   void watch(const std::vector<std::string>& paths);
-  // The first file that differs from when it was last seen (then seen as it is now).
-  std::optional<std::string> changed();
+  // The files that differ from when they were last seen (then seen as they are now).
+  std::vector<std::string> changed();
   const std::vector<std::string>& paths() const;
 
  private:

@@ -129,6 +129,8 @@ class Viewer {
   glm::ivec2 displaySize_{0};
 
   FileWatcher watcher_;
+  std::string scenePath_;  // the scene's file, where it is not a built-in one
+  SceneCache sceneCache_;  // a graph or shader edit keeps the loaded scene
   Clock::time_point lastPoll_{};
   std::string error_;
   bool help_ = false;
@@ -148,6 +150,7 @@ Viewer::Viewer(ViewOptions options)
     throw InputError("--screenshot " + options_.screenshot + ": the screenshot is a .png");
   if (!options_.eventsPath.empty()) script_ = readEventScript(options_.eventsPath);
   options_.request.keepIntermediates = true;  // every texture stays readable for Tab
+  options_.request.sceneCache = &sceneCache_;
   const glm::ivec2 size = options_.request.size;
   try {
     window_ = createWindowContext(size.x, size.y, "dofgraph view", true, options_.verbose);
@@ -339,8 +342,8 @@ void Viewer::playScript() {
     if (e.type == T::WaitFile && !std::filesystem::exists(e.path)) {
       if (waitFileSince_ == Clock::time_point{}) waitFileSince_ = Clock::now();
       if (std::chrono::duration<double>(Clock::now() - waitFileSince_).count() > kWaitFileSeconds)
-        throw std::runtime_error(options_.eventsPath + ":" + std::to_string(e.line) + ": " +
-                                 e.path + " did not appear within 60 s");
+        throw InputError(options_.eventsPath + ":" + std::to_string(e.line) + ": " + e.path +
+                         " did not appear within 60 s");
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       return;
     }
@@ -442,7 +445,8 @@ void Viewer::watchFiles(const Renderer* failed) {
   if (renderer_) {
     const GraphFile& file = renderer_->graph().file;
     const std::string scene = options_.request.scene.value_or(file.scene.value_or("builtin:"));
-    if (scene.rfind("builtin:", 0) != 0) paths.push_back(scene);
+    scenePath_ = scene.rfind("builtin:", 0) == 0 ? "" : scene;
+    if (!scenePath_.empty()) paths.push_back(scenePath_);
     paths.insert(paths.end(), file.plugins.begin(), file.plugins.end());
   }
   addShaders(renderer_.get());
@@ -457,10 +461,11 @@ void Viewer::checkFiles() {
   if (!scripted() && std::chrono::duration<double>(now - lastPoll_).count() < kFilePollSeconds)
     return;
   lastPoll_ = now;
-  if (const auto changed = watcher_.changed()) {
-    std::cout << "changed: " << *changed << std::endl;
-    reload(false);
-  }
+  const std::vector<std::string> changed = watcher_.changed();
+  if (changed.empty()) return;
+  std::cout << "changed: " << join(changed, ", ") << std::endl;
+  if (std::find(changed.begin(), changed.end(), scenePath_) != changed.end()) sceneCache_.forget();
+  reload(false);
 }
 
 void Viewer::renderIfDue() {
@@ -479,6 +484,8 @@ void Viewer::renderIfDue() {
     }
   } catch (const InputError& e) {
     setError(e.what());
+  } catch (const std::exception& e) {
+    setError(std::string("internal error: ") + e.what());  // shown; the viewer goes on
   }
   dirty_ = false;
 }
