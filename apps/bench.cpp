@@ -68,7 +68,7 @@ std::vector<std::string> stringList(const nlohmann::json& j, const Where& at) {
 }
 
 std::string resolve(const std::string& file, const std::string& relative) {
-  if (relative.rfind("builtin:", 0) == 0 || fs::path(relative).is_absolute()) return relative;
+  if (isBuiltinSceneSpec(relative) || fs::path(relative).is_absolute()) return relative;
   return (fs::path(file).parent_path() / relative).lexically_normal().string();
 }
 

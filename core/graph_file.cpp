@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "scene.h"
 #include "text.h"
 
 namespace dof {
@@ -79,7 +80,7 @@ GraphFile parseGraphText(const std::string& text, const std::string& path) {
   if (doc.contains("description")) graph.description = requireString(doc, "description", where);
   if (doc.contains("scene")) {
     const auto scene = requireString(doc, "scene", where);
-    graph.scene = scene.rfind("builtin:", 0) == 0 ? scene : resolveAgainst(path, scene);
+    graph.scene = isBuiltinSceneSpec(scene) ? scene : resolveAgainst(path, scene);
   }
   for (const char* block : {"camera", "background"}) {
     if (!doc.contains(block)) continue;

@@ -17,10 +17,10 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
   GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry_);
   graph_ = compileGraph(std::move(file), registry_,
                         {request.size, context.info().maxTextureSize, !request.keepIntermediates});
-  const std::string sceneSpec = request.scene.value_or(graph_.file.scene.value_or("builtin:cubes"));
+  sceneSpec_ = request.scene.value_or(graph_.file.scene.value_or("builtin:cubes"));
   scene_ = request.sceneCache
-               ? request.sceneCache->load(sceneSpec, {request.cameraIndex})
-               : std::make_shared<const Scene>(loadScene(sceneSpec, {request.cameraIndex}));
+               ? request.sceneCache->load(sceneSpec_, {request.cameraIndex})
+               : std::make_shared<const Scene>(loadScene(sceneSpec_, {request.cameraIndex}));
   camera_ = resolveCamera(graph_.file.camera, *scene_, request.size, graph_.file.where());
   const Background background = resolveBackground(graph_.file.background, graph_.file.where());
   gpuScene_ = std::make_unique<GpuScene>(*scene_, background);

@@ -41,12 +41,15 @@ class Renderer {
   const Camera& camera() const { return camera_; }
   void setCamera(const Camera& camera) { camera_ = camera; }
   const Scene& scene() const { return *scene_; }
+  // The scene as named: --scene, else the graph's, else builtin:cubes.
+  const std::string& sceneSpec() const { return sceneSpec_; }
   ShaderLibrary& shaders() { return shaders_; }
   const ShaderLibrary& shaders() const { return shaders_; }
 
  private:
   PassRegistry registry_;
   CompiledGraph graph_;
+  std::string sceneSpec_;
   std::shared_ptr<const Scene> scene_;
   Camera camera_;
   ShaderLibrary shaders_;

@@ -56,9 +56,16 @@ void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>
   }
 }
 
+namespace {
+const std::string kBuiltinPrefix = "builtin:";
+}  // namespace
+
+bool isBuiltinSceneSpec(const std::string& spec) {
+  return spec.rfind(kBuiltinPrefix, 0) == 0;
+}
+
 Scene loadScene(const std::string& spec, const SceneLoadOptions& options) {
-  const std::string prefix = "builtin:";
-  if (spec.rfind(prefix, 0) == 0) return makeBuiltinScene(spec.substr(prefix.size()));
+  if (isBuiltinSceneSpec(spec)) return makeBuiltinScene(spec.substr(kBuiltinPrefix.size()));
   if (!std::filesystem::is_regular_file(spec)) throw InputError(spec + ": scene file not found");
   const auto ext = std::filesystem::path(spec).extension().string();
   if (ext != ".gltf" && ext != ".glb")

@@ -81,6 +81,7 @@ struct SceneLoadOptions {
 };
 
 // `spec` is a .gltf/.glb path or builtin:NAME. Throws InputError naming the file.
+bool isBuiltinSceneSpec(const std::string& spec);
 Scene loadScene(const std::string& spec, const SceneLoadOptions& options = {});
 Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options);
 // A .gltf (JSON) or .glb held in memory; `name` names it in messages. External files it

@@ -9,27 +9,15 @@
 #include <sstream>
 
 #include "run_command.h"
+#include "scratch_test.h"
 #include "test_paths.h"
 
 namespace dof::test {
 namespace {
 namespace fs = std::filesystem;
 
-std::string graph(const std::string& name) {
-  return sourceDir() + "/graphs/" + name;
-}
-
-class Cli : public ::testing::Test {
+class Cli : public ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = scratchDir(std::string("cli-") +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  }
   // Runs a render that must fail with exit 2 and `message`, and leave `out` as it was.
   void expectRenderFails(const std::string& args, const std::string& message,
                          const std::string& env = "") {
@@ -46,12 +34,11 @@ class Cli : public ::testing::Test {
       EXPECT_EQ(f.path().filename().string().rfind(".tmp-", 0), std::string::npos)
           << "left " << f.path();
   }
-  std::string dir_;
 };
 
 TEST_F(Cli, RendersAPng) {
   const std::string out = dir_ + "/sub/cubes.png";
-  const CommandResult r = dofgraph("render " + graph("pinhole.json") +
+  const CommandResult r = dofgraph("render " + graphFile("pinhole.json") +
                                    " --scene builtin:cubes --size 48x32 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + out + " (48x32)"), std::string::npos);
@@ -70,28 +57,28 @@ TEST_F(Cli, BadGraphFiles) {
             R"({"passes": [{"name": "f", "type": "forwrd"}], "outputs": ["f.color"]})"),
       "type.json: pass 'f': field 'type': unknown pass type 'forwrd' (did you mean 'forward'?)");
   expectRenderFails(dir_ + "/none.json", "none.json: cannot open file");
-  expectRenderFails(graph("pinhole.json") + " --set forward.ambient=-1",
+  expectRenderFails(graphFile("pinhole.json") + " --set forward.ambient=-1",
                     "pass 'forward': field 'ambient': value -1 is outside [0, 10]");
-  expectRenderFails(graph("pinhole.json") + " --set camera.f_number=0",
+  expectRenderFails(graphFile("pinhole.json") + " --set camera.f_number=0",
                     "field 'camera.f_number': must be > 0");
 }
 
 TEST_F(Cli, BadScenes) {
-  expectRenderFails(graph("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
+  expectRenderFails(graphFile("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
                     "missing.gltf: scene file not found");
-  expectRenderFails(graph("pinhole.json") + " --scene " + write("broken.gltf", "{\"asset\": 3"),
+  expectRenderFails(graphFile("pinhole.json") + " --scene " + write("broken.gltf", "{\"asset\": 3"),
                     "broken.gltf: cannot load glTF");
-  expectRenderFails(graph("pinhole.json") + " --scene builtin:nope",
+  expectRenderFails(graphFile("pinhole.json") + " --scene builtin:nope",
                     "builtin:nope: no such built-in scene");
 }
 
 TEST_F(Cli, BadCommandLine) {
-  expectRenderFails(graph("pinhole.json") + " --size 0x10", "--size 0x10: a size of zero");
-  expectRenderFails(graph("pinhole.json") + " --size 99999x64", "is outside 1..");
-  expectRenderFails(graph("pinhole.json") + " --size big", "--size big: expected WxH");
-  expectRenderFails(graph("pinhole.json") + " --set nothing", "expected PASS.PARAM=VALUE");
+  expectRenderFails(graphFile("pinhole.json") + " --size 0x10", "--size 0x10: a size of zero");
+  expectRenderFails(graphFile("pinhole.json") + " --size 99999x64", "is outside 1..");
+  expectRenderFails(graphFile("pinhole.json") + " --size big", "--size big: expected WxH");
+  expectRenderFails(graphFile("pinhole.json") + " --set nothing", "expected PASS.PARAM=VALUE");
   const CommandResult r =
-      dofgraph("render " + graph("pinhole.json") + " --out " + dir_ + "/x.tiff");
+      dofgraph("render " + graphFile("pinhole.json") + " --out " + dir_ + "/x.tiff");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("must end in .png, .exr or .pfm"), std::string::npos) << r.output;
   EXPECT_EQ(dofgraph("render --bogus").code, 2);
@@ -102,19 +89,20 @@ TEST_F(Cli, ViewChecksItsInputBeforeOpeningAWindow) {
   // No display is needed to refuse these: they are checked first, and exit 2.
   const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
   const std::string events = write("ev.txt", "wait 1\nclick left 3\n");
-  CommandResult r = dofgraph("view " + graph("pinhole.json") + " --events " + events, noDisplay);
+  CommandResult r =
+      dofgraph("view " + graphFile("pinhole.json") + " --events " + events, noDisplay);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("ev.txt:2: expected a pixel y"), std::string::npos) << r.output;
-  r = dofgraph("view " + graph("pinhole.json") + " --events " + dir_ + "/none.txt", noDisplay);
+  r = dofgraph("view " + graphFile("pinhole.json") + " --events " + dir_ + "/none.txt", noDisplay);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("none.txt: cannot read the events file"), std::string::npos);
-  r = dofgraph("view " + graph("pinhole.json") + " --screenshot " + dir_ + "/x.jpg", noDisplay);
+  r = dofgraph("view " + graphFile("pinhole.json") + " --screenshot " + dir_ + "/x.jpg", noDisplay);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("x.jpg: the screenshot is a .png"), std::string::npos) << r.output;
-  r = dofgraph("view " + graph("pinhole.json") + " --frames -1", noDisplay);
+  r = dofgraph("view " + graphFile("pinhole.json") + " --frames -1", noDisplay);
   EXPECT_EQ(r.code, 2);
   // Without a display: one line saying so, exit 1.
-  r = dofgraph("view " + graph("pinhole.json") + " --frames 1", noDisplay);
+  r = dofgraph("view " + graphFile("pinhole.json") + " --frames 1", noDisplay);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("dofgraph: view needs a display"), std::string::npos) << r.output;
   // The controls are in --help.
@@ -139,12 +127,12 @@ TEST_F(Cli, ShaderCompileErrorNamesFileAndLine) {
   std::ofstream outFile(shaders + "/forward.frag");
   for (const auto& l : lines) outFile << l << "\n";
   outFile.close();
-  expectRenderFails(graph("pinhole.json"),
+  expectRenderFails(graphFile("pinhole.json"),
                     "shaders/forward.frag:15:", "DOFGRAPH_SHADER_DIR=" + shaders);
 }
 
 TEST_F(Cli, ValidateDotPassesLens) {
-  const CommandResult v = dofgraph("validate " + graph("pinhole.json"));
+  const CommandResult v = dofgraph("validate " + graphFile("pinhole.json"));
   EXPECT_EQ(v.code, 0) << v.output;
   EXPECT_NE(v.output.find(": ok (1 passes, 1 live"), std::string::npos) << v.output;
 
@@ -179,8 +167,8 @@ namespace {
 
 TEST_F(Cli, CompareAndBench) {
   const std::string a = dir_ + "/a.pfm", b = dir_ + "/b.pfm";
-  ASSERT_EQ(dofgraph("render " + graph("pinhole.json") + " --size 32x32 --out " + a).code, 0);
-  ASSERT_EQ(dofgraph("render " + graph("pinhole.json") +
+  ASSERT_EQ(dofgraph("render " + graphFile("pinhole.json") + " --size 32x32 --out " + a).code, 0);
+  ASSERT_EQ(dofgraph("render " + graphFile("pinhole.json") +
                      " --size 32x32 --set camera.exposure_ev=1 --out " + b)
                 .code,
             0);
@@ -197,13 +185,13 @@ TEST_F(Cli, CompareAndBench) {
   // A tiny bench: its reference is cached, and a configuration equal to it measures inf dB.
   const std::string bench = write("tiny.json", R"({"name": "tiny", "size": [32, 32], "repeats": 1,
     "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
-                                                   graph("accumulation.json") +
+                                                   graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]},
     "scenes": [{"name": "cubes", "scene": "builtin:cubes"}],
     "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
-                                                   graph("ppll_dof.json") + R"("},
+                                                   graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
-                                                   graph("accumulation.json") +
+                                                   graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]}]})");
   const std::string out = dir_ + "/bench", cache = dir_ + "/cache";
   const CommandResult run = dofgraph("bench " + bench + " --out-dir " + out + " --cache " + cache);

@@ -15,6 +15,7 @@
 #include "renderer.h"
 #include "resource_view.h"
 #include "run_command.h"
+#include "scratch_test.h"
 #include "test_paths.h"
 
 namespace dof::test {
@@ -54,35 +55,21 @@ Png fromImage(const ImageF& image) {
   return {image.width, image.height, encodeSrgb8(image)};
 }
 
-std::string graph(const std::string& name) {
-  return sourceDir() + "/graphs/" + name;
-}
-
-class Viewer : public ::testing::Test {
+class Viewer : public ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = scratchDir(std::string("viewer-") +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  }
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
   // `dofgraph view ARGS` run from the scratch directory.
   CommandResult view(const std::string& args, const std::string& env = "") {
     return runCommand("cd " + dir_ + " && " + env + " " + dofgraphExe() + " view " + args);
   }
-  std::string dir_;
 };
 
 TEST_F(Viewer, ShowsWhatRenderWrites) {
   for (const std::string g : {"pinhole.json", "ppll_dof.json"}) {
     const CommandResult v =
-        view(graph(g) + " --size 96x80 --frames 2 --screenshot " + path("view.png"));
+        view(graphFile(g) + " --size 96x80 --frames 2 --screenshot " + path("view.png"));
     ASSERT_EQ(v.code, 0) << v.output;
     const CommandResult r =
-        dofgraph("render " + graph(g) + " --size 96x80 --out " + path("render.png"));
+        dofgraph("render " + graphFile(g) + " --size 96x80 --out " + path("render.png"));
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_LE(largestStep(readPng(path("view.png")), readPng(path("render.png"))), 1) << g;
     EXPECT_NE(v.output.find("2 frames, 1 graph runs"), std::string::npos) << v.output;
@@ -104,7 +91,7 @@ TEST_F(Viewer, ABadGraphAtTheStartFailsAsRenderDoes) {
 
 TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
   // The nearest surface away from the border, from the graph's own depth rendered headless.
-  RenderRequest request{graph("ppll_dof.json"), "builtin:cubes", {128, 128}, {}, 0, true};
+  RenderRequest request{graphFile("ppll_dof.json"), "builtin:cubes", {128, 128}, {}, 0, true};
   Renderer headless(request, gl());
   headless.render();
   const CompiledGraph& g = headless.graph();
@@ -125,7 +112,7 @@ TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
       write("focus.txt", "wait 1\nscreenshot " + path("before.png") + "\nclick right " +
                              std::to_string(nearest.x) + " " + std::to_string(nearest.y) +
                              "\nwait 2\nscreenshot " + path("after.png") + "\nquit\n");
-  const CommandResult v = view(graph("ppll_dof.json") + " --size 128x128 --events " + events);
+  const CommandResult v = view(graphFile("ppll_dof.json") + " --size 128x128 --events " + events);
   ASSERT_EQ(v.code, 0) << v.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
@@ -157,14 +144,14 @@ TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
                            "\nkey Tab\nkey Tab\nwait 1\nscreenshot " + path("occlusion.png") +
                            "\nkey shift+Tab\nkey shift+Tab\nkey shift+Tab\nwait 1\nscreenshot " +
                            path("output.png") + "\nquit\n");
-  const CommandResult v = view(graph("ppll_dof.json") + " --size 96x96 --events " + events);
+  const CommandResult v = view(graphFile("ppll_dof.json") + " --size 96x96 --events " + events);
   ASSERT_EQ(v.code, 0) << v.output;
   EXPECT_NE(v.output.find("showing depth.linear_depth: r32f, false colour "), std::string::npos)
       << v.output;
   EXPECT_NE(v.output.find("showing occlusion.occlusion: r32f, false colour "), std::string::npos);
   EXPECT_NE(v.output.find("showing normalize.color: rgba32f"), std::string::npos);
 
-  RenderRequest request{graph("ppll_dof.json"), std::nullopt, {96, 96}, {}, 0, true};
+  RenderRequest request{graphFile("ppll_dof.json"), std::nullopt, {96, 96}, {}, 0, true};
   Renderer headless(request, gl());
   headless.render();
   const CompiledGraph& g = headless.graph();
@@ -187,7 +174,7 @@ TEST_F(Viewer, OrbitChangesTheViewAndResetReturnsToTheFile) {
                              "\nscroll 2\ndrag middle 30 30 40 50\nkey ]\nkey =\nkey b\nkey r\n"
                              "wait 1\nscreenshot " +
                              path("reset.png") + "\nkey p\nquit\n");
-  const CommandResult v = view(graph("pinhole.json") + " --size 80x80 --events " + events);
+  const CommandResult v = view(graphFile("pinhole.json") + " --size 80x80 --events " + events);
   ASSERT_EQ(v.code, 0) << v.output;
   const Png start = readPng(path("start.png"));
   EXPECT_GT(largestStep(start, readPng(path("orbited.png"))), 32);
@@ -207,12 +194,12 @@ TEST_F(Viewer, AHeldDragRendersAtHalfSizeAndTheReleaseAtFullSize) {
                             "\nrelease left 60 40\nwait 1\nscreenshot " + path("released.png") +
                             "\nquit\n");
   const CommandResult held =
-      view(graph("ppll_dof.json") + " --size 96x96 --preview-ms 0 --events " + events);
+      view(graphFile("ppll_dof.json") + " --size 96x96 --preview-ms 0 --events " + events);
   ASSERT_EQ(held.code, 0) << held.output;
   EXPECT_NE(held.output.find("graph runs (1 at preview size)"), std::string::npos) << held.output;
   const std::string plain = write(
       "plain.txt", "drag left 20 40 60 40\nwait 1\nscreenshot " + path("plain.png") + "\nquit\n");
-  const CommandResult direct = view(graph("ppll_dof.json") + " --size 96x96 --events " + plain);
+  const CommandResult direct = view(graphFile("ppll_dof.json") + " --size 96x96 --events " + plain);
   ASSERT_EQ(direct.code, 0) << direct.output;
   EXPECT_EQ(direct.output.find("preview size"), std::string::npos) << direct.output;
 
@@ -247,17 +234,17 @@ TEST_F(Viewer, AccumulationRefinesAFewSamplesAFrame) {
   // 24 samples, 4 a run: the run at start and the first frame's hold 8, and after five
   // frames all 24 are in, as render makes them.
   const std::string set = " --set accumulation.samples=24 --set accumulation.progress=false";
-  const CommandResult early = view(graph("accumulation.json") + " --size 64x64 --frames 1" + set +
-                                   " --screenshot " + path("early.png"));
+  const CommandResult early = view(graphFile("accumulation.json") + " --size 64x64 --frames 1" +
+                                   set + " --screenshot " + path("early.png"));
   ASSERT_EQ(early.code, 0) << early.output;
-  const CommandResult done = view(graph("accumulation.json") + " --size 64x64 --frames 8" + set +
-                                  " --screenshot " + path("done.png"));
+  const CommandResult done = view(graphFile("accumulation.json") + " --size 64x64 --frames 8" +
+                                  set + " --screenshot " + path("done.png"));
   ASSERT_EQ(done.code, 0) << done.output;
   // 6 runs for all 24 samples: the frames after them cost nothing.
   EXPECT_NE(early.output.find("1 frames, 2 graph runs"), std::string::npos) << early.output;
   EXPECT_NE(done.output.find("8 frames, 6 graph runs"), std::string::npos) << done.output;
-  const CommandResult r = dofgraph("render " + graph("accumulation.json") + " --size 64x64" + set +
-                                   " --out " + path("render.png"));
+  const CommandResult r = dofgraph("render " + graphFile("accumulation.json") + " --size 64x64" +
+                                   set + " --out " + path("render.png"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_LE(largestStep(readPng(path("done.png")), readPng(path("render.png"))), 1);
   EXPECT_GT(largestStep(readPng(path("early.png")), readPng(path("render.png"))), 4);
@@ -286,7 +273,7 @@ void replaceIn(const std::string& file, const std::string& from, const std::stri
 TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
   const std::string shaders = path("shaders");
   fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
-  fs::copy(graph("ppll_dof.json"), path("g.json"));
+  fs::copy(graphFile("ppll_dof.json"), path("g.json"));
   std::string script;
   for (int step = 1; step <= 5; ++step) {
     if (step > 1) script += "wait-file " + path("edit" + std::to_string(step)) + "\nwait 3\n";

@@ -67,17 +67,12 @@ void addQuad(std::vector<Vertex>& out, glm::vec2 lo, glm::vec2 hi, glm::u8vec4 c
 
 }  // namespace
 
-int Overlay::height(const std::vector<std::string>& lines, glm::ivec2 framebuffer, float scale) {
-  const size_t n = layOut(lines, float(framebuffer.x), scale).size();
-  return static_cast<int>(n * kLineHeight * scale + 2 * kMargin);
-}
-
 void Overlay::draw(const std::vector<std::string>& lines, glm::u8vec4 colour, Corner corner,
                    glm::ivec2 framebuffer, float scale) {
   const std::vector<Row> rows = layOut(lines, float(framebuffer.x), scale);
   if (rows.empty()) return;
-  const float boxHeight = float(height(lines, framebuffer, scale));
-  const float top = corner == Corner::TopLeft ? 0.0f : float(framebuffer.y) - boxHeight;
+  const float box = float(rows.size()) * kLineHeight * scale + 2 * kMargin;
+  const float top = corner == Corner::TopLeft ? 0.0f : float(framebuffer.y) - box;
   float column = 0.0f, widest = 0.0f;
   for (const auto& row : rows)
     if (!row.second.empty()) column = std::max(column, (textWidth(row.first) + 8.0f) * scale);
@@ -86,8 +81,8 @@ void Overlay::draw(const std::vector<std::string>& lines, glm::u8vec4 colour, Co
                                                  : column + textWidth(row.second) * scale);
 
   std::vector<Vertex> vertices;
-  addQuad(vertices, {0.0f, top},
-          {std::min(widest + 2 * kMargin, float(framebuffer.x)), top + boxHeight}, {0, 0, 0, 190});
+  addQuad(vertices, {0.0f, top}, {std::min(widest + 2 * kMargin, float(framebuffer.x)), top + box},
+          {0, 0, 0, 190});
   // stb_easy_font writes quads of {x, y, z, rgba8}; each becomes two triangles.
   struct FontVertex {
     float x, y, z;

@@ -20,8 +20,6 @@ class Overlay {
   // tab splits a line in two columns, the second aligned over all lines.
   void draw(const std::vector<std::string>& lines, glm::u8vec4 colour, Corner corner,
             glm::ivec2 framebuffer, float scale);
-  // The pixel rows a draw of these lines covers, from its corner's edge.
-  static int height(const std::vector<std::string>& lines, glm::ivec2 framebuffer, float scale);
 
  private:
   ShaderLibrary& shaders_;

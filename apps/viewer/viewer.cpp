@@ -28,6 +28,15 @@ constexpr double kFilePollSeconds = 0.25;
 constexpr double kWaitFileSeconds = 60.0;
 constexpr double kOrbitRadPerPixel = 0.008;
 
+// 8-bit RGBA rows in the other order: top-down to GL's bottom-up, and back.
+std::vector<uint8_t> flippedRows(const std::vector<uint8_t>& rgba, int width, int height) {
+  std::vector<uint8_t> flipped(rgba.size());
+  const size_t row = static_cast<size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&rgba[static_cast<size_t>(height - 1 - y) * row], row, &flipped[y * row]);
+  return flipped;
+}
+
 std::string fixed(double v, int decimals) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(decimals) << v;
@@ -83,9 +92,12 @@ class Viewer {
   void watchFiles(const Renderer* failed);
   void checkFiles();
   void renderIfDue();
+  // A progressive pass has more to add to what is shown (a preview shows nothing to add to).
+  bool refining() const;
   bool previewDue() const;
   double runMilliseconds() const;
-  void renderPreview();
+  // False where no preview can be built: the full size renders instead.
+  bool renderPreview();
   void showResource(size_t index);
   void refreshDisplay();
   void show(TextureDisplay display);
@@ -95,7 +107,9 @@ class Viewer {
   void setError(const std::string& message);
   void updateTitle();
   glm::ivec2 framebufferSize() const;
-  // The pixel under the cursor of an image `size` big stretched over the window.
+  // A window position (or move) in the pixels of an image `size` big stretched over it.
+  glm::dvec2 toImage(glm::dvec2 window, glm::ivec2 size) const;
+  // The pixel under the cursor of such an image.
   glm::ivec2 pixelUnder(glm::dvec2 cursor, glm::ivec2 size) const;
 
   ViewOptions options_;
@@ -178,8 +192,7 @@ int Viewer::run() {
   GLFWwindow* w = window_->window();
   int frame = 0;
   while (!quit_ && !glfwWindowShouldClose(w)) {
-    const bool refining = renderer_->executor().refinement().unfinished();
-    if (dirty_ || refining || scripted())
+    if (dirty_ || refining() || scripted())
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(kFilePollSeconds);
@@ -234,10 +247,8 @@ void Viewer::onCursor(glm::dvec2 position) {
   if (dragButton_ < 0 || delta == glm::dvec2(0.0)) return;
   edits_.placement = true;
   if (dragPans_) {
-    int ww = 0, wh = 0;
-    glfwGetWindowSize(window_->window(), &ww, &wh);
-    const glm::dvec2 pixels = delta * glm::dvec2(options_.request.size) / glm::dvec2(ww, wh);
-    cameraChanged(pan(camera_, pixels, options_.request.size), "");
+    const glm::ivec2 size = options_.request.size;
+    cameraChanged(pan(camera_, toImage(delta, size), size), "");
   } else {
     cameraChanged(orbit(camera_, -delta.x * kOrbitRadPerPixel, delta.y * kOrbitRadPerPixel), "");
   }
@@ -343,7 +354,7 @@ void Viewer::playScript() {
       if (waitFileSince_ == Clock::time_point{}) waitFileSince_ = Clock::now();
       if (std::chrono::duration<double>(Clock::now() - waitFileSince_).count() > kWaitFileSeconds)
         throw InputError(options_.eventsPath + ":" + std::to_string(e.line) + ": " + e.path +
-                         " did not appear within 60 s");
+                         " did not appear within " + formatNumber(kWaitFileSeconds) + " s");
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       return;
     }
@@ -444,8 +455,8 @@ void Viewer::watchFiles(const Renderer* failed) {
   };
   if (renderer_) {
     const GraphFile& file = renderer_->graph().file;
-    const std::string scene = options_.request.scene.value_or(file.scene.value_or("builtin:"));
-    scenePath_ = scene.rfind("builtin:", 0) == 0 ? "" : scene;
+    const std::string& scene = renderer_->sceneSpec();
+    scenePath_ = isBuiltinSceneSpec(scene) ? "" : scene;
     if (!scenePath_.empty()) paths.push_back(scenePath_);
     paths.insert(paths.end(), file.plugins.begin(), file.plugins.end());
   }
@@ -469,12 +480,10 @@ void Viewer::checkFiles() {
 }
 
 void Viewer::renderIfDue() {
-  const bool refining = !previewShown_ && renderer_->executor().refinement().unfinished();
-  if (!dirty_ && !refining) return;
+  if (!dirty_ && !refining()) return;
   try {
-    if (dirty_ && previewDue()) {
-      renderPreview();
-    } else {
+    const bool previewed = dirty_ && previewDue() && renderPreview();
+    if (!previewed) {
       renderer_->setCamera(camera_);
       ++runs_;
       renderer_->render(true, dirty_ ? RunKind::ProgressiveStart : RunKind::ProgressiveContinue);
@@ -490,12 +499,16 @@ void Viewer::renderIfDue() {
   dirty_ = false;
 }
 
+bool Viewer::refining() const {
+  return !previewShown_ && renderer_->executor().refinement().unfinished();
+}
+
 bool Viewer::previewDue() const {
   return dragButton_ >= 0 && views_[shown_].output && !previewFailed_ && options_.previewMs >= 0 &&
          lastRunMs_ > options_.previewMs;
 }
 
-void Viewer::renderPreview() {
+bool Viewer::renderPreview() {
   if (!preview_) {
     RenderRequest half = options_.request;
     half.size = glm::max(half.size / 2, glm::ivec2(1));
@@ -503,12 +516,9 @@ void Viewer::renderPreview() {
     try {
       preview_ = std::make_unique<Renderer>(half, *window_);
     } catch (const std::exception& e) {
-      previewFailed_ = true;  // full size then, as without a preview
+      previewFailed_ = true;
       std::cerr << "dofgraph: no half-size preview: " << e.what() << std::endl;
-      renderer_->setCamera(camera_);
-      ++runs_;
-      renderer_->render(true, RunKind::ProgressiveStart);
-      return refreshDisplay();
+      return false;
     }
   }
   preview_->setCamera(camera_);
@@ -519,6 +529,7 @@ void Viewer::renderPreview() {
   TextureDisplay d = displayTexture(preview_->output(), Format::RGBA32F, true);
   d.legend += ", preview at half size";
   show(std::move(d));
+  return true;
 }
 
 double Viewer::runMilliseconds() const {
@@ -546,12 +557,7 @@ void Viewer::show(TextureDisplay display) {
     displayTexture_ = createTexture2D(GL_RGBA8, w, h);
     displaySize_ = {w, h};
   }
-  // GL's rows go bottom-up.
-  const std::vector<uint8_t> bytes = encodeSrgb8(display_.image);
-  std::vector<uint8_t> flipped(bytes.size());
-  const size_t row = static_cast<size_t>(w) * 4;
-  for (int y = 0; y < h; ++y)
-    std::copy_n(&bytes[static_cast<size_t>(h - 1 - y) * row], row, &flipped[y * row]);
+  const std::vector<uint8_t> flipped = flippedRows(encodeSrgb8(display_.image), w, h);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(displayTexture_.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE,
                       flipped.data());
@@ -564,11 +570,14 @@ glm::ivec2 Viewer::framebufferSize() const {
   return {w, h};
 }
 
-glm::ivec2 Viewer::pixelUnder(glm::dvec2 cursor, glm::ivec2 size) const {
+glm::dvec2 Viewer::toImage(glm::dvec2 window, glm::ivec2 size) const {
   int ww = 0, wh = 0;
   glfwGetWindowSize(window_->window(), &ww, &wh);
-  const glm::dvec2 p = cursor * glm::dvec2(size) / glm::dvec2(std::max(ww, 1), std::max(wh, 1));
-  return glm::clamp(glm::ivec2(glm::floor(p)), glm::ivec2(0), size - 1);
+  return window * glm::dvec2(size) / glm::dvec2(std::max(ww, 1), std::max(wh, 1));
+}
+
+glm::ivec2 Viewer::pixelUnder(glm::dvec2 cursor, glm::ivec2 size) const {
+  return glm::clamp(glm::ivec2(glm::floor(toImage(cursor, size))), glm::ivec2(0), size - 1);
 }
 
 void Viewer::drawFrame() {
@@ -599,10 +608,7 @@ void Viewer::saveWindow(const std::string& path) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
   glReadPixels(0, 0, fb.x, fb.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  std::vector<uint8_t> topDown(pixels.size());
-  const size_t row = static_cast<size_t>(fb.x) * 4;
-  for (int y = 0; y < fb.y; ++y)
-    std::copy_n(&pixels[static_cast<size_t>(fb.y - 1 - y) * row], row, &topDown[y * row]);
+  std::vector<uint8_t> topDown = flippedRows(pixels, fb.x, fb.y);
   for (size_t i = 3; i < topDown.size(); i += 4) topDown[i] = 255;  // a window is opaque
   writePng8(path, fb.x, fb.y, topDown);
   std::cout << "saved " << path << std::endl;

@@ -14,6 +14,10 @@ inline std::string binaryDir() {
 inline std::string dofgraphExe() {
   return DOFGRAPH_BINARY_DIR "/dofgraph";
 }
+// A graph file of the source tree's graphs/.
+inline std::string graphFile(const std::string& name) {
+  return DOFGRAPH_SOURCE_DIR "/graphs/" + name;
+}
 inline std::string assetDir() {
   return DOFGRAPH_SOURCE_DIR "/../shared/assets";
 }
