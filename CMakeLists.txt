@@ -56,3 +56,23 @@ add_subdirectory(apps)
 
 enable_testing()
 add_subdirectory(tests)
+
+# `cmake --install` puts the program, its shaders, the core library, the headers a pass needs
+# and a CMake package under the prefix: find_package(dofgraph) then builds a plugin elsewhere
+# (docs/adding_a_pass.md; tests/out_of_tree_plugin.sh proves it).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS dofgraph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dofgraph/shaders)
+install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dofgraph
+        FILES_MATCHING PATTERN "*.h")
+install(TARGETS dofgraph_core EXPORT dofgraphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(DOFGRAPH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dofgraph)
+install(EXPORT dofgraphTargets NAMESPACE dofgraph:: DESTINATION ${DOFGRAPH_CMAKE_DIR})
+set_target_properties(dofgraph_core PROPERTIES EXPORT_NAME core)
+configure_package_config_file(cmake/dofgraphConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/dofgraphConfig.cmake INSTALL_DESTINATION ${DOFGRAPH_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/dofgraphConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/dofgraphConfig.cmake ${CMAKE_BINARY_DIR}/dofgraphConfigVersion.cmake
+        DESTINATION ${DOFGRAPH_CMAKE_DIR})

@@ -8,8 +8,12 @@ add_library(dofgraph_viewer STATIC
   viewer/resource_view.cpp
   viewer/title.cpp
   viewer/viewer.cpp
+  viewer/viewer_display.cpp
+  viewer/viewer_input.cpp
+  viewer/viewer_runs.cpp
+  viewer/window_context.cpp
 )
-target_include_directories(dofgraph_viewer PUBLIC viewer)
+target_include_directories(dofgraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
 

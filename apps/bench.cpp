@@ -14,11 +14,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "error.h"
-#include "metrics.h"
+#include "base/error.h"
+#include "base/text.h"
+#include "graph/renderer.h"
+#include "image/metrics.h"
 #include "plot.h"
-#include "renderer.h"
-#include "text.h"
 
 namespace dof {
 namespace {

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <regex>
 
-#include "error.h"
-#include "plugin_loader.h"
-#include "renderer.h"
-#include "text.h"
+#include "base/error.h"
+#include "base/text.h"
+#include "graph/plugin_loader.h"
+#include "graph/renderer.h"
 
 namespace dof {
 

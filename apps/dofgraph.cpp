@@ -6,14 +6,14 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/error.h"
+#include "base/text.h"
 #include "bench.h"
 #include "cli_support.h"
-#include "controls.h"
-#include "error.h"
-#include "metrics.h"
-#include "renderer.h"
-#include "text.h"
-#include "viewer.h"
+#include "graph/renderer.h"
+#include "image/metrics.h"
+#include "viewer/controls.h"
+#include "viewer/viewer.h"
 
 namespace dof {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "metrics.h"
+#include "image/metrics.h"
 
 namespace dof {
 namespace {

@@ -1,30 +1,32 @@
+# The core, in named parts (each folder's README says what it owns and what it may include):
+# base < image < gl < lens < scene < graph. tests/check_include_layers.py keeps includes
+# running downward only.
 add_library(dofgraph_core STATIC
-  aperture_samples.cpp
-  context_egl.cpp
-  context_glfw.cpp
-  executor.cpp
-  gpu_scene.cpp
-  graph.cpp
-  graph_file.cpp
-  image_io.cpp
-  lens.cpp
-  metrics.cpp
-  params.cpp
-  plugin_loader.cpp
-  psf.cpp
-  renderer.cpp
-  registry.cpp
-  resources.cpp
-  scene.cpp
-  scene_builtin.cpp
-  scene_gltf.cpp
-  shader.cpp
-  text.cpp
-  view_settings.cpp
+  base/text.cpp
+  image/image_io.cpp
+  image/metrics.cpp
+  gl/context_egl.cpp
+  gl/shader.cpp
+  lens/lens.cpp
+  scene/gpu_scene.cpp
+  scene/scene.cpp
+  scene/scene_builtin.cpp
+  scene/scene_gltf.cpp
+  scene/view_settings.cpp
+  graph/executor.cpp
+  graph/graph.cpp
+  graph/graph_file.cpp
+  graph/params.cpp
+  graph/plugin_loader.cpp
+  graph/registry.cpp
+  graph/renderer.cpp
+  graph/resources.cpp
 )
-target_include_directories(dofgraph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(dofgraph::core ALIAS dofgraph_core)
+target_include_directories(dofgraph_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dofgraph>)
 target_compile_definitions(dofgraph_core PRIVATE DOFGRAPH_SHADER_DIR="${DOFGRAPH_SHADER_DIR}")
 target_compile_options(dofgraph_core PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_core
   PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL PkgConfig::GLFW PkgConfig::STB TinyGLTF::TinyGLTF tinyexr::tinyexr ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyexr::tinyexr ${CMAKE_DL_LIBS})

@@ -1,25 +1,23 @@
-# Built-in passes: an OBJECT library, so each file's self-registration is linked in.
+# Built-in passes, one folder a pass type (passes/<type>/), shared helpers in passes/shared/.
+# An OBJECT library, so each file's self-registration is linked in.
 add_library(dofgraph_passes OBJECT
-  accumulation_pass.cpp
-  depth_pass.cpp
-  forward_pass.cpp
-  image_splats_pass.cpp
-  normalize_pass.cpp
-  occlusion_pass.cpp
-  ppll_build_pass.cpp
-  ppll_sort_pass.cpp
-  psf_pass.cpp
-  splat_pass.cpp
+  accumulation/accumulation_pass.cpp
+  accumulation/aperture_samples.cpp
+  depth/depth_pass.cpp
+  forward/forward_pass.cpp
+  image_splats/image_splats_pass.cpp
+  normalize/normalize_pass.cpp
+  occlusion/occlusion_pass.cpp
+  ppll_build/ppll_build_pass.cpp
+  ppll_sort/ppll_sort_pass.cpp
+  psf/psf.cpp
+  psf/psf_pass.cpp
+  splat/splat_pass.cpp
 )
+target_include_directories(dofgraph_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_passes PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_passes PUBLIC dofgraph_core)
 
-# The sample plugin: a shared library with one C entry point (core/plugin_api.h).
-add_library(dofgraph_exposure_plugin MODULE exposure_plugin/exposure_plugin.cpp)
-set_target_properties(dofgraph_exposure_plugin PROPERTIES
-  PREFIX "" OUTPUT_NAME exposure_plugin
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins
-  CXX_VISIBILITY_PRESET hidden)
-target_include_directories(dofgraph_exposure_plugin PRIVATE ${CMAKE_SOURCE_DIR}/core)
-target_compile_options(dofgraph_exposure_plugin PRIVATE ${DOFGRAPH_WARNINGS})
-target_link_libraries(dofgraph_exposure_plugin PRIVATE PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json)
+# The sample plugin builds here and, unchanged, as a project of its own against an installed
+# dofgraph (docs/adding_a_pass.md).
+add_subdirectory(exposure)

@@ -5,17 +5,17 @@ add_library(dofgraph_test_support STATIC
   support/gl_environment.cpp
   support/pass_harness.cpp
   support/ppll_stack.cpp
+  support/render_helpers.cpp
   support/run_command.cpp
   support/test_scenes.cpp
 )
-target_include_directories(dofgraph_test_support PUBLIC support)
+target_include_directories(dofgraph_test_support PUBLIC support ${CMAKE_SOURCE_DIR}/passes)
 target_compile_definitions(dofgraph_test_support PUBLIC
   DOFGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DOFGRAPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_compile_options(dofgraph_test_support PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_test_support PUBLIC dofgraph_core GTest::gtest)
 
 add_executable(dofgraph_tests
-  accumulation_pass_test.cpp
   camera_controls_test.cpp
   cli_test.cpp
   dof_graphs_test.cpp
@@ -27,32 +27,45 @@ add_executable(dofgraph_tests
   graph_validation_test.cpp
   lens_test.cpp
   metrics_test.cpp
-  normalize_pass_test.cpp
-  occlusion_pass_test.cpp
   pinhole_render_test.cpp
   plugin_test.cpp
-  ppll_build_pass_test.cpp
-  ppll_sort_pass_test.cpp
-  psf_pass_test.cpp
   resource_view_test.cpp
-  splat_pass_test.cpp
+  shader_library_test.cpp
   title_test.cpp
+  # One suite a pass type, named after it (passes/<type>/, shaders/<type>/).
+  passes/accumulation_test.cpp
+  passes/depth_test.cpp
+  passes/exposure_test.cpp
+  passes/forward_test.cpp
+  passes/image_splats_test.cpp
+  passes/normalize_test.cpp
+  passes/occlusion_test.cpp
+  passes/ppll_build_test.cpp
+  passes/ppll_sort_test.cpp
+  passes/psf_test.cpp
+  passes/splat_test.cpp
 )
 target_compile_options(dofgraph_tests PRIVATE ${DOFGRAPH_WARNINGS})
 # The passes link directly: an OBJECT library's self-registering files reach only its direct users.
 target_link_libraries(dofgraph_tests PRIVATE dofgraph_passes dofgraph_viewer dofgraph_test_support PkgConfig::STB PkgConfig::GLFW GTest::gtest_main)
-add_dependencies(dofgraph_tests dofgraph dofgraph_exposure_plugin)
+add_dependencies(dofgraph_tests dofgraph exposure_plugin)
 gtest_discover_tests(dofgraph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Plugins that are wrong on purpose, for the loader's error messages.
-foreach(plugin no_entry_plugin wrong_version_plugin)
+foreach(plugin no_entry_plugin wrong_version_plugin missing_shaders_plugin)
   add_library(${plugin} MODULE plugins/${plugin}.cpp)
   set_target_properties(${plugin} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins
                                              CXX_VISIBILITY_PRESET hidden)
-  target_include_directories(${plugin} PRIVATE ${CMAKE_SOURCE_DIR}/core)
+  target_link_libraries(${plugin} PRIVATE dofgraph_core)
   add_dependencies(dofgraph_tests ${plugin})
 endforeach()
 
+# Includes run downward only: base < image < gl < lens < scene < graph < passes < apps.
+add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_include_layers.py ${CMAKE_SOURCE_DIR})
+# A plugin built outside the tree against an installed dofgraph, and rendered with it.
+add_test(NAME out_of_tree_plugin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 300)
 add_test(NAME graph_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_graph_schema.py ${CMAKE_SOURCE_DIR})
 
 # Fuzzers (clang, libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer): configure a

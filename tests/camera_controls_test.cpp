@@ -5,7 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "camera_controls.h"
+#include "viewer/camera_controls.h"
 
 namespace dof::test {
 namespace {

@@ -116,19 +116,19 @@ TEST_F(Cli, ViewChecksItsInputBeforeOpeningAWindow) {
 TEST_F(Cli, ShaderCompileErrorNamesFileAndLine) {
   const std::string shaders = dir_ + "/shaders";
   fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
-  std::ifstream in(shaders + "/forward.frag");
+  std::ifstream in(shaders + "/forward/shade.frag");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   in.close();
-  // Line 15 of forward.frag becomes a type error.
+  // Line 15 of forward/shade.frag becomes a type error.
   std::vector<std::string> lines;
   std::istringstream ss(text);
   for (std::string l; std::getline(ss, l);) lines.push_back(l);
   lines.insert(lines.begin() + 14, "  float broken = vec3(1.0);");
-  std::ofstream outFile(shaders + "/forward.frag");
+  std::ofstream outFile(shaders + "/forward/shade.frag");
   for (const auto& l : lines) outFile << l << "\n";
   outFile.close();
   expectRenderFails(graphFile("pinhole.json"),
-                    "shaders/forward.frag:15:", "DOFGRAPH_SHADER_DIR=" + shaders);
+                    "shaders/forward/shade.frag:15:", "DOFGRAPH_SHADER_DIR=" + shaders);
 }
 
 TEST_F(Cli, ValidateDotPassesLens) {

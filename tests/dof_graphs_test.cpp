@@ -5,20 +5,15 @@
 #include <iostream>
 
 #include "gl_environment.h"
-#include "metrics.h"
-#include "renderer.h"
-#include "test_paths.h"
+#include "graph/renderer.h"
+#include "image/metrics.h"
+#include "render_helpers.h"
 
 namespace dof::test {
 namespace {
 
 RenderRequest plant(const std::string& graph) {
-  RenderRequest r;
-  r.graphPath = sourceDir() + "/graphs/" + graph;
-  r.scene = "builtin:plant";
-  r.size = {256, 256};
-  r.keepIntermediates = true;
-  return r;
+  return inspectableRequest(graph, "builtin:plant", {256, 256});
 }
 
 TEST(DofGraphs, PpllDiffersFromSingleLayerWhereForegroundTurnsSeeThrough) {
@@ -93,14 +88,7 @@ class PpllAgainstReference : public ::testing::TestWithParam<Floor> {};
 
 ImageF renderAt(const std::string& graph, const std::string& scene,
                 std::vector<std::string> overrides = {}) {
-  RenderRequest r;
-  r.graphPath = sourceDir() + "/graphs/" + graph;
-  r.scene = scene;
-  r.size = {192, 192};
-  r.overrides = std::move(overrides);
-  Renderer renderer(r, gl());
-  renderer.render();
-  return renderer.output();
+  return renderOnce(graphRequest(graph, scene, {192, 192}, std::move(overrides)));
 }
 
 TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {

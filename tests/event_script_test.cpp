@@ -3,8 +3,9 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
-#include "error.h"
-#include "event_script.h"
+#include "base/error.h"
+#include "input_error.h"
+#include "viewer/event_script.h"
 
 namespace dof::test {
 namespace {
@@ -13,12 +14,7 @@ using viewer::Action;
 using viewer::ScriptEvent;
 
 std::string parseError(const std::string& text) {
-  try {
-    viewer::parseEventScript(text, "ev.txt");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return inputErrorOf([&] { viewer::parseEventScript(text, "ev.txt"); });
 }
 
 TEST(EventScript, EveryEventParses) {

@@ -7,10 +7,12 @@
 #include <fstream>
 
 #include "gl_environment.h"
-#include "image_io.h"
-#include "lens_uniforms.h"
+#include "graph/renderer.h"
+#include "image/image_io.h"
+#include "image/metrics.h"
+#include "lens/lens_uniforms.h"
 #include "pass_harness.h"
-#include "renderer.h"
+#include "render_helpers.h"
 #include "test_paths.h"
 #include "test_scenes.h"
 
@@ -30,17 +32,6 @@ const std::vector<DofGraph>& dofGraphs() {
       {"accumulation.json",
        {"accumulation.samples=8", "accumulation.jitter=false", "accumulation.progress=false"}}};
   return graphs;
-}
-
-RenderRequest request(const std::string& graph, const std::string& scene, glm::ivec2 size,
-                      std::vector<std::string> overrides) {
-  RenderRequest r;
-  r.graphPath = sourceDir() + "/graphs/" + graph;
-  r.scene = scene;
-  r.size = size;
-  r.overrides = std::move(overrides);
-  r.keepIntermediates = true;
-  return r;
 }
 
 std::vector<std::string> with(const DofGraph& g, std::vector<std::string> more) {
@@ -70,20 +61,15 @@ TEST(Extremes, PinholeLimitReproducesThePinholeRender) {
   // f/1e6: the aperture closes to 0.05 µm. 67×33 is no multiple of the 8×8 work groups: the
   // last row and column must come out as exactly as the rest.
   const glm::ivec2 size(67, 33);
-  Renderer pinhole(request("pinhole.json", "builtin:cubes", size, {}), gl());
+  Renderer pinhole(inspectableRequest("pinhole.json", "builtin:cubes", size, {}), gl());
   pinhole.render();
   const ImageF expected = pinhole.output();
   for (const auto& g : dofGraphs()) {
-    Renderer dof(request(g.file, "builtin:cubes", size, with(g, {"camera.f_number=1e6"})), gl());
+    Renderer dof(
+        inspectableRequest(g.file, "builtin:cubes", size, with(g, {"camera.f_number=1e6"})), gl());
     dof.render();
     const ImageF got = dof.output();
-    double worst = 0;
-    for (int y = 0; y < size.y; ++y)
-      for (int x = 0; x < size.x; ++x)
-        for (int c = 0; c < 3; ++c)
-          worst = std::max<double>(
-              worst, std::abs(srgbEncode(got.at(x, y)[c]) - srgbEncode(expected.at(x, y)[c])));
-    EXPECT_LE(worst, 1.0 / 255.0) << g.file;
+    EXPECT_LE(compareImages(expected, got).maxError, 1.0 / 255.0) << g.file;
   }
 }
 
@@ -93,9 +79,10 @@ TEST(Extremes, FocusAtTheLensNearPlaneAndFarAwayStaysFinite) {
   for (const char* focus : {"0.05", "0.05005", "0.04995", "1e5"})
     for (const char* model : {"physical", "thesis"})
       for (const auto& g : dofGraphs()) {
-        Renderer r(request(g.file, "builtin:cubes", {40, 40},
-                           with(g, {std::string("camera.focus_distance_m=") + focus,
-                                    "camera.near=0.05", std::string("camera.coc_model=") + model})),
+        Renderer r(inspectableRequest(
+                       g.file, "builtin:cubes", {40, 40},
+                       with(g, {std::string("camera.focus_distance_m=") + focus, "camera.near=0.05",
+                                std::string("camera.coc_model=") + model})),
                    gl());
         r.render();
         expectAllFinite(r, std::string(g.file) + " focus " + focus + " " + model);
@@ -115,7 +102,7 @@ TEST(Extremes, HugeBlurKeepsTheMeanBrightness) {
   // is 3.33/N px at 64 px wide (0.0025/N · 0.75 · 64/0.036): 128, 255 and 600 px.
   const std::vector<std::string> camera = {"camera.position=[0,1.5,-2]", "camera.target=[0,1.5,-6]",
                                            "camera.focus_distance_m=1"};
-  Renderer pinhole(request("pinhole.json", "builtin:plant", {64, 64}, camera), gl());
+  Renderer pinhole(inspectableRequest("pinhole.json", "builtin:plant", {64, 64}, camera), gl());
   pinhole.render();
   auto mean = [](const ImageF& image) {
     double sum = 0;
@@ -130,7 +117,7 @@ TEST(Extremes, HugeBlurKeepsTheMeanBrightness) {
         std::vector<std::string> o = camera;
         o.push_back(std::string("camera.f_number=") + n);
         o.push_back(std::string("splat.format=") + format);
-        Renderer r(request(graph, "builtin:plant", {64, 64}, o), gl());
+        Renderer r(inspectableRequest(graph, "builtin:plant", {64, 64}, o), gl());
         r.render();
         expectAllFinite(r, std::string(graph) + " f/" + n);
         EXPECT_NEAR(mean(r.output()) / expected, 1.0, 0.01) << graph << " f/" << n << " " << format;
@@ -139,8 +126,8 @@ TEST(Extremes, HugeBlurKeepsTheMeanBrightness) {
 
 TEST(Extremes, SplatFormatAutoFollowsTheLargestCoc) {
   auto bits = [](const char* fnumber) {
-    Renderer r(request("ppll_dof.json", "builtin:cubes", {64, 64},
-                       {"splat.format=auto", std::string("camera.f_number=") + fnumber}),
+    Renderer r(inspectableRequest("ppll_dof.json", "builtin:cubes", {64, 64},
+                                  {"splat.format=auto", std::string("camera.f_number=") + fnumber}),
                gl());
     r.render();
     for (const auto& rep : r.executor().reports())
@@ -226,8 +213,9 @@ TEST(Extremes, PpllOverflowIsCountedAndNeverWrittenPastThePool) {
   EXPECT_TRUE(sort.guardIntact("splats"));
   for (float v : sort.texture("sharp").rgba) ASSERT_TRUE(std::isfinite(v));
   // The whole graph on the same kind of scene stays finite too.
-  Renderer whole(
-      request("ppll_dof.json", "builtin:cubes", {32, 32}, {"build.max_nodes_per_pixel=0.1"}), gl());
+  Renderer whole(inspectableRequest("ppll_dof.json", "builtin:cubes", {32, 32},
+                                    {"build.max_nodes_per_pixel=0.1"}),
+                 gl());
   whole.render();
   expectAllFinite(whole, "ppll_dof with a tiny pool");
 }
@@ -235,14 +223,14 @@ TEST(Extremes, PpllOverflowIsCountedAndNeverWrittenPastThePool) {
 TEST(Extremes, TinyOddAndHugeSizes) {
   for (glm::ivec2 size : {glm::ivec2(1, 1), glm::ivec2(3, 2)})
     for (const auto& g : dofGraphs()) {
-      Renderer r(request(g.file, "builtin:cubes", size, g.overrides), gl());
+      Renderer r(inspectableRequest(g.file, "builtin:cubes", size, g.overrides), gl());
       r.render();
       expectAllFinite(
           r, std::string(g.file) + " " + std::to_string(size.x) + "x" + std::to_string(size.y));
       EXPECT_EQ(r.output().width, size.x);
     }
   RenderRequest big =
-      request("ppll_dof.json", "builtin:cubes", {4096, 4096}, {"camera.f_number=1e6"});
+      inspectableRequest("ppll_dof.json", "builtin:cubes", {4096, 4096}, {"camera.f_number=1e6"});
   big.keepIntermediates = false;
   Renderer r(big, gl());
   r.render();
@@ -262,7 +250,8 @@ TEST(Extremes, DegenerateScenesGiveAnEmptyPictureOrAClearError) {
       const bool empty = view.empty();
       std::vector<std::string> o = with(g, view);
       o.push_back("background.color=[0.1,0.2,0.3]");
-      Renderer r(request(g.file, empty ? "builtin:empty" : "builtin:cubes", {24, 24}, o), gl());
+      Renderer r(inspectableRequest(g.file, empty ? "builtin:empty" : "builtin:cubes", {24, 24}, o),
+                 gl());
       r.render();
       const ImageF image = r.output();
       for (int y = 0; y < 24; ++y)
@@ -289,9 +278,9 @@ TEST(Extremes, DegenerateScenesGiveAnEmptyPictureOrAClearError) {
   const Scene s = loadScene(dir + "/tri.gltf");
   EXPECT_EQ(s.triangleCount(), 2u);  // the good one and the zero-area one
   for (const auto& g : dofGraphs()) {
-    Renderer r(request(g.file, dir + "/tri.gltf", {32, 32},
-                       with(g, {"camera.position=[0,0,0]", "camera.target=[0,0,-1]",
-                                "camera.f_number=1e6"})),
+    Renderer r(inspectableRequest(g.file, dir + "/tri.gltf", {32, 32},
+                                  with(g, {"camera.position=[0,0,0]", "camera.target=[0,0,-1]",
+                                           "camera.f_number=1e6"})),
                gl());
     r.render();
     expectAllFinite(r, std::string(g.file) + " with degenerate triangles");

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "file_watcher.h"
 #include "test_paths.h"
+#include "viewer/file_watcher.h"
 
 namespace dof::test {
 namespace {

@@ -4,8 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "error.h"
-#include "scene.h"
+#include "base/error.h"
+#include "input_error.h"
+#include "scene/scene.h"
 #include "test_paths.h"
 
 namespace dof::test {
@@ -74,12 +75,7 @@ std::string writeFile(const std::string& dir, const std::string& name, const std
 }
 
 std::string loadError(const std::string& path) {
-  try {
-    loadScene(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return inputErrorOf([&] { loadScene(path); });
 }
 
 TEST(SceneCache, KeepsTheLastSceneUntilTheSpecChangesOrItIsForgotten) {
@@ -148,13 +144,9 @@ TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
   std::string external = text;
   const auto uri = external.find("data:application");
   external.replace(uri, external.find('"', uri) - uri, "quad.bin");
-  try {
-    loadGltfSceneFromMemory(external, "external.gltf");
-    ADD_FAILURE() << "an external buffer was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("external.gltf: cannot load glTF"), std::string::npos)
-        << e.what();
-  }
+  const std::string error =
+      inputErrorOf([&] { loadGltfSceneFromMemory(external, "external.gltf"); });
+  EXPECT_NE(error.find("external.gltf: cannot load glTF"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -1,32 +1,21 @@
 // Every mistake in a graph file gets one message naming the file, the pass and the field.
 #include <gtest/gtest.h>
 
-#include "error.h"
+#include "base/error.h"
 #include "fake_passes.h"
-#include "graph_file.h"
+#include "graph/graph_file.h"
+#include "input_error.h"
 
 namespace dof::test {
 namespace {
 
-// The InputError message of `f`, or a failure if it throws none.
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
-
 std::string compileError(const std::string& json) {
-  return errorOf([&] { compileFake(json); });
+  return inputErrorOf([&] { compileFake(json); });
 }
 
 TEST(GraphValidation, MalformedJsonGivesLineAndColumn) {
   const auto message =
-      errorOf([] { parseGraphText("{\n  \"passes\": [\n    {\"name\": }\n", "bad.json"); });
+      inputErrorOf([] { parseGraphText("{\n  \"passes\": [\n    {\"name\": }\n", "bad.json"); });
   EXPECT_NE(message.find("bad.json: "), std::string::npos) << message;
   EXPECT_NE(message.find("malformed JSON at line 3, column 14"), std::string::npos) << message;
 }
@@ -34,7 +23,7 @@ TEST(GraphValidation, MalformedJsonGivesLineAndColumn) {
 TEST(GraphValidation, NumberOverflowIsMalformedJsonNotACrash) {
   // Found by tests/fuzz/graph_file_fuzzer: nlohmann throws out_of_range here, not parse_error.
   const auto message =
-      errorOf([] { parseGraphText("{\"passes\": [], \"x\": 1e999}", "big.json"); });
+      inputErrorOf([] { parseGraphText("{\"passes\": [], \"x\": 1e999}", "big.json"); });
   EXPECT_NE(message.find("big.json: malformed JSON: "), std::string::npos) << message;
   EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
 }
@@ -72,7 +61,7 @@ TEST(GraphValidation, OutOfRangeParameter) {
 }
 
 TEST(GraphValidation, DuplicatePassName) {
-  const auto m = errorOf([] {
+  const auto m = inputErrorOf([] {
     parseGraphText(R"({"passes": [{"name": "s", "type": "source"}, {"name": "s", "type": "source"}],
                        "outputs": ["s.out"]})",
                    "dup.json");
@@ -131,10 +120,10 @@ TEST(GraphValidation, CycleNamesItsPasses) {
 }
 
 TEST(GraphValidation, NoMarkedOutput) {
-  const auto none =
-      errorOf([] { parseGraphText(R"({"passes": [{"name": "s", "type": "source"}]})", "o.json"); });
+  const auto none = inputErrorOf(
+      [] { parseGraphText(R"({"passes": [{"name": "s", "type": "source"}]})", "o.json"); });
   EXPECT_NE(none.find("o.json: field 'outputs': no marked output"), std::string::npos) << none;
-  const auto empty = errorOf([] {
+  const auto empty = inputErrorOf([] {
     parseGraphText(R"({"passes": [{"name": "s", "type": "source"}], "outputs": []})", "o.json");
   });
   EXPECT_NE(empty.find("no marked output"), std::string::npos) << empty;
@@ -150,11 +139,11 @@ TEST(GraphValidation, NoMarkedOutput) {
 
 TEST(GraphValidation, SizeZeroOrOverTheLimit) {
   const std::string g = R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.out"]})";
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(inputErrorOf([&] {
               compileFake(g, {0, 64});
             }).find("field 'size': 0x64 is outside 1..16384"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(inputErrorOf([&] {
               compileFake(g, {64, 16385});
             }).find("64x16385 is outside 1..16384"),
             std::string::npos);
@@ -162,13 +151,13 @@ TEST(GraphValidation, SizeZeroOrOverTheLimit) {
 
 TEST(GraphValidation, UnknownTopLevelFieldAndBadSetOverride) {
   const auto top =
-      errorOf([] { parseGraphText(R"({"pases": [], "outputs": ["a.b"]})", "t.json"); });
+      inputErrorOf([] { parseGraphText(R"({"pases": [], "outputs": ["a.b"]})", "t.json"); });
   EXPECT_NE(top.find("t.json: field 'pases': unknown top-level field (did you mean 'passes'?)"),
             std::string::npos)
       << top;
   GraphFile g = parseGraphText(
       R"({"passes": [{"name": "s", "type": "source"}], "outputs": ["s.out"]})", "t.json");
-  const auto set = errorOf([&] { applyOverride(g, "x.gain=3"); });
+  const auto set = inputErrorOf([&] { applyOverride(g, "x.gain=3"); });
   EXPECT_NE(set.find("--set x.gain=3: no pass named 'x' in t.json"), std::string::npos) << set;
   applyOverride(g, "s.gain=3");
   EXPECT_EQ(g.passes[0].params["gain"], 3);

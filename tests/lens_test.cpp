@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-#include "lens.h"
-#include "view_settings.h"
+#include "input_error.h"
+#include "lens/lens.h"
+#include "scene/view_settings.h"
 
 namespace dof {
 namespace {
@@ -80,12 +81,9 @@ TEST(Lens, ReversedZDepthRoundTrips) {
 TEST(Lens, CameraBlockValidation) {
   Scene none;
   auto error = [&](const char* json) {
-    try {
+    return test::inputErrorOf([&] {
       resolveCamera(nlohmann::json::parse(json), none, {64, 64}, {"g.json", "", ""});
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    });
   };
   EXPECT_NE(error(R"({"f_number": 0})").find("g.json: field 'camera.f_number': must be > 0, got 0"),
             std::string::npos);
@@ -100,7 +98,7 @@ TEST(Lens, CameraBlockValidation) {
   // A glTF-style yfov with no focal length: f from the sensor height (width / aspect).
   Scene withCamera;
   withCamera.camera =
-      SceneCamera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.5, std::nullopt, std::nullopt, std::nullopt};
+      SceneCamera{.position = {0, 0, 5}, .target = {0, 0, 0}, .up = {0, 1, 0}, .yfovRad = 0.5};
   const Camera c = resolveCamera(nlohmann::json::object(), withCamera, {200, 100}, {});
   EXPECT_NEAR(c.focalLengthMm, (36.0 / 2.0) / (2.0 * std::tan(0.25)), 1e-9);
 }

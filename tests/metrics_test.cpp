@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "error.h"
-#include "metrics.h"
+#include "base/error.h"
+#include "image/metrics.h"
 
 namespace dof {
 namespace {

@@ -5,19 +5,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl_environment.h"
-#include "renderer.h"
+#include "graph/renderer.h"
+#include "render_helpers.h"
 #include "test_paths.h"
 
 namespace dof::test {
 namespace {
 
 RenderRequest pinhole(glm::ivec2 size, std::vector<std::string> overrides = {}) {
-  RenderRequest r;
-  r.graphPath = sourceDir() + "/graphs/pinhole.json";
-  r.scene = "builtin:cubes";
-  r.size = size;
-  r.overrides = std::move(overrides);
-  return r;
+  return graphRequest("pinhole.json", "builtin:cubes", size, std::move(overrides));
 }
 
 // The pixel a world point projects to, rows top-down as ImageF stores them.

@@ -1,12 +1,13 @@
-// Plugins: the sample one through a graph file, and each way a plugin can be wrong.
+// Plugins: each way a plugin can be wrong (the sample plugin: tests/passes/exposure_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
 
-#include "error.h"
-#include "gl_environment.h"
-#include "plugin_loader.h"
-#include "renderer.h"
+#include "base/error.h"
+#include "graph/plugin_api.h"
+#include "graph/plugin_loader.h"
+#include "input_error.h"
 #include "test_paths.h"
 
 namespace dof::test {
@@ -14,35 +15,7 @@ namespace {
 
 std::string loadError(const std::string& path) {
   PassRegistry registry;
-  try {
-    loadPlugins({path}, registry, {"g.json", "", ""});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(Plugin, SamplePluginPassRunsThroughAGraph) {
-  // The graph names the plugin relative to itself: a copy beside the built plugin.
-  const std::string graph = binaryDir() + "/plugins/exposure_plugin.json";
-  std::ifstream in(sourceDir() + "/tests/graphs/exposure_plugin.json");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  text.replace(text.find("../../build/plugins/exposure_plugin.so"), 38, "exposure_plugin.so");
-  std::ofstream(graph) << text;
-
-  RenderRequest withPlugin{graph, "builtin:cubes", {64, 64}, {}, 0};
-  Renderer plugin(withPlugin, gl());
-  plugin.render();
-  Renderer plain({sourceDir() + "/graphs/pinhole.json", "builtin:cubes", {64, 64}, {}, 0}, gl());
-  plain.render();
-  const ImageF a = plugin.output(), b = plain.output();
-  double brightest = 0.0;
-  for (size_t i = 0; i < a.rgba.size(); i += 4)
-    for (int c = 0; c < 3; ++c) {
-      ASSERT_NEAR(a.rgba[i + c], 2.0f * b.rgba[i + c], 1e-5f);
-      brightest = std::max<double>(brightest, b.rgba[i + c]);
-    }
-  EXPECT_GT(brightest, 0.2);  // the comparison saw real pixels
+  return inputErrorOf([&] { loadPlugins({path}, registry, {"g.json", "", ""}); });
 }
 
 TEST(Plugin, MissingNotALibraryNoEntryWrongVersion) {
@@ -57,9 +30,15 @@ TEST(Plugin, MissingNotALibraryNoEntryWrongVersion) {
   EXPECT_NE(loadError(noEntry).find("has no dofgraph_plugin_entry entry point"), std::string::npos)
       << loadError(noEntry);
   const std::string future = binaryDir() + "/plugins/wrong_version_plugin.so";
-  EXPECT_NE(loadError(future).find("plugin API version 3, this dofgraph needs 2"),
+  const std::string version =
+      "plugin API version " + std::to_string(DOFGRAPH_PLUGIN_API_VERSION + 1) +
+      ", this dofgraph needs " + std::to_string(DOFGRAPH_PLUGIN_API_VERSION);
+  EXPECT_NE(loadError(future).find(version), std::string::npos) << loadError(future);
+  const std::string noShaders = binaryDir() + "/plugins/missing_shaders_plugin.so";
+  EXPECT_NE(loadError(noShaders).find("its shader folder " + binaryDir() +
+                                      "/plugins/no-such-folder does not exist"),
             std::string::npos)
-      << loadError(future);
+      << loadError(noShaders);
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 // writes it, single-channel textures in false colour over their range, "nothing" grey.
 #include <gtest/gtest.h>
 
-#include "lens_uniforms.h"
-#include "metrics.h"
-#include "renderer.h"
-#include "resource_view.h"
+#include "graph/renderer.h"
+#include "image/metrics.h"
+#include "lens/lens_uniforms.h"
 #include "test_paths.h"
+#include "viewer/resource_view.h"
 
 namespace dof::test {
 namespace {

@@ -1,7 +1,7 @@
 // The viewer's window title: graph, lens, shown resource, per-pass times, progress, error.
 #include <gtest/gtest.h>
 
-#include "title.h"
+#include "viewer/title.h"
 
 namespace dof::test {
 namespace {

@@ -10,13 +10,13 @@
 #include <regex>
 #include <thread>
 
-#include "executor.h"
 #include "gl_environment.h"
-#include "renderer.h"
-#include "resource_view.h"
+#include "graph/executor.h"
+#include "graph/renderer.h"
 #include "run_command.h"
 #include "scratch_test.h"
 #include "test_paths.h"
+#include "viewer/resource_view.h"
 
 namespace dof::test {
 namespace {
@@ -290,7 +290,7 @@ TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
     change();
     std::ofstream(path("edit" + std::to_string(step))) << "go";
   };
-  const std::string normalize = shaders + "/normalize.frag";
+  const std::string normalize = shaders + "/normalize/normalize.frag";
   std::ifstream in(normalize);
   const std::string goodShader((std::istreambuf_iterator<char>(in)), {});
   edit(2, [&] { replaceIn(path("g.json"), "\"f_number\": 1.0", "\"f_number\": 16.0"); });
@@ -316,7 +316,8 @@ TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
                                "type 'occlusoin' (did you mean 'occlusion'?)"),
             std::string::npos)
       << result.output;
-  EXPECT_NE(result.output.find("normalize.frag:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("shaders/normalize/normalize.frag:"), std::string::npos)
+      << result.output;
   for (const char* broken : {"s3.png", "s4.png"}) {
     const Png b = readPng(path(broken));
     EXPECT_EQ(largestStep(s2, b, 0, 96), 0) << broken << ": the picture stays";

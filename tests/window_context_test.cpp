@@ -2,22 +2,15 @@
 // headless EGL context.
 #include <gtest/gtest.h>
 
-#include "renderer.h"
-#include "test_paths.h"
+#include "graph/renderer.h"
+#include "render_helpers.h"
+#include "viewer/window_context.h"
 
 namespace dof::test {
 namespace {
 
 ImageF renderIn(const GlContext& context, const std::string& graph) {
-  RenderRequest r;
-  r.graphPath = sourceDir() + "/graphs/" + graph;
-  r.scene = "builtin:cubes";
-  r.size = {64, 64};
-  r.overrides = {"accumulation.progress=false"};
-  if (graph != "accumulation.json") r.overrides.clear();
-  Renderer renderer(r, context);
-  renderer.render();
-  return renderer.output();
+  return renderOnce(graphRequest(graph, "builtin:cubes", {64, 64}), context);
 }
 
 TEST(WindowContext, RendersLikeTheHeadlessContext) {
@@ -32,10 +25,7 @@ TEST(WindowContext, RendersLikeTheHeadlessContext) {
   EXPECT_FALSE(window->info().renderer.empty());
   for (size_t i = 0; i < graphs.size(); ++i) {
     const ImageF w = renderIn(*window, graphs[i]);
-    double worst = 0;
-    for (size_t k = 0; k < w.rgba.size(); ++k)
-      worst = std::max<double>(worst, std::abs(w.rgba[k] - headless[i].rgba[k]));
-    EXPECT_LT(worst, 1e-6) << graphs[i];
+    EXPECT_LT(maxAbsDifference(w, headless[i]), 1e-6) << graphs[i];
   }
 }
 

@@ -3,7 +3,7 @@
 // and the lens in the steps a photographer knows (full f-stops, common focal lengths).
 #include <glm/glm.hpp>
 
-#include "lens.h"
+#include "lens/lens.h"
 
 namespace dof::viewer {
 

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "error.h"
-#include "image_io.h"
+#include "base/error.h"
+#include "image/image_io.h"
 
 namespace dof::viewer {
 namespace {

@@ -122,7 +122,7 @@ void Overlay::draw(const std::vector<std::string>& lines, glm::u8vec4 colour, Co
   glVertexArrayAttribFormat(vao, 1, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(Vertex, colour));
   glVertexArrayAttribBinding(vao, 1, 0);
 
-  const GLuint program = shaders_.program({"viewer_overlay.vert", "viewer_overlay.frag"});
+  const GLuint program = shaders_.program({"viewer/overlay.vert", "viewer/overlay.frag"});
   glProgramUniform2f(program, glGetUniformLocation(program, "u_framebuffer"), float(framebuffer.x),
                      float(framebuffer.y));
   glUseProgram(program);

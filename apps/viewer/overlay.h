@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "gl.h"
-#include "shader.h"
+#include "gl/gl.h"
+#include "gl/shader.h"
 
 namespace dof::viewer {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "lens_uniforms.h"
-#include "metrics.h"
-#include "text.h"
+#include "base/text.h"
+#include "image/metrics.h"
+#include "lens/lens_uniforms.h"
 
 namespace dof::viewer {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "graph.h"
-#include "image_io.h"
+#include "graph/graph.h"
+#include "image/image_io.h"
 
 namespace dof::viewer {
 

@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "text.h"
+#include "base/text.h"
 
 namespace dof::viewer {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "executor.h"
-#include "lens.h"
+#include "graph/executor.h"
+#include "lens/lens.h"
 
 namespace dof::viewer {
 

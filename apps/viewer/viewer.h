@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer.h"
+#include "graph/renderer.h"
 
 namespace dof::viewer {
 

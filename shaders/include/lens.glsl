@@ -1,10 +1,10 @@
-// The thin-lens CoC (core/lens.h), set by setLensUniforms (core/lens_uniforms.h).
+// The thin-lens CoC (core/lens/lens.h), set by setLensUniforms (core/lens/lens_uniforms.h).
 uniform float u_lensCocScale;  // A·f/Zf·W/S (A·f/(Zf−f)·W/S for the thesis' model), pixels
 uniform float u_lensFocus;     // Zf, metres
 uniform float u_lensNearLimit; // nearer than this, the blurred foreground can turn see-through
 uniform float u_lensMaxCoc;    // the largest CoC drawn, pixels
 
-const float kSkyDepth = 1e30;  // linear depth where there is no geometry (core/lens_uniforms.h)
+const float kSkyDepth = 1e30;  // linear depth where there is no geometry (core/lens/lens_uniforms.h)
 
 // Diameter of the circle of confusion at planar depth z, pixels; negative in front of the
 // focus plane (the bokeh there is point-reflected).

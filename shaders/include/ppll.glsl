@@ -1,14 +1,25 @@
-// The per-pixel linked lists (PPLL): a head pointer per pixel and a pool of 16-byte nodes.
-// A node: half-float rgb and weight, float linear depth, index of the next node.
-const uint kNullNode = 0xFFFFFFFFu;
+// The per-pixel linked lists (PPLL): a head pointer per pixel and a pool of nodes, laid out as
+// include/ppll_node.h declares (shared with the C++ that sizes and reads the pool).
+#include "ppll_node.h"
+#if PPLL_NODE_WORDS != 4
+#error "a PPLL node is stored as one uvec4"
+#endif
+const uint kNullNode = PPLL_NULL_NODE;
 
 layout(binding = 0, r32ui) uniform coherent uimage2D u_heads;
 layout(std430, binding = 0) coherent buffer PpllNodes { uvec4 nodes[]; };
 
 uvec4 packNode(vec3 color, float weight, float depth, uint next) {
-  return uvec4(packHalf2x16(color.rg), packHalf2x16(vec2(color.b, weight)), floatBitsToUint(depth), next);
+  uvec4 n;
+  n[PPLL_WORD_RED_GREEN] = packHalf2x16(color.rg);
+  n[PPLL_WORD_BLUE_WEIGHT] = packHalf2x16(vec2(color.b, weight));
+  n[PPLL_WORD_DEPTH] = floatBitsToUint(depth);
+  n[PPLL_WORD_NEXT] = next;
+  return n;
 }
-vec3 nodeColor(uvec4 n) { return vec3(unpackHalf2x16(n.x), unpackHalf2x16(n.y).x); }
-float nodeWeight(uvec4 n) { return unpackHalf2x16(n.y).y; }
-float nodeDepth(uvec4 n) { return uintBitsToFloat(n.z); }
-uint nodeNext(uvec4 n) { return n.w; }
+vec3 nodeColor(uvec4 n) {
+  return vec3(unpackHalf2x16(n[PPLL_WORD_RED_GREEN]), unpackHalf2x16(n[PPLL_WORD_BLUE_WEIGHT]).x);
+}
+float nodeWeight(uvec4 n) { return unpackHalf2x16(n[PPLL_WORD_BLUE_WEIGHT]).y; }
+float nodeDepth(uvec4 n) { return uintBitsToFloat(n[PPLL_WORD_DEPTH]); }
+uint nodeNext(uvec4 n) { return n[PPLL_WORD_NEXT]; }

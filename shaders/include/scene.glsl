@@ -1,5 +1,5 @@
 // The scene's uniforms and shading, shared by every pass that renders the scene
-// (forward, depth, PPLL build, accumulation). Set by GpuScene (core/gpu_scene.cpp).
+// (forward, depth, PPLL build, accumulation). Set by GpuScene (core/scene/gpu_scene.cpp).
 
 uniform mat4 u_view;
 uniform mat4 u_projection;

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string>
 
-#include "error.h"
-#include "graph.h"
-#include "graph_file.h"
-#include "registry.h"
+#include "base/error.h"
+#include "graph/graph.h"
+#include "graph/graph_file.h"
+#include "graph/registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const dof::PassRegistry registry = dof::PassRegistry::withBuiltins();

@@ -1,9 +1,12 @@
 // A plugin built against a future API version: the host must refuse it before calling in.
-#include "plugin_api.h"
+#include "graph/plugin_api.h"
 
 namespace {
 void registerNothing(void*) {}
-const DofgraphPluginInfo kInfo = {DOFGRAPH_PLUGIN_API_VERSION + 1, "future", registerNothing};
+const DofgraphPluginInfo kInfo = {.api_version = DOFGRAPH_PLUGIN_API_VERSION + 1,
+                                  .name = "future",
+                                  .register_passes = registerNothing,
+                                  .shader_dir = nullptr};
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const DofgraphPluginInfo*

@@ -1,6 +1,6 @@
 #include "fake_passes.h"
 
-#include "graph.h"
+#include "graph/graph.h"
 
 namespace dof::test {
 namespace {
@@ -18,8 +18,17 @@ class FakePass : public Pass {
 PassType fake(const std::string& name, std::vector<SlotDecl> slots) {
   return {name,
           "test pass",
-          {{"gain", ParamType::Float, 1.0, 0.0, 10.0, {}, "a parameter"},
-           {"mode", ParamType::Enum, "a", {}, {}, {"a", "b"}, "a choice"}},
+          {{.name = "gain",
+            .type = ParamType::Float,
+            .defaultValue = 1.0,
+            .min = 0.0,
+            .max = 10.0,
+            .doc = "a parameter"},
+           {.name = "mode",
+            .type = ParamType::Enum,
+            .defaultValue = "a",
+            .choices = {"a", "b"},
+            .doc = "a choice"}},
           [slots](const ParamValues&) { return std::make_unique<FakePass>(slots); }};
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Pass types that declare slots and do nothing, for compiler tests that need shapes the
 // built-in passes do not have (a buffer feeding a texture input, chains, cycles).
-#include "graph.h"
+#include "graph/graph.h"
 
 namespace dof::test {
 

@@ -1,6 +1,6 @@
 #pragma once
 // One headless GL context for a whole test binary (EGL, as dofgraph render uses).
-#include "context.h"
+#include "gl/context.h"
 
 namespace dof::test {
 

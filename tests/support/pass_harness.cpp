@@ -6,16 +6,20 @@
 #include <stdexcept>
 
 #include "gl_environment.h"
+#include "graph/plugin_loader.h"
 
 namespace dof::test {
 
 PassHarness::PassHarness(const std::string& type, const nlohmann::json& params, glm::ivec2 size,
-                         Scene scene, Background background)
+                         Scene scene, Background background,
+                         const std::vector<std::string>& plugins)
     : registry_(PassRegistry::withBuiltins()),
       size_(size),
       scene_(std::move(scene)),
       shaders_(ShaderLibrary::defaultDirectory()) {
   gl();
+  loadPlugins(plugins, registry_, {"test", type, ""});
+  for (const auto& directory : registry_.shaderDirectories()) shaders_.addDirectory(directory);
   const PassType* t = registry_.find(type);
   if (!t) throw std::runtime_error("no pass type " + type);
   pass_ = t->create(checkParams(t->params, params, {"test", type, ""}));

@@ -6,18 +6,20 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "executor.h"
-#include "gpu_scene.h"
-#include "registry.h"
-#include "shader.h"
+#include "gl/shader.h"
+#include "graph/executor.h"
+#include "graph/registry.h"
+#include "scene/gpu_scene.h"
 
 namespace dof::test {
 
 class PassHarness {
  public:
-  // `scene` may be empty: passes that do not draw the scene never look at it.
+  // `scene` may be empty: passes that do not draw the scene never look at it. `plugins` are
+  // loaded first, so `type` may be a plugin's (their shader folders join the search path).
   PassHarness(const std::string& type, const nlohmann::json& params, glm::ivec2 size,
-              Scene scene = {}, Background background = {});
+              Scene scene = {}, Background background = {},
+              const std::vector<std::string>& plugins = {});
 
   // Input textures: sized like the image. Input buffers: bytes as given.
   void setTexture(const std::string& slot, const ImageF& image);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "half_float.h"
+#include "shared/ppll_node.h"
 #include "test_scenes.h"
 
 namespace dof::test {
@@ -15,13 +17,8 @@ Scene stackScene() {
 }
 
 glm::vec3 unpackHalf3(uint32_t rg, uint32_t ba) {
-  auto half = [](uint16_t h) {
-    const uint32_t sign = (h >> 15) & 1, exp = (h >> 10) & 31, mant = h & 1023;
-    float v =
-        exp == 0 ? std::ldexp(float(mant), -24) : std::ldexp(float(mant | 1024), int(exp) - 25);
-    return sign ? -v : v;
-  };
-  return {half(uint16_t(rg & 0xFFFF)), half(uint16_t(rg >> 16)), half(uint16_t(ba & 0xFFFF))};
+  return {halfToFloat(uint16_t(rg & 0xFFFF)), halfToFloat(uint16_t(rg >> 16)),
+          halfToFloat(uint16_t(ba & 0xFFFF))};
 }
 
 // The head pointers as they are: r32ui, 0xFFFFFFFF for an empty list.
@@ -50,21 +47,22 @@ PpllStack::PpllStack(double phi, double maxNodesPerPixel)
 std::map<int, std::vector<ListNode>> PpllStack::lists() {
   const std::vector<uint32_t> heads = readHeads(build.resource("heads"));
   const std::vector<uint8_t> pool = build.buffer("nodes");
-  const size_t capacity = pool.size() / 16;
+  const size_t capacity = pool.size() / kPpllNodeBytes;
   std::map<int, std::vector<ListNode>> out;
   for (int x : {5, 16, 30, 45}) {
     std::vector<ListNode> list;
-    for (uint32_t i = heads[32 * 64 + x]; i != 0xFFFFFFFFu && list.size() < 1000;) {
+    for (uint32_t i = heads[32 * 64 + x]; i != kPpllNullNode && list.size() < 1000;) {
       if (i >= capacity) {
         list.push_back({i, {}, 0, 0});  // out of the pool: the caller's assertion catches it
         break;
       }
-      uint32_t n[4];
-      std::memcpy(n, &pool[i * 16], 16);
+      uint32_t n[PPLL_NODE_WORDS];
+      std::memcpy(n, &pool[i * kPpllNodeBytes], kPpllNodeBytes);
       float z;
-      std::memcpy(&z, &n[2], 4);
-      list.push_back({i, unpackHalf3(n[0], n[1]), unpackHalf3(n[1] >> 16, 0).x, z});
-      i = n[3];
+      std::memcpy(&z, &n[PPLL_WORD_DEPTH], 4);
+      const uint32_t rg = n[PPLL_WORD_RED_GREEN], bw = n[PPLL_WORD_BLUE_WEIGHT];
+      list.push_back({i, unpackHalf3(rg, bw), unpackHalf3(bw >> 16, 0).x, z});
+      i = n[PPLL_WORD_NEXT];
     }
     std::sort(list.begin(), list.end(),
               [](const ListNode& a, const ListNode& b) { return a.depth < b.depth; });
@@ -78,9 +76,9 @@ double PpllStack::totalNodes() {
   const std::vector<uint8_t> pool = build.buffer("nodes");
   double total = 0;
   for (uint32_t head : heads)
-    for (uint32_t i = head; i != 0xFFFFFFFFu && i < pool.size() / 16;) {
+    for (uint32_t i = head; i != kPpllNullNode && i < pool.size() / kPpllNodeBytes;) {
       ++total;
-      std::memcpy(&i, &pool[i * 16 + 12], 4);
+      std::memcpy(&i, &pool[i * kPpllNodeBytes + PPLL_WORD_NEXT * 4], 4);
     }
   return total;
 }

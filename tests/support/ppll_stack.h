@@ -7,7 +7,7 @@
 #include <map>
 #include <vector>
 
-#include "lens_uniforms.h"
+#include "lens/lens_uniforms.h"
 #include "pass_harness.h"
 
 namespace dof::test {

@@ -3,8 +3,8 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "lens.h"
-#include "scene.h"
+#include "lens/lens.h"
+#include "scene/scene.h"
 
 namespace dof::test {
 

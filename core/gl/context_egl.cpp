@@ -1,0 +1,141 @@
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gl/context.h"
+
+namespace dof {
+namespace {
+
+void GLAPIENTRY logDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                                const GLchar* message, const void* verbose) {
+  const bool important = severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR;
+  if (!important && !verbose) return;
+  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION && !verbose) return;
+  std::cerr << "[gl] " << message << "\n";
+}
+
+bool hasExtension(const char* list, const char* name) {
+  if (!list) return false;
+  const size_t n = std::strlen(name);
+  for (const char* p = std::strstr(list, name); p; p = std::strstr(p + 1, name))
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+  return false;
+}
+
+class EglContext : public GlContext {
+ public:
+  explicit EglContext(bool verbose) {
+    const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    std::string attempts;
+    if (hasExtension(clientExts, "EGL_MESA_platform_surfaceless")) {
+      if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                              nullptr))) {
+        onCurrent(verbose);
+        return;
+      }
+      attempts += " surfaceless: " + lastError_ + ";";
+    }
+    if (hasExtension(clientExts, "EGL_EXT_platform_device")) {
+      EGLint count = 0;
+      eglQueryDevicesEXT(0, nullptr, &count);
+      std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
+      eglQueryDevicesEXT(count, devices.data(), &count);
+      for (EGLDeviceEXT device : devices) {
+        if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr))) {
+          onCurrent(verbose);
+          return;
+        }
+        attempts += " device: " + lastError_ + ";";
+      }
+    }
+    throw std::runtime_error("no EGL platform gave an OpenGL 4.5 core context:" + attempts);
+  }
+
+  ~EglContext() override {
+    if (display_ == EGL_NO_DISPLAY) return;
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+
+ private:
+  bool tryDisplay(EGLDisplay display) {
+    if (display == EGL_NO_DISPLAY) return failed("no display");
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) return failed("eglInitialize failed");
+    if (!eglBindAPI(EGL_OPENGL_API)) return terminate(display, "no desktop OpenGL API");
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint configs = 0;
+    const bool noConfig =
+        hasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
+    if (!noConfig &&
+        (!eglChooseConfig(display, configAttribs, &config, 1, &configs) || configs < 1))
+      return terminate(display, "no OpenGL config");
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     4,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     5,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                     EGL_CONTEXT_OPENGL_DEBUG,
+                                     EGL_TRUE,
+                                     EGL_NONE};
+    EGLContext context = eglCreateContext(display, noConfig ? EGL_NO_CONFIG_KHR : config,
+                                          EGL_NO_CONTEXT, contextAttribs);
+    if (context == EGL_NO_CONTEXT) return terminate(display, "no 4.5 core context");
+    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+      eglDestroyContext(display, context);
+      return terminate(display, "cannot make a surfaceless context current");
+    }
+    display_ = display;
+    context_ = context;
+    return true;
+  }
+
+  bool failed(const std::string& why) {
+    lastError_ = why;
+    return false;
+  }
+  bool terminate(EGLDisplay display, const std::string& why) {
+    eglTerminate(display);
+    return failed(why);
+  }
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+  std::string lastError_;
+};
+
+}  // namespace
+
+void GlContext::onCurrent(bool verbose) {
+  auto str = [](GLenum e) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(e));
+    return std::string(s ? s : "");
+  };
+  info_.renderer = str(GL_RENDERER);
+  info_.version = str(GL_VERSION);
+  info_.vendor = str(GL_VENDOR);
+  info_.software = info_.renderer.find("llvmpipe") != std::string::npos ||
+                   info_.renderer.find("softpipe") != std::string::npos;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info_.maxTextureSize);
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  glDebugMessageCallback(logDebugMessage, verbose ? this : nullptr);
+  // Reversed-Z with float depth everywhere: depth 1 at the near plane, 0 far away.
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  if (verbose)
+    std::cerr << "GL_RENDERER: " << info_.renderer << "\nGL_VERSION: " << info_.version << "\n";
+}
+
+std::unique_ptr<GlContext> createHeadlessContext(bool verbose) {
+  return std::make_unique<EglContext>(verbose);
+}
+
+}  // namespace dof

@@ -1,0 +1,258 @@
+#include "graph/executor.h"
+
+#include <chrono>
+
+#include "base/error.h"
+
+namespace dof {
+
+ExecutionContext::ExecutionContext(std::string passName, glm::ivec2 size, const Camera& camera,
+                                   GpuScene& scene, ShaderLibrary& shaders,
+                                   std::vector<PassReport>& reports, RunKind runKind)
+    : passName_(std::move(passName)),
+      size_(size),
+      camera_(camera),
+      scene_(scene),
+      shaders_(shaders),
+      reports_(reports),
+      runKind_(runKind) {}
+
+Resource& ExecutionContext::resource(const std::string& slot) {
+  auto it = slots_.find(slot);
+  if (it == slots_.end() || !it->second)
+    throw std::logic_error("pass '" + passName_ + "' asked for undeclared slot '" + slot + "'");
+  return *it->second;
+}
+
+void ExecutionContext::resizeBuffer(const std::string& slot, size_t bytes) {
+  resizeBufferResource(resource(slot), bytes);
+}
+
+void ExecutionContext::setTextureFormat(const std::string& slot, Format format) {
+  Resource& r = resource(slot);
+  if (r.format != format) r = createTextureResource(format, r.width, r.height);
+}
+
+GLuint ExecutionContext::program(const std::vector<std::string>& files,
+                                 const std::string& defines) {
+  return shaders_.program(files, defines);
+}
+
+void ExecutionContext::report(const std::string& key, double value) {
+  for (auto& r : reports_)
+    if (r.pass == passName_ && r.key == key) {
+      r.value = value;
+      return;
+    }
+  reports_.push_back({passName_, key, value});
+}
+
+GraphExecutor::GraphExecutor(CompiledGraph& graph, GpuScene& scene, ShaderLibrary& shaders,
+                             const GlInfo& gl)
+    : graph_(graph), scene_(scene), shaders_(shaders), gl_(gl) {}
+
+void GraphExecutor::allocate() {
+  physical_.resize(graph_.physicalCount);
+  for (const auto& r : graph_.resources) {
+    if (physical_[r.physical]) continue;
+    physical_[r.physical] = std::make_unique<Resource>(
+        r.decl.kind == ResourceKind::Texture2D
+            ? createTextureResource(r.decl.allocationFormat(), r.width, r.height)
+            : createBufferResource(r.decl.kind, r.bytes));
+  }
+}
+
+Resource& GraphExecutor::resource(int virtualIndex) {
+  if (physical_.empty()) allocate();
+  return *physical_[graph_.resources.at(virtualIndex).physical];
+}
+
+std::vector<int> GraphExecutor::passesToRun(RunKind kind) const {
+  if (kind != RunKind::ProgressiveContinue) return graph_.order;
+  // Continuing needs every earlier result intact: no resource may have been reused since.
+  if (graph_.physicalCount != static_cast<int>(graph_.resources.size()))
+    throw std::logic_error("a progressive run needs a graph compiled without memory reuse");
+  // A pass reruns when it is unfinished or reads what a rerun pass writes.
+  std::vector<bool> rerun(graph_.passes.size(), false);
+  std::vector<int> run;
+  for (int p : graph_.order) {
+    const PassNode& node = graph_.passes[p];
+    bool again = node.pass->refinement().unfinished();
+    for (size_t s = 0; s < node.slots.size() && !again; ++s) {
+      const int r = graph_.slotResource[p][s];
+      again = node.slots[s].dir == SlotDir::Input && r >= 0 && rerun[graph_.resources[r].producer];
+    }
+    rerun[p] = again;
+    if (again) run.push_back(p);
+  }
+  return run;
+}
+
+Refinement GraphExecutor::refinement() const {
+  Refinement all;
+  for (int p : graph_.order) {
+    const Refinement r = graph_.passes[p].pass->refinement();
+    all.done += r.done;
+    all.total += r.total;
+  }
+  return all;
+}
+
+void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
+  if (physical_.empty()) allocate();
+  timings_.clear();
+  const bool gpuTimer = timed && !gl_.software;
+  std::vector<GlQuery> queries;
+  for (int p : passesToRun(kind)) {
+    PassNode& node = graph_.passes[p];
+    ExecutionContext context(node.name, graph_.size, camera, scene_, shaders_, reports_, kind);
+    for (size_t s = 0; s < node.slots.size(); ++s)
+      context.bind(node.slots[s].name, &resource(graph_.slotResource[p][s]));
+    // GL_TIME_ELAPSED under-reports on llvmpipe: there, time the CPU around a glFinish.
+    std::chrono::steady_clock::time_point start;
+    if (timed && !gpuTimer) {
+      glFinish();
+      start = std::chrono::steady_clock::now();
+    }
+    if (gpuTimer) {
+      GLuint q = 0;
+      glCreateQueries(GL_TIME_ELAPSED, 1, &q);
+      queries.emplace_back(q);
+      glBeginQuery(GL_TIME_ELAPSED, q);
+    }
+    try {
+      node.pass->execute(context);
+    } catch (const InputError& e) {
+      throw InputError(graph_.file.path + ": pass '" + node.name + "': " + e.what());
+    } catch (const std::exception& e) {
+      throw std::runtime_error("pass '" + node.name + "' (" + node.type->name + "): " + e.what());
+    }
+    if (gpuTimer) glEndQuery(GL_TIME_ELAPSED);
+    if (timed && !gpuTimer) {
+      glFinish();
+      const auto end = std::chrono::steady_clock::now();
+      timings_.push_back(
+          {node.name, std::chrono::duration<double, std::milli>(end - start).count()});
+    }
+    if (gpuTimer) timings_.push_back({node.name, 0.0});
+  }
+  for (size_t i = 0; i < queries.size(); ++i) {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries[i].id(), GL_QUERY_RESULT, &ns);
+    timings_[i].milliseconds = static_cast<double>(ns) * 1e-6;
+  }
+}
+
+MemoryReport GraphExecutor::memory() const {
+  MemoryReport m;
+  m.resources = static_cast<int>(graph_.resources.size());
+  m.objects = graph_.physicalCount;
+  for (const auto& p : physical_)
+    if (p) m.allocatedBytes += p->bytes;
+  for (const auto& r : graph_.resources)
+    m.withoutReuseBytes +=
+        (r.physical < static_cast<int>(physical_.size()) && physical_[r.physical])
+            ? physical_[r.physical]->bytes
+            : r.bytes;
+  return m;
+}
+
+ImageF GraphExecutor::readOutput(size_t outputIndex) {
+  return readTexture(resource(graph_.outputResource(outputIndex)));
+}
+
+ImageF readTexture(const Resource& texture) {
+  if (texture.kind != ResourceKind::Texture2D)
+    throw std::logic_error("only textures can be read back as images");
+  const int w = texture.width, h = texture.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<float> raw;
+  int channels = 4;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  switch (texture.format) {
+    case Format::R32UI: {
+      std::vector<uint32_t> u(n);
+      glGetTextureImage(texture.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                        static_cast<GLsizei>(n * 4), u.data());
+      raw.assign(u.begin(), u.end());
+      channels = 1;
+      break;
+    }
+    case Format::Depth32F:
+    case Format::R32F:
+    case Format::RG32F: {
+      channels = texture.format == Format::RG32F ? 2 : 1;
+      raw.resize(n * channels);
+      const GLenum format = texture.format == Format::Depth32F ? GL_DEPTH_COMPONENT
+                            : channels == 2                    ? GL_RG
+                                                               : GL_RED;
+      glGetTextureImage(texture.texture.id(), 0, format, GL_FLOAT,
+                        static_cast<GLsizei>(raw.size() * 4), raw.data());
+      break;
+    }
+    default:
+      raw.resize(n * 4);
+      glGetTextureImage(texture.texture.id(), 0, GL_RGBA, GL_FLOAT,
+                        static_cast<GLsizei>(raw.size() * 4), raw.data());
+  }
+  ImageF image{w, h, std::vector<float>(n * 4, 0.0f)};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float* src = &raw[(static_cast<size_t>(h - 1 - y) * w + x) * channels];
+      float* dst = image.at(x, y);
+      if (channels == 4) {
+        std::copy_n(src, 4, dst);
+      } else if (channels == 2) {
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[3] = 1.0f;
+      } else {
+        dst[0] = dst[1] = dst[2] = src[0];
+        dst[3] = 1.0f;
+      }
+    }
+  return image;
+}
+
+void uploadTexture(Resource& texture, const ImageF& image) {
+  if (image.width != texture.width || image.height != texture.height)
+    throw std::logic_error("uploadTexture: image size differs from the texture's");
+  const int w = image.width, h = image.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<float> rgba(n * 4);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(image.at(0, h - 1 - y), static_cast<size_t>(w) * 4,
+                &rgba[static_cast<size_t>(y) * w * 4]);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  switch (texture.format) {
+    case Format::R32UI: {
+      std::vector<uint32_t> u(n);
+      for (size_t i = 0; i < n; ++i) u[i] = static_cast<uint32_t>(rgba[i * 4]);
+      glTextureSubImage2D(texture.texture.id(), 0, 0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                          u.data());
+      break;
+    }
+    case Format::Depth32F:
+    case Format::R32F: {
+      std::vector<float> r(n);
+      for (size_t i = 0; i < n; ++i) r[i] = rgba[i * 4];
+      glTextureSubImage2D(texture.texture.id(), 0, 0, 0, w, h,
+                          texture.format == Format::Depth32F ? GL_DEPTH_COMPONENT : GL_RED,
+                          GL_FLOAT, r.data());
+      break;
+    }
+    case Format::RG32F: {
+      std::vector<float> rg(n * 2);
+      for (size_t i = 0; i < n; ++i) {
+        rg[i * 2] = rgba[i * 4];
+        rg[i * 2 + 1] = rgba[i * 4 + 1];
+      }
+      glTextureSubImage2D(texture.texture.id(), 0, 0, 0, w, h, GL_RG, GL_FLOAT, rg.data());
+      break;
+    }
+    default:
+      glTextureSubImage2D(texture.texture.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+  }
+}
+
+}  // namespace dof

@@ -1,0 +1,337 @@
+#include "graph/graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <sstream>
+
+#include "base/text.h"
+
+namespace dof {
+namespace {
+
+int slotIndex(const PassNode& node, const std::string& slot, SlotDir dir) {
+  for (size_t i = 0; i < node.slots.size(); ++i)
+    if (node.slots[i].name == slot && node.slots[i].dir == dir) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> slotNames(const PassNode& node, SlotDir dir) {
+  std::vector<std::string> names;
+  for (const auto& s : node.slots)
+    if (s.dir == dir) names.push_back(s.name);
+  return names;
+}
+
+class GraphCompiler {
+ public:
+  GraphCompiler(GraphFile file, const PassRegistry& registry, const CompileOptions& options)
+      : registry_(registry), options_(options) {
+    graph_.file = std::move(file);
+    graph_.size = options.size;
+  }
+
+  CompiledGraph run() {
+    validate();
+    orderPasses();
+    cull();
+    planResources();
+    return std::move(graph_);
+  }
+
+ private:
+  Where where() const { return graph_.file.where(); }
+
+  // ---- validate: types, params, slots, connections, outputs, sizes
+  void validate() {
+    const auto& size = options_.size;
+    if (size.x <= 0 || size.y <= 0 || size.x > options_.maxTextureSize ||
+        size.y > options_.maxTextureSize)
+      fail(where().withField("size"),
+           std::to_string(size.x) + "x" + std::to_string(size.y) + " is outside 1.." +
+               std::to_string(options_.maxTextureSize) + " (GL_MAX_TEXTURE_SIZE) per side");
+    int index = 0;
+    for (const auto& spec : graph_.file.passes) {
+      const Where at = where().withPass(spec.name);
+      PassNode node;
+      node.name = spec.name;
+      node.fileIndex = index++;
+      node.type = registry_.find(spec.type);
+      if (!node.type)
+        fail(at.withField("type"),
+             "unknown pass type '" + spec.type + "'" + suggestion(spec.type, registry_.names()));
+      node.params = checkParams(node.type->params, spec.params, at);
+      try {
+        node.pass = node.type->create(node.params);
+      } catch (const InputError& e) {
+        fail(at, e.what());
+      }
+      node.slots = node.pass->slots();
+      graph_.passes.push_back(std::move(node));
+    }
+    graph_.slotResource.resize(graph_.passes.size());
+    inputSource_.resize(graph_.passes.size());
+    for (size_t p = 0; p < graph_.passes.size(); ++p) {
+      graph_.slotResource[p].assign(graph_.passes[p].slots.size(), -1);
+      inputSource_[p].assign(graph_.passes[p].slots.size(), {-1, -1});
+    }
+    for (size_t i = 0; i < graph_.file.connections.size(); ++i) validateConnection(i);
+    for (size_t p = 0; p < graph_.passes.size(); ++p) {
+      const auto& node = graph_.passes[p];
+      for (size_t s = 0; s < node.slots.size(); ++s)
+        if (node.slots[s].dir == SlotDir::Input && inputSource_[p][s].first < 0)
+          fail(where().withPass(node.name).withField(node.slots[s].name),
+               "input is not connected (connect it with {\"from\": \"PASS.SLOT\", \"to\": \"" +
+                   node.name + "." + node.slots[s].name + "\"})");
+    }
+    for (const auto& out : graph_.file.outputs) {
+      const Where at = where().withField("outputs");
+      const int p = graph_.findPass(out.pass);
+      if (p < 0) fail(at, "'" + out.text() + "': no pass named '" + out.pass + "'");
+      const int s = slotIndex(graph_.passes[p], out.slot, SlotDir::Output);
+      if (s < 0)
+        fail(at, "'" + out.text() + "': pass '" + out.pass + "' has no output '" + out.slot + "'" +
+                     suggestion(out.slot, slotNames(graph_.passes[p], SlotDir::Output)));
+      const ResourceKind kind = graph_.passes[p].slots[s].kind;
+      if (kind != ResourceKind::Texture2D)
+        fail(at, "'" + out.text() + "' is a " + kindName(kind) +
+                     "; a graph output is an image (a 2D texture)");
+    }
+  }
+
+  void validateConnection(size_t i) {
+    const auto& c = graph_.file.connections[i];
+    const Where at = where().withField("connections[" + std::to_string(i) + "]");
+    auto endpoint = [&](const Endpoint& e, SlotDir dir, const char* role) {
+      const int p = graph_.findPass(e.pass);
+      if (p < 0) {
+        std::vector<std::string> names;
+        for (const auto& n : graph_.passes) names.push_back(n.name);
+        fail(at, std::string(role) + " '" + e.text() + "': no pass named '" + e.pass + "'" +
+                     suggestion(e.pass, names));
+      }
+      const int s = slotIndex(graph_.passes[p], e.slot, dir);
+      if (s < 0)
+        fail(at.withPass(e.pass), std::string(role) + " '" + e.text() + "': no " +
+                                      (dir == SlotDir::Input ? "input" : "output") + " slot '" +
+                                      e.slot + "'" +
+                                      suggestion(e.slot, slotNames(graph_.passes[p], dir)));
+      return std::pair{p, s};
+    };
+    const auto [fp, fs] = endpoint(c.from, SlotDir::Output, "from");
+    const auto [tp, ts] = endpoint(c.to, SlotDir::Input, "to");
+    const SlotDecl& out = graph_.passes[fp].slots[fs];
+    const SlotDecl& in = graph_.passes[tp].slots[ts];
+    const Where inAt = where().withPass(c.to.pass).withField(c.to.slot);
+    if (inputSource_[tp][ts].first >= 0) fail(inAt, "input is connected twice");
+    if (out.kind != in.kind)
+      fail(inAt, std::string("expects a ") + kindName(in.kind) + " but '" + c.from.text() +
+                     "' is a " + kindName(out.kind));
+    if (in.format != Format::Any && out.format != in.format)
+      fail(inAt, std::string("expects format ") + formatName(in.format) + " but '" + c.from.text() +
+                     "' is " + formatName(out.format));
+    inputSource_[tp][ts] = {fp, fs};
+  }
+
+  // ---- order: dependencies first, file order among equals; a cycle is named.
+  void orderPasses() {
+    const size_t n = graph_.passes.size();
+    std::vector<std::vector<int>> consumers(n);
+    std::vector<int> pending(n, 0);
+    for (size_t p = 0; p < n; ++p)
+      for (const auto& [src, slot] : inputSource_[p])
+        if (src >= 0) {
+          consumers[src].push_back(static_cast<int>(p));
+          ++pending[p];
+        }
+    std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+    for (size_t p = 0; p < n; ++p)
+      if (pending[p] == 0) ready.push(static_cast<int>(p));
+    std::vector<int> order;
+    while (!ready.empty()) {
+      const int p = ready.top();
+      ready.pop();
+      order.push_back(p);
+      for (int c : consumers[p])
+        if (--pending[c] == 0) ready.push(c);
+    }
+    if (order.size() != n)
+      fail(where().withField("connections"), "cycle: " + describeCycle(pending));
+    topological_ = order;
+  }
+
+  std::string describeCycle(const std::vector<int>& pending) const {
+    // Walk producers from a pass still pending until one repeats.
+    int p = 0;
+    while (pending[p] == 0) ++p;
+    std::vector<int> path;
+    std::vector<int> seenAt(graph_.passes.size(), -1);
+    while (seenAt[p] < 0) {
+      seenAt[p] = static_cast<int>(path.size());
+      path.push_back(p);
+      for (const auto& [src, slot] : inputSource_[p])
+        if (src >= 0 && pending[src] > 0) {
+          p = src;
+          break;
+        }
+    }
+    std::vector<std::string> names;
+    for (size_t i = path.size(); i-- > static_cast<size_t>(seenAt[p]);)
+      names.push_back(graph_.passes[path[i]].name);
+    names.push_back(graph_.passes[path.back()].name);
+    return join(names, " -> ");
+  }
+
+  // ---- cull: keep only what a marked output needs.
+  void cull() {
+    std::vector<bool> needed(graph_.passes.size(), false);
+    std::vector<int> stack;
+    for (const auto& out : graph_.file.outputs) stack.push_back(graph_.findPass(out.pass));
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      if (needed[p]) continue;
+      needed[p] = true;
+      for (const auto& [src, slot] : inputSource_[p])
+        if (src >= 0) stack.push_back(src);
+    }
+    for (size_t p = 0; p < graph_.passes.size(); ++p) graph_.passes[p].culled = !needed[p];
+    for (int p : topological_)
+      if (needed[p]) graph_.order.push_back(p);
+  }
+
+  // ---- plan: one virtual resource per live output slot, its lifetime, and aliasing of
+  // transient ones whose lifetimes do not overlap.
+  void planResources() {
+    std::vector<int> position(graph_.passes.size(), -1);
+    for (size_t i = 0; i < graph_.order.size(); ++i)
+      position[graph_.order[i]] = static_cast<int>(i);
+    for (int p : graph_.order) {
+      const auto& node = graph_.passes[p];
+      for (size_t s = 0; s < node.slots.size(); ++s) {
+        const SlotDecl& decl = node.slots[s];
+        if (decl.dir != SlotDir::Output) continue;
+        VirtualResource r;
+        r.producer = p;
+        r.decl = decl;
+        sizeResource(r, node.name);
+        r.firstUse = r.lastUse = position[p];
+        for (const auto& out : graph_.file.outputs)
+          if (out.pass == node.name && out.slot == decl.name) r.marked = true;
+        graph_.slotResource[p][s] = static_cast<int>(graph_.resources.size());
+        graph_.resources.push_back(r);
+      }
+    }
+    for (int p : graph_.order)
+      for (size_t s = 0; s < inputSource_[p].size(); ++s) {
+        const auto [src, slot] = inputSource_[p][s];
+        if (src < 0) continue;
+        const int r = graph_.slotResource[src][slot];
+        graph_.slotResource[p][s] = r;
+        graph_.resources[r].lastUse = std::max(graph_.resources[r].lastUse, position[p]);
+      }
+    const int end = static_cast<int>(graph_.order.size());
+    struct Physical {
+      const VirtualResource* sample;
+      int busyUntil;
+    };
+    std::vector<Physical> physical;
+    for (auto& r : graph_.resources) {
+      if (r.marked) r.lastUse = end;
+      const bool shareable = options_.aliasTransients && !r.decl.formatChosenAtRun &&
+                             r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
+      for (size_t i = 0; shareable && i < physical.size(); ++i) {
+        const VirtualResource& o = *physical[i].sample;
+        if (physical[i].busyUntil < r.firstUse && o.decl.kind == r.decl.kind &&
+            o.decl.format == r.decl.format && o.width == r.width && o.height == r.height &&
+            o.bytes == r.bytes && o.decl.bufferSize.rule != BufferSize::Rule::Dynamic) {
+          r.physical = static_cast<int>(i);
+          physical[i].busyUntil = r.lastUse;
+          break;
+        }
+      }
+      if (r.physical < 0) {
+        r.physical = static_cast<int>(physical.size());
+        physical.push_back({&r, r.lastUse});
+      }
+    }
+    graph_.physicalCount = static_cast<int>(physical.size());
+  }
+
+  void sizeResource(VirtualResource& r, const std::string& passName) const {
+    const Where at = where().withPass(passName).withField(r.decl.name);
+    const auto& d = r.decl;
+    if (d.kind == ResourceKind::Texture2D) {
+      if (d.format == Format::Any && !d.formatChosenAtRun)
+        fail(at, "an output texture needs a concrete format");
+      const glm::ivec2 extent = d.textureSize.extent(options_.size);
+      r.width = extent.x;
+      r.height = extent.y;
+      if (r.width < 1 || r.height < 1 || r.width > options_.maxTextureSize ||
+          r.height > options_.maxTextureSize)
+        fail(at, "texture size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                     " is outside 1.." + std::to_string(options_.maxTextureSize));
+      r.bytes = bytesPerTexel(d.allocationFormat()) * static_cast<size_t>(r.width) * r.height;
+    } else {
+      r.bytes = d.bufferSize.bytesFor(options_.size);
+    }
+  }
+
+  CompiledGraph graph_;
+  const PassRegistry& registry_;
+  CompileOptions options_;
+  std::vector<std::vector<std::pair<int, int>>> inputSource_;  // [pass][slot] → (pass, slot)
+  std::vector<int> topological_;
+};
+
+}  // namespace
+
+int CompiledGraph::findPass(const std::string& name) const {
+  for (size_t i = 0; i < passes.size(); ++i)
+    if (passes[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int CompiledGraph::resourceOf(const Endpoint& endpoint) const {
+  const int p = findPass(endpoint.pass);
+  if (p < 0) return -1;
+  for (size_t s = 0; s < passes[p].slots.size(); ++s)
+    if (passes[p].slots[s].name == endpoint.slot) return slotResource[p][s];
+  return -1;
+}
+
+CompiledGraph compileGraph(GraphFile file, const PassRegistry& registry,
+                           const CompileOptions& options) {
+  return GraphCompiler(std::move(file), registry, options).run();
+}
+
+std::string toDot(const CompiledGraph& graph) {
+  std::ostringstream dot;
+  dot << "digraph \"" << graph.file.name
+      << "\" {\n  rankdir=LR;\n  node [shape=box, style=filled];\n";
+  for (const auto& node : graph.passes) {
+    dot << "  \"" << node.name << "\" [label=\"" << node.name << "\\n(" << node.type->name << ")\"";
+    if (node.culled)
+      dot << ", fillcolor=\"#dddddd\", fontcolor=\"#888888\", color=\"#aaaaaa\", "
+             "tooltip=\"culled\"";
+    else
+      dot << ", fillcolor=\"#cfe2ff\"";
+    dot << "];\n";
+  }
+  for (const auto& c : graph.file.connections) {
+    const int to = graph.findPass(c.to.pass);
+    dot << "  \"" << c.from.pass << "\" -> \"" << c.to.pass << "\" [label=\"" << c.from.slot
+        << " → " << c.to.slot << "\"";
+    if (graph.passes[to].culled) dot << ", color=\"#aaaaaa\", fontcolor=\"#888888\"";
+    dot << "];\n";
+  }
+  for (const auto& out : graph.file.outputs) {
+    dot << "  \"out:" << out.text() << "\" [shape=ellipse, fillcolor=\"#d1e7dd\", label=\""
+        << out.text() << "\"];\n  \"" << out.pass << "\" -> \"out:" << out.text() << "\";\n";
+  }
+  dot << "}\n";
+  return dot.str();
+}
+
+}  // namespace dof

@@ -1,0 +1,65 @@
+#pragma once
+// One graph file on one scene, ready to execute: what `dofgraph render`, the tests and the
+// viewer share. Every input is checked in the constructor, before anything is written.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gl/context.h"
+#include "gl/shader.h"
+#include "graph/executor.h"
+#include "graph/graph.h"
+#include "graph/registry.h"
+#include "scene/scene.h"
+#include "scene/view_settings.h"
+
+namespace dof {
+
+// Every field has a default, so a designated initializer names only what it sets.
+struct RenderRequest {
+  std::string graphPath{};
+  std::optional<std::string> scene{};  // overrides the graph's; builtin:cubes where neither says
+  glm::ivec2 size{512, 512};
+  std::vector<std::string> overrides{};  // --set assignments, in order
+  int cameraIndex = 0;
+  bool keepIntermediates = false;    // no memory reuse: every resource readable after a run
+  SceneCache* sceneCache = nullptr;  // where set, scenes come through it
+};
+
+class Renderer {
+ public:
+  Renderer(const RenderRequest& request, const GlContext& context);
+
+  Renderer(const Renderer&) = delete;  // the GPU scene refers to *scene_
+  Renderer& operator=(const Renderer&) = delete;
+
+  void render(bool timed = false, RunKind kind = RunKind::Complete);
+  ImageF output(size_t index = 0) { return executor_->readOutput(index); }
+
+  const CompiledGraph& graph() const { return graph_; }
+  GraphExecutor& executor() { return *executor_; }
+  const Camera& camera() const { return camera_; }
+  void setCamera(const Camera& camera) { camera_ = camera; }
+  const Scene& scene() const { return *scene_; }
+  // The scene as named: --scene, else the graph's, else builtin:cubes.
+  const std::string& sceneSpec() const { return sceneSpec_; }
+  ShaderLibrary& shaders() { return shaders_; }
+  const ShaderLibrary& shaders() const { return shaders_; }
+
+ private:
+  PassRegistry registry_;
+  CompiledGraph graph_;
+  std::string sceneSpec_;
+  std::shared_ptr<const Scene> scene_;
+  Camera camera_;
+  ShaderLibrary shaders_;
+  std::unique_ptr<GpuScene> gpuScene_;
+  std::unique_ptr<GraphExecutor> executor_;
+};
+
+// Reads the graph file, applies --set, and loads its plugins into `registry`.
+GraphFile loadGraphFile(const std::string& path, const std::vector<std::string>& overrides,
+                        PassRegistry& registry);
+
+}  // namespace dof

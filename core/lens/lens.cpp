@@ -1,0 +1,96 @@
+#include "lens/lens.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace dof {
+
+Lens Lens::of(const Camera& camera, int widthPx) {
+  Lens lens;
+  lens.f = camera.focalLengthMm * 1e-3;
+  lens.A = lens.f / camera.fNumber;
+  lens.zf = camera.focusDistanceM;
+  lens.S = camera.sensorWidthMm * 1e-3;
+  lens.W = widthPx;
+  lens.model = camera.cocModel;
+  return lens;
+}
+
+double Lens::cocDenominator() const {
+  const double d = model == CocModel::Thesis ? zf - f : zf;
+  return std::max(d, f * 1e-3);
+}
+
+double Lens::cocPixels(double z) const {
+  z = std::max(z, 1e-9);
+  if (std::isinf(z)) return cocPixelsAtInfinity();
+  return A * f * std::abs(z - zf) / (z * cocDenominator()) * pixelsPerMetre();
+}
+
+double Lens::cocPixelsAtInfinity() const {
+  return A * f / cocDenominator() * pixelsPerMetre();
+}
+
+double Lens::hyperfocal() const {
+  const double c = S / W;  // one pixel on the sensor
+  return f * f / ((f / A) * c) + f;
+}
+
+double Lens::nearLimit() const {
+  const double h = hyperfocal();
+  return zf * (h - f) / (h + zf - 2.0 * f);
+}
+
+double Lens::farLimit() const {
+  const double h = hyperfocal();
+  if (zf >= h) return kInfinity;
+  return zf * (h - f) / (h - zf);
+}
+
+double Lens::horizontalFovRad() const {
+  return 2.0 * std::atan(S / (2.0 * f));
+}
+
+glm::dmat4 viewMatrix(const Camera& camera) {
+  return glm::lookAt(camera.position, camera.target, camera.up);
+}
+
+namespace {
+// Reversed-Z frustum: x,y as glm::frustum, depth (n/(F−n)·z + nF/(F−n)) / −z.
+glm::dmat4 reversedZFrustum(double l, double r, double b, double t, double n, double F) {
+  glm::dmat4 m(0.0);
+  m[0][0] = 2.0 * n / (r - l);
+  m[1][1] = 2.0 * n / (t - b);
+  m[2][0] = (r + l) / (r - l);
+  m[2][1] = (t + b) / (t - b);
+  m[2][2] = n / (F - n);
+  m[2][3] = -1.0;
+  m[3][2] = n * F / (F - n);
+  return m;
+}
+}  // namespace
+
+glm::dmat4 projectionMatrix(const Camera& camera, double aspect) {
+  return shearedProjectionMatrix(camera, aspect, glm::dvec2(0.0));
+}
+
+glm::dmat4 shearedProjectionMatrix(const Camera& camera, double aspect, glm::dvec2 lensOffset) {
+  const double n = camera.nearM;
+  const double halfW = n * camera.sensorWidthMm / (2.0 * camera.focalLengthMm);
+  const double halfH = halfW / aspect;
+  // The eye moved by lensOffset sees the focus plane's window shifted by −offset; on the near
+  // plane that is −offset·n/Zf.
+  const glm::dvec2 shift = -lensOffset * (n / camera.focusDistanceM);
+  const glm::dmat4 frustum = reversedZFrustum(-halfW + shift.x, halfW + shift.x, -halfH + shift.y,
+                                              halfH + shift.y, n, camera.farM);
+  return frustum * glm::translate(glm::dmat4(1.0), glm::dvec3(-lensOffset, 0.0));
+}
+
+double linearDepthFromWindow(const Camera& camera, double windowDepth) {
+  const double n = camera.nearM, F = camera.farM;
+  const double a = n / (F - n), b = n * F / (F - n);
+  return b / (windowDepth + a);
+}
+
+}  // namespace dof

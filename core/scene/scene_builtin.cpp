@@ -1,0 +1,221 @@
+// Procedural scenes that need no file: the thesis' cubes and a plant-like partial-occlusion
+// test, each with its own camera.
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "base/error.h"
+#include "base/text.h"
+#include "scene/scene.h"
+
+namespace dof {
+namespace {
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(Scene& scene) : scene_(scene) {}
+
+  int material(glm::vec3 color, int texture = -1) {
+    Material m;
+    m.baseColor = glm::vec4(color, 1.0f);
+    m.baseColorTexture = texture;
+    scene_.materials.push_back(m);
+    return static_cast<int>(scene_.materials.size()) - 1;
+  }
+
+  // An axis-aligned box, turned by `yawRad` about its vertical axis.
+  void box(glm::vec3 center, glm::vec3 size, int mat, float yawRad = 0.0f) {
+    const glm::vec3 h = size * 0.5f;
+    const float c = std::cos(yawRad), s = std::sin(yawRad);
+    auto turn = [&](glm::vec3 v) { return glm::vec3(c * v.x + s * v.z, v.y, -s * v.x + c * v.z); };
+    static const glm::vec3 normals[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    for (const glm::vec3& n : normals) {
+      const glm::vec3 u = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+      const glm::vec3 v = glm::cross(n, u);
+      quad(center + turn(n * h), turn(u * h), turn(v * h), turn(n), mat);
+    }
+  }
+
+  // A rectangle centred at `c` spanning ±a and ±b, facing `n` (wound counter-clockwise).
+  void quad(glm::vec3 c, glm::vec3 a, glm::vec3 b, glm::vec3 n, int mat) {
+    if (glm::dot(glm::cross(a, b), n) < 0.0f) std::swap(a, b);
+    const uint32_t base = static_cast<uint32_t>(scene_.vertices.size());
+    const glm::vec3 corners[4] = {c - a - b, c + a - b, c + a + b, c - a + b};
+    const glm::vec2 uvs[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    for (int i = 0; i < 4; ++i) scene_.vertices.push_back({corners[i], n, uvs[i], glm::vec4(0.0f)});
+    const uint32_t first = static_cast<uint32_t>(scene_.indices.size());
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene_.indices.push_back(base + i);
+    generateTangents(scene_.vertices, {scene_.indices.begin() + first, scene_.indices.end()}, base);
+    if (!scene_.draws.empty() && scene_.draws.back().material == mat &&
+        scene_.draws.back().firstIndex + scene_.draws.back().indexCount == first) {
+      scene_.draws.back().indexCount += 6;
+    } else {
+      scene_.draws.push_back({first, 6, mat});
+    }
+  }
+
+  void directionalLight(glm::vec3 direction, glm::vec3 color) {
+    Light l;
+    l.type = Light::Type::Directional;
+    l.direction = glm::normalize(direction);
+    l.color = color;
+    scene_.lights.push_back(l);
+  }
+
+ private:
+  Scene& scene_;
+};
+
+glm::vec3 hueToRgb(float h) {
+  const glm::vec3 k =
+      glm::abs(glm::fract(glm::vec3(h) + glm::vec3(0.0f, 2.0f / 3, 1.0f / 3)) * 6.0f - 3.0f);
+  return glm::clamp(k - 1.0f, 0.0f, 1.0f);
+}
+
+// 196 coloured cubes in 14 rows receding from 2 m to 15 m, each row wider so every cube
+// stays in view, against a black background (thesis, ch. 4).
+Scene cubes() {
+  Scene scene;
+  scene.name = "builtin:cubes";
+  SceneBuilder b(scene);
+  for (int row = 0; row < 14; ++row)
+    for (int col = 0; col < 14; ++col) {
+      const int i = row * 14 + col;
+      const glm::vec3 color =
+          0.15f + 0.85f * hueToRgb(static_cast<float>(col) / 14.0f + 0.03f * row);
+      const float z = 4.0f - 1.0f * row;
+      const float spacing = 0.28f + 0.058f * row;
+      const glm::vec3 center((col - 6.5f) * spacing,
+                             -1.0f + 0.16f * row + 0.4f * std::sin(0.9f * col + 1.7f * row), z);
+      b.box(center, glm::vec3(0.25f), b.material(color), 0.35f * static_cast<float>(i));
+    }
+  b.directionalLight({-0.4f, -0.6f, -1.0f}, glm::vec3(1.6f));
+  // Focused on the far rows, so the near ones blur (the thesis' Figure 4.1).
+  scene.camera = SceneCamera{.position = {0.0, 0.3, 6.0},
+                             .target = {0.0, -0.45, -4.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 9.0};
+  scene.computeBounds();
+  return scene;
+}
+
+ImageRGBA8 checkerImage(int size, int cells) {
+  ImageRGBA8 img;
+  img.width = img.height = size;
+  img.pixels.resize(static_cast<size_t>(size) * size * 4);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const bool odd = ((x * cells / size) + (y * cells / size)) % 2;
+      const float fine = 0.5f + 0.5f * std::sin(static_cast<float>(x + 2 * y) * 0.9f);
+      const uint8_t v = static_cast<uint8_t>(odd ? 200 + 40 * fine : 40 + 30 * fine);
+      uint8_t* p = &img.pixels[(static_cast<size_t>(y) * size + x) * 4];
+      p[0] = v;
+      p[1] = static_cast<uint8_t>(odd ? v : v / 2);
+      p[2] = static_cast<uint8_t>(odd ? v / 2 : v);
+      p[3] = 255;
+    }
+  return img;
+}
+
+// Thin stems and leaves 1.5 m from the camera in front of a detailed checker wall 10 m away:
+// the blurred foreground must turn see-through and show the wall behind it.
+Scene plant() {
+  Scene scene;
+  scene.name = "builtin:plant";
+  scene.images.push_back(checkerImage(512, 32));
+  SceneBuilder b(scene);
+  const int wall = b.material(glm::vec3(1.0f), 0);
+  const int green = b.material({0.15f, 0.6f, 0.12f});
+  const int stem = b.material({0.35f, 0.45f, 0.1f});
+  const int pot = b.material({0.7f, 0.3f, 0.15f});
+  b.quad({0.0f, 1.0f, -6.0f}, {6.0f, 0.0f, 0.0f}, {0.0f, 4.5f, 0.0f}, {0, 0, 1}, wall);
+  b.box({0.0f, -1.2f, -2.0f}, {12.0f, 0.2f, 8.0f}, b.material({0.5f, 0.5f, 0.45f}));
+  b.box({1.6f, -0.4f, -3.5f}, {1.0f, 1.4f, 1.0f}, pot, 0.4f);
+  // Stems rising diagonally close to the camera, with leaves along them.
+  for (int s = 0; s < 5; ++s) {
+    const float x = -0.4f + 0.2f * s;
+    const float lean = 0.1f * (s - 2);
+    for (int k = 0; k < 8; ++k) {
+      const float t = static_cast<float>(k) / 7.0f;
+      const glm::vec3 p(x + lean * t, -0.5f + 1.9f * t, 2.4f + 0.1f * (s % 3));
+      b.box(p, {0.025f, 0.29f, 0.025f}, stem, 0.0f);
+      if (k % 2 == 1) {
+        const float side = (k + s) % 4 == 1 ? 1.0f : -1.0f;
+        b.quad(p + glm::vec3(0.07f * side, 0.0f, 0.0f), {0.065f, 0.0f, 0.0f}, {0.0f, 0.03f, 0.01f},
+               {0, 0, 1}, green);
+      }
+    }
+  }
+  b.directionalLight({-0.3f, -0.8f, -0.6f}, glm::vec3(1.4f));
+  scene.camera = SceneCamera{.position = {0.0, 0.4, 4.0},
+                             .target = {0.0, 0.4, -6.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 10.0};
+  scene.computeBounds();
+  return scene;
+}
+
+// Small bright emissive cubes scattered from 3 to 12 m on black: isolated points whose
+// bokeh shows the aperture's shape (the thesis' Fig. 4.2, cubes shrunk and spread out).
+Scene bokeh() {
+  Scene scene;
+  scene.name = "builtin:bokeh";
+  SceneBuilder b(scene);
+  uint32_t state = 12345u;
+  auto random = [&]() {  // a fixed LCG: the same scene every run
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+  };
+  for (int i = 0; i < 60; ++i) {
+    const float z = -3.0f - 9.0f * random();
+    const float spread = 0.36f * -z;  // stay inside the 50 mm field of view
+    const glm::vec3 center((random() * 2.0f - 1.0f) * spread, (random() * 2.0f - 1.0f) * spread, z);
+    Material m;
+    m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.emissive = 4.0f * (0.25f + 0.75f * hueToRgb(random()));
+    scene.materials.push_back(m);
+    b.box(center, glm::vec3(0.03f * (0.6f - 0.1f * z)),
+          static_cast<int>(scene.materials.size()) - 1);
+  }
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 1.0};
+  scene.computeBounds();
+  return scene;
+}
+
+// Nothing at all: for tests of an empty picture.
+Scene empty() {
+  Scene scene;
+  scene.name = "builtin:empty";
+  return scene;
+}
+
+const std::map<std::string, std::function<Scene()>>& builtins() {
+  static const std::map<std::string, std::function<Scene()>> table = {
+      {"bokeh", bokeh}, {"cubes", cubes}, {"plant", plant}, {"empty", empty}};
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> builtinSceneNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, make] : builtins()) names.push_back("builtin:" + name);
+  return names;
+}
+
+Scene makeBuiltinScene(const std::string& name) {
+  auto it = builtins().find(name);
+  if (it == builtins().end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, make] : builtins()) names.push_back(n);
+    throw InputError("builtin:" + name + ": no such built-in scene" + suggestion(name, names) +
+                     "; known: " + join(builtinSceneNames(), ", "));
+  }
+  return it->second();
+}
+
+}  // namespace dof

@@ -1,0 +1,151 @@
+#include "scene/view_settings.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "base/text.h"
+
+namespace dof {
+namespace {
+
+const std::vector<std::string> kCameraFields = {
+    "position",         "target", "up",  "focal_length_mm", "sensor_width_mm",       "f_number",
+    "focus_distance_m", "near",   "far", "aperture_blades", "aperture_rotation_deg", "coc_model",
+    "exposure_ev"};
+
+class BlockReader {
+ public:
+  BlockReader(const nlohmann::json& block, const std::string& name, const Where& where)
+      : block_(block), name_(name), where_(where) {}
+
+  bool has(const char* key) const { return block_.contains(key); }
+  Where at(const std::string& key) const { return where_.withField(name_ + "." + key); }
+
+  double number(const char* key, double fallback, double min, bool exclusiveMin) const {
+    if (!has(key)) return fallback;
+    const auto& v = block_[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      fail(at(key), "expected a finite number, got " + v.dump());
+    const double x = v.get<double>();
+    if (exclusiveMin ? !(x > min) : !(x >= min))
+      fail(at(key), "must be " + std::string(exclusiveMin ? "> " : ">= ") + formatNumber(min) +
+                        ", got " + v.dump());
+    return x;
+  }
+
+  glm::dvec3 vec3(const char* key, glm::dvec3 fallback) const {
+    if (!has(key)) return fallback;
+    const auto& v = block_[key];
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+        !v[2].is_number())
+      fail(at(key), "expected [x, y, z], got " + v.dump());
+    glm::dvec3 out(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+    if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
+      fail(at(key), "must be finite, got " + v.dump());
+    return out;
+  }
+
+  void checkKnown(const std::vector<std::string>& known) const {
+    for (const auto& [key, value] : block_.items())
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        fail(at(key), "unknown field" + suggestion(key, known));
+  }
+
+ private:
+  const nlohmann::json& block_;
+  std::string name_;
+  Where where_;
+};
+
+}  // namespace
+
+Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2 size,
+                     const Where& where) {
+  const BlockReader r(block, "camera", where);
+  r.checkKnown(kCameraFields);
+  Camera c;
+  const double aspect = static_cast<double>(size.x) / size.y;
+
+  // Placement: the scene's camera, else a framing of the bounds from +z.
+  const glm::dvec3 lo(scene.boundsMin), hi(scene.boundsMax);
+  const glm::dvec3 center = (lo + hi) * 0.5;
+  const double radius = std::max(glm::length(hi - lo) * 0.5, 1e-3);
+  if (scene.camera) {
+    c.position = scene.camera->position;
+    c.target = scene.camera->target;
+    c.up = scene.camera->up;
+  } else {
+    c.target = center;
+    c.position = center + glm::dvec3(0.0, 0.35 * radius, 2.4 * radius);
+  }
+  c.position = r.vec3("position", c.position);
+  c.target = r.vec3("target", c.target);
+  c.up = r.vec3("up", c.up);
+  const glm::dvec3 forward = c.target - c.position;
+  if (glm::length(forward) < 1e-12) fail(r.at("target"), "equals the camera position");
+  if (glm::length(glm::cross(forward, c.up)) < 1e-12 * glm::length(forward))
+    fail(r.at("up"), "is parallel to the view direction");
+
+  c.sensorWidthMm = r.number("sensor_width_mm", c.sensorWidthMm, 0.0, true);
+  if (!r.has("focal_length_mm") && scene.camera && scene.camera->yfovRad) {
+    // Sensor height is sensor width / aspect; f follows from the vertical field of view.
+    c.focalLengthMm = (c.sensorWidthMm / aspect) / (2.0 * std::tan(*scene.camera->yfovRad / 2.0));
+  }
+  c.focalLengthMm = r.number("focal_length_mm", c.focalLengthMm, 0.0, true);
+  c.fNumber = r.number("f_number", c.fNumber, 0.0, true);
+
+  double fallbackFocus = glm::length(forward);
+  if (scene.camera && scene.camera->focusDistanceM) fallbackFocus = *scene.camera->focusDistanceM;
+  c.focusDistanceM = r.number("focus_distance_m", fallbackFocus, 0.0, true);
+
+  double nearFallback = c.nearM, farFallback = c.farM;
+  if (scene.camera && scene.camera->nearM) nearFallback = *scene.camera->nearM;
+  if (scene.camera && scene.camera->farM) farFallback = *scene.camera->farM;
+  if (!scene.camera) {
+    const double distance = glm::length(c.position - center);
+    nearFallback = std::max(1e-3, (distance - radius) * 0.1);
+    farFallback = std::max(nearFallback * 10.0, (distance + radius) * 4.0);
+  }
+  c.nearM = r.number("near", nearFallback, 0.0, true);
+  c.farM = r.number("far", std::max(farFallback, c.nearM * 2.0), 0.0, true);
+  if (!(c.farM > c.nearM))
+    fail(r.at("far"), "must be greater than near (" + formatNumber(c.nearM) + ")");
+
+  const double blades = r.number("aperture_blades", c.apertureBlades, 0.0, false);
+  if (blades != std::floor(blades) || blades == 1 || blades == 2 || blades > 64)
+    fail(r.at("aperture_blades"), "must be 0 (a circle) or a whole number from 3 to 64");
+  c.apertureBlades = static_cast<int>(blades);
+  c.apertureRotationDeg =
+      r.number("aperture_rotation_deg", c.apertureRotationDeg, -kInfinity, false);
+  c.exposureEv = r.number("exposure_ev", c.exposureEv, -kInfinity, false);
+  if (r.has("coc_model")) {
+    const auto& v = block["coc_model"];
+    if (v == "physical") {
+      c.cocModel = CocModel::Physical;
+    } else if (v == "thesis") {
+      c.cocModel = CocModel::Thesis;
+    } else {
+      fail(r.at("coc_model"), "expected \"physical\" or \"thesis\", got " + v.dump());
+    }
+  }
+  return c;
+}
+
+Background resolveBackground(const nlohmann::json& block, const Where& where) {
+  const BlockReader r(block, "background", where);
+  r.checkKnown({"color", "environment"});
+  Background b;
+  const glm::dvec3 color = r.vec3("color", glm::dvec3(0.0));
+  if (color.x < 0 || color.y < 0 || color.z < 0) fail(r.at("color"), "must not be negative");
+  b.color = glm::vec3(color);
+  if (r.has("environment")) {
+    const auto& v = block["environment"];
+    if (!v.is_string()) fail(r.at("environment"), "expected a path to an .hdr file");
+    b.environmentPath = v.get<std::string>();
+    if (!std::filesystem::is_regular_file(b.environmentPath))
+      fail(r.at("environment"), b.environmentPath + ": file not found");
+  }
+  return b;
+}
+
+}  // namespace dof

@@ -1,0 +1,52 @@
+// normalize: C / alpha (eq. 7); a pixel no splat reached shows the background.
+#include <glm/gtc/type_ptr.hpp>
+
+#include "graph/registry.h"
+#include "scene/gpu_scene.h"
+
+namespace dof {
+namespace {
+
+class NormalizePass : public Pass {
+ public:
+  explicit NormalizePass(const ParamValues& p)
+      : minAlpha_(static_cast<float>(p.getFloat("min_alpha"))) {}
+
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
+            SlotDecl::textureOut("color", Format::RGBA32F, "the depth-of-field image, linear")};
+  }
+
+  void execute(PassContext& ctx) override {
+    const glm::ivec2 size = ctx.outputSize();
+    const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
+    const GLuint program = ctx.program({"include/fullscreen.vert", "normalize/normalize.frag"});
+    const glm::vec3 background =
+        ctx.scene().background().color * float(std::exp2(ctx.camera().exposureEv));
+    glProgramUniform3fv(program, glGetUniformLocation(program, "u_background"), 1,
+                        glm::value_ptr(background));
+    glProgramUniform1f(program, glGetUniformLocation(program, "u_minAlpha"), minAlpha_);
+    glUseProgram(program);
+    glBindTextureUnit(0, ctx.resource("accum").id());
+    drawFullscreenTriangle();
+  }
+
+ private:
+  float minAlpha_;
+};
+
+PassType makeNormalizePassType() {
+  return {.name = "normalize",
+          .doc = "divides colour by accumulated weight; the background where none arrived",
+          .params = {{.name = "min_alpha",
+                      .type = ParamType::Float,
+                      .defaultValue = 1e-6,
+                      .min = 0.0,
+                      .max = 1.0,
+                      .doc = "a weight at or under this counts as no splat"}},
+          .create = [](const ParamValues& p) { return std::make_unique<NormalizePass>(p); }};
+}
+
+}  // namespace
+DOFGRAPH_REGISTER_PASS(makeNormalizePassType);
+}  // namespace dof

@@ -1,0 +1,144 @@
+// ppll_build: the scene, shaded as the forward pass shades it, appended to per-pixel linked
+// lists: each pixel's visible fragment and, where Phi < 1, the hidden ones (weight 1 − Phi),
+// the background at infinity included. The node pool is sized from what this frame needs.
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+#include <iostream>
+
+#include "graph/registry.h"
+#include "lens/lens_uniforms.h"
+#include "scene/gpu_scene.h"
+#include "shared/ppll_node.h"
+
+namespace dof {
+namespace {
+
+class PpllBuildPass : public Pass {
+ public:
+  explicit PpllBuildPass(const ParamValues& p)
+      : ambient_(static_cast<float>(p.getFloat("ambient"))),
+        countFirst_(p.getString("pool_sizing") == "count"),
+        maxPerPixel_(p.getFloat("max_nodes_per_pixel")) {}
+
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::textureIn("linear_depth", Format::R32F, "visible depth, from the depth pass"),
+            SlotDecl::textureIn("occlusion", Format::R32F, "Phi, from the occlusion pass"),
+            SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
+            SlotDecl::bufferOut("nodes", BufferSize::dynamic(),
+                                "node pool, 16 B a node: sized from the fragments counted"),
+            SlotDecl::counterOut("counter", "fragments appended (stored or not)")};
+  }
+
+  void execute(PassContext& ctx) override {
+    const glm::ivec2 size = ctx.outputSize();
+    const double pixels = double(size.x) * size.y;
+    const uint64_t cap =
+        std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(maxPerPixel_ * pixels)));
+    uint64_t capacity;
+    if (countFirst_) {
+      capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, appendAll(ctx, true, 0)));
+    } else {
+      // The previous frame's count with headroom; two nodes a pixel on the first frame.
+      const double guess = previousNeed_ ? previousNeed_ * 1.25 : 2.0 * pixels;
+      capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, static_cast<uint64_t>(guess)));
+    }
+    ctx.resizeBuffer("nodes", capacity * kPpllNodeBytes);
+    const uint64_t needed = appendAll(ctx, false, capacity);
+    previousNeed_ = needed;
+    const uint64_t stored = std::min(needed, capacity);
+    ctx.report("nodes_needed", double(needed));
+    ctx.report("nodes_stored", double(stored));
+    ctx.report("overflow", double(needed - stored));
+    ctx.report("pool_bytes", double(capacity * kPpllNodeBytes));
+    if (needed > stored)
+      std::cerr << "warning: " << ctx.passName() << ": " << needed - stored << " of " << needed
+                << " fragments did not fit the node pool (" << capacity
+                << " nodes; raise max_nodes_per_pixel)\n";
+  }
+
+ private:
+  // Draws the scene and the background into the lists (or only counts, with countOnly) and
+  // returns how many fragments asked for a node.
+  uint64_t appendAll(PassContext& ctx, bool countOnly, uint64_t capacity) {
+    const glm::ivec2 size = ctx.outputSize();
+    Resource& heads = ctx.resource("heads");
+    Resource& counter = ctx.resource("counter");
+    const uint32_t null = 0xFFFFFFFFu, zero = 0;
+    if (!countOnly) glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
+    glNamedBufferSubData(counter.buffer.id(), 0, 4, &zero);
+
+    const std::string defines = countOnly ? "#define COUNT_ONLY" : "";
+    const GLuint scene =
+        ctx.program({"include/scene.vert", "ppll_build/append_fragments.frag"}, defines);
+    const GLuint background =
+        ctx.program({"include/fullscreen.vert", "ppll_build/append_background.frag"}, defines);
+    const ViewUniforms view = viewUniformsFor(ctx.camera(), size);
+    GpuScene& gpuScene = ctx.scene();
+    gpuScene.setViewUniforms(scene, view);
+    setLensUniforms(background, ctx.lens(), 1.0);
+    for (GLuint program : {scene, background})
+      glProgramUniform1ui(program, glGetUniformLocation(program, "u_capacity"),
+                          static_cast<GLuint>(std::min<uint64_t>(capacity, 0xFFFFFFFEu)));
+    glProgramUniform1f(scene, glGetUniformLocation(scene, "u_ambient"), ambient_);
+    glProgramUniform1i(background, glGetUniformLocation(background, "u_hasEnvironment"),
+                       gpuScene.hasEnvironment());
+    glProgramUniform3fv(background, glGetUniformLocation(background, "u_backgroundColor"), 1,
+                        glm::value_ptr(gpuScene.background().color));
+    glProgramUniform1f(background, glGetUniformLocation(background, "u_exposure"), view.exposure);
+    glProgramUniformMatrix4fv(background,
+                              glGetUniformLocation(background, "u_inverseViewProjection"), 1,
+                              GL_FALSE, glm::value_ptr(directionUnprojection(view)));
+
+    const RenderTarget target({}, 0, size.x, size.y);
+    glBindImageTexture(0, heads.texture.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
+    glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
+    glBindTextureUnit(4, ctx.resource("linear_depth").id());
+    glBindTextureUnit(5, ctx.resource("occlusion").id());
+    glBindTextureUnit(6, gpuScene.environmentTexture());
+    gpuScene.draw(scene);  // no depth test: the hidden fragments are the point
+    glUseProgram(background);
+    drawFullscreenTriangle();
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    uint32_t count = 0;
+    glGetNamedBufferSubData(counter.buffer.id(), 0, 4, &count);
+    return count;
+  }
+
+  float ambient_;
+  bool countFirst_;
+  double maxPerPixel_;
+  uint64_t previousNeed_ = 0;
+};
+
+PassType makePpllBuildPassType() {
+  return {
+      .name = "ppll_build",
+      .doc = "per-pixel linked lists of the visible and the partially occluded fragments",
+      .params =
+          {{.name = "ambient",
+            .type = ParamType::Float,
+            .defaultValue = 0.08,
+            .min = 0.0,
+            .max = 10.0,
+            .doc = "ambient light, as the forward pass'"},
+           {.name = "pool_sizing",
+            .type = ParamType::Enum,
+            .defaultValue = "count",
+            .choices = {"count", "previous_frame"},
+            .doc = "size the node pool from a counting pass, or from the previous frame's count"},
+           {.name = "max_nodes_per_pixel",
+            .type = ParamType::Float,
+            .defaultValue = 16.0,
+            .min = 0.001,
+            .max = 1024.0,
+            .doc = "cap on the pool, in nodes per output pixel; fragments past it are counted, not "
+                   "stored"}},
+      .create = [](const ParamValues& p) { return std::make_unique<PpllBuildPass>(p); }};
+}
+
+}  // namespace
+DOFGRAPH_REGISTER_PASS(makePpllBuildPassType);
+}  // namespace dof

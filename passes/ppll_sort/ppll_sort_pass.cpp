@@ -1,0 +1,80 @@
+// ppll_sort: keeps each list's K nearest nodes in depth order; in-focus ones resolve in place,
+// blurred ones become splats.
+#include <algorithm>
+
+#include "graph/registry.h"
+#include "lens/lens_uniforms.h"
+#include "shared/ppll_node.h"
+#include "shared/splat_list.h"
+
+namespace dof {
+namespace {
+
+class PpllSortPass : public Pass {
+ public:
+  explicit PpllSortPass(const ParamValues& p)
+      : keep_(p.getInt("keep")),
+        sharpCoc_(static_cast<float>(p.getFloat("sharp_coc_px"))),
+        maxCoc_(p.getFloat("max_coc_px")) {}
+
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::textureIn("heads", Format::R32UI, "list heads, from ppll_build"),
+            SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
+            SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
+            splatListSlot(),
+            sharpSlot(),
+            SlotDecl::textureOut("complexity", Format::R32F,
+                                 "list length per pixel (depth complexity)")};
+  }
+
+  void execute(PassContext& ctx) override {
+    const glm::ivec2 size = ctx.outputSize();
+    uint32_t appended = 0;
+    glGetNamedBufferSubData(ctx.resource("counter").buffer.id(), 0, 4, &appended);
+    const uint64_t nodeCapacity = ctx.resource("nodes").bytes / kPpllNodeBytes;
+    const uint64_t stored = std::min<uint64_t>(appended, nodeCapacity);
+    const uint64_t capacity = std::min<uint64_t>(stored, uint64_t(keep_) * size.x * size.y);
+
+    const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"});
+    setLensUniforms(program, ctx.lens(), maxCoc_);
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
+    glProgramUniform1f(program, glGetUniformLocation(program, "u_sharpCoc"), sharpCoc_);
+    glProgramUniform1ui(program, glGetUniformLocation(program, "u_nodeCapacity"),
+                        static_cast<GLuint>(nodeCapacity));
+    resetSplatList(ctx, capacity, program);
+    glBindImageTexture(0, ctx.resource("heads").texture.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                       GL_R32UI);
+    glBindImageTexture(1, ctx.resource("sharp").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA32F);
+    glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_R32F);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
+    glUseProgram(program);
+    dispatchPerPixel(size);
+    reportSplatList(ctx);
+  }
+
+ private:
+  int keep_;
+  float sharpCoc_;
+  double maxCoc_;
+};
+
+PassType makePpllSortPassType() {
+  return {
+      .name = "ppll_sort",
+      .doc = "sorts each pixel's list by depth and keeps the K nearest; splats the blurred ones",
+      .params = {{.name = "keep",
+                  .type = ParamType::Int,
+                  .defaultValue = 2,
+                  .min = 1.0,
+                  .max = 8.0,
+                  .doc = "K, nodes kept a pixel (the thesis keeps 2)"},
+                 sharpCocParam(),
+                 maxCocParam()},
+      .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};
+}
+
+}  // namespace
+DOFGRAPH_REGISTER_PASS(makePpllSortPassType);
+}  // namespace dof

@@ -1,0 +1,33 @@
+#pragma once
+// One pinhole render of the scene, shaded as `forward` shades it: what the forward pass makes
+// once and the accumulation pass once per lens sample.
+#include "graph/pass.h"
+#include "scene/gpu_scene.h"
+
+namespace dof {
+
+// Clears `color` to the background (and `depth` to the far plane), draws the environment at
+// infinity and then the scene with shaders/forward/shade.frag. `color` and `depth` are GL textures.
+inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
+                          float ambient) {
+  const glm::ivec2 size = ctx.outputSize();
+  GpuScene& scene = ctx.scene();
+  const RenderTarget target({color}, depth, size.x, size.y);
+  const glm::vec3 bg = scene.background().color * view.exposure;
+  const float clearColor[4] = {bg.r, bg.g, bg.b, 1.0f};
+  const float clearDepth = 0.0f;  // reversed Z: 0 is the far plane
+  glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clearColor);
+  glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &clearDepth);
+  if (scene.hasEnvironment())
+    scene.drawEnvironment(ctx.program({"include/fullscreen.vert", "include/environment.frag"}),
+                          view);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"});
+  scene.setViewUniforms(program, view);
+  glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"), ambient);
+  scene.draw(program);
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace dof

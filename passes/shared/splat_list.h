@@ -1,0 +1,84 @@
+#pragma once
+// The splat list that ppll_sort and image_splats write and splat draws
+// (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat.
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "graph/pass.h"
+
+namespace dof {
+
+constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, then the largest |CoC|
+constexpr size_t kSplatBytes = 16;
+
+// The parameters every producer of a splat list takes.
+inline ParamDecl sharpCocParam() {
+  return {.name = "sharp_coc_px",
+          .type = ParamType::Float,
+          .defaultValue = 1.0,
+          .min = 0.0,
+          .max = 64.0,
+          .doc = "a CoC under this resolves in its own pixel, unsplatted"};
+}
+inline ParamDecl maxCocParam() {
+  return {.name = "max_coc_px",
+          .type = ParamType::Float,
+          .defaultValue = 1024.0,
+          .min = 1.0,
+          .max = 16384.0,
+          .doc = "the CoC is clamped to this"};
+}
+
+inline SlotDecl splatListSlot() {
+  return SlotDecl::bufferOut("splats", BufferSize::dynamic(),
+                             "splat list: an indirect draw command, then 16 B a blurred node");
+}
+inline SlotDecl sharpSlot() {
+  return SlotDecl::textureOut("sharp", Format::RGBA32F,
+                              "in-focus nodes resolved in place: rgb × weight, weight");
+}
+
+// Sizes the list for `capacity` splats, empties it, and binds it for `program` (binding 1).
+inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) {
+  ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
+  const GLuint buffer = ctx.resource("splats").buffer.id();
+  const uint32_t header[8] = {6, 0, 0, 0, 0, 0, 0, 0};  // six vertices a quad, no instances yet
+  glNamedBufferSubData(buffer, 0, sizeof(header), header);
+  glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
+                      static_cast<GLuint>(capacity));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer);
+}
+
+struct SplatListStats {
+  uint32_t count = 0;
+  float maxCoc = 0.0f;
+};
+
+// Reads a splat list's header back (waits for its producer).
+inline SplatListStats readSplatStats(GLuint buffer) {
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  uint32_t header[8] = {};
+  glGetNamedBufferSubData(buffer, 0, sizeof(header), header);
+  SplatListStats s;
+  s.count = header[1];
+  std::memcpy(&s.maxCoc, &header[4], 4);
+  return s;
+}
+
+// Waits for the producer and reports how many splats it wrote and their largest CoC.
+inline void reportSplatList(PassContext& ctx) {
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
+                  GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                  GL_TEXTURE_FETCH_BARRIER_BIT);
+  const SplatListStats s = readSplatStats(ctx.resource("splats").buffer.id());
+  ctx.report("splats", s.count);
+  ctx.report("max_coc_px", s.maxCoc);
+  ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
+}
+
+inline void dispatchPerPixel(glm::ivec2 size) {
+  glDispatchCompute((size.x + 7) / 8, (size.y + 7) / 8, 1);  // shaders use 8×8 groups
+}
+
+}  // namespace dof

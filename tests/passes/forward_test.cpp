@@ -1,0 +1,56 @@
+// forward: the pinhole render's shading against values worked by hand: an unlit quad gives its
+// base colour, a lit one ambient + Lambert (+ the small Blinn-Phong highlight), the background
+// its colour.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pass_harness.h"
+#include "test_scenes.h"
+
+namespace dof::test {
+namespace {
+
+// A quad 2 m in front of the camera, filling the middle of a 32² image.
+Scene quadAt2m(glm::vec3 color) {
+  return quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, color}});
+}
+
+TEST(ForwardPass, AnUnlitQuadGivesExactlyItsBaseColourAndTheRestTheBackground) {
+  PassHarness forward("forward", nlohmann::json::object(), {32, 32}, quadAt2m({0.2f, 0.5f, 0.8f}),
+                      Background{.color = {0.05f, 0.1f, 0.15f}});
+  forward.camera() = originCamera(50, 2, 2);
+  forward.run();
+  const ImageF c = forward.texture("color");
+  // rgba16f: half floats hold these to 1 part in 2048.
+  EXPECT_NEAR(c.at(16, 16)[0], 0.2f, 2e-4f);
+  EXPECT_NEAR(c.at(16, 16)[1], 0.5f, 2e-4f);
+  EXPECT_NEAR(c.at(16, 16)[2], 0.8f, 4e-4f);
+  EXPECT_NEAR(c.at(0, 0)[0], 0.05f, 1e-4f);
+  EXPECT_NEAR(c.at(0, 0)[1], 0.1f, 1e-4f);
+  EXPECT_NEAR(c.at(0, 0)[2], 0.15f, 1e-4f);
+}
+
+TEST(ForwardPass, ALitQuadGivesAmbientPlusLambert) {
+  // Light of irradiance E = 2 from 60° off the normal: n·l = cos 60° = 0.5. Seen head on,
+  // the half vector is 30° off the normal: the highlight 0.04·cos(30°)^48·n·l·E = 4.2e-5.
+  const glm::vec3 base(0.6f, 0.4f, 0.2f);
+  Scene scene = quadAt2m(base);
+  scene.materials[0].unlit = false;
+  const glm::vec3 toLight(std::sin(M_PI / 3), 0.0f, std::cos(M_PI / 3));
+  scene.lights = {
+      Light{.type = Light::Type::Directional, .color = glm::vec3(2.0f), .direction = -toLight}};
+  const double nl = 0.5, E = 2.0, highlight = 0.04 * std::pow(std::cos(M_PI / 6), 48.0) * nl * E;
+  for (const double ambient : {0.0, 0.25}) {
+    PassHarness forward("forward", {{"ambient", ambient}}, {32, 32}, scene);
+    forward.camera() = originCamera(50, 2, 2);
+    forward.run();
+    const float* c = forward.texture("color").at(16, 16);
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(c[ch], base[ch] * (ambient + nl * E) + highlight, 1e-3)
+          << "ambient " << ambient << ", channel " << ch;
+  }
+}
+
+}  // namespace
+}  // namespace dof::test

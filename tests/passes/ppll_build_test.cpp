@@ -1,0 +1,54 @@
+// ppll_build on a stack of overlapping quads: every fragment a pixel should get, in each list.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "ppll_stack.h"
+#include "shared/ppll_node.h"
+
+namespace dof::test {
+namespace {
+
+TEST(PpllBuildPass, ListsHoldEveryOverlappingFragment) {
+  PpllStack stack(0.25);  // Phi 0.25: hidden fragments weigh 0.75
+  const auto lists = stack.lists();
+  // Row 32, columns chosen from the quads' projections (see ppll_stack.h).
+  auto expect = [&](int x, std::vector<float> depths, std::vector<float> weights) {
+    const auto& list = lists.at(x);
+    ASSERT_EQ(list.size(), depths.size()) << "x " << x;
+    for (size_t i = 0; i < list.size(); ++i) {
+      EXPECT_NEAR(list[i].depth / depths[i], 1.0f, 1e-5f) << "x " << x << " node " << i;
+      EXPECT_NEAR(list[i].weight, weights[i], 1e-3f) << "x " << x << " node " << i;
+    }
+  };
+  expect(5, {kSkyDepth}, {1.0f});                    // nothing but the sky
+  expect(16, {2, 4, kSkyDepth}, {1, 0.75f, 0.75f});  // A in front of C
+  expect(30, {2, 3, 4, kSkyDepth}, {1, 0.75f, 0.75f, 0.75f});
+  expect(45, {3, 4, kSkyDepth}, {1, 0.75f, 0.75f});
+  EXPECT_EQ(lists.at(30)[1].color, glm::vec3(0, 1, 0));  // B, unlit green
+
+  // The pool holds exactly what was needed: counted first, then sized.
+  EXPECT_EQ(stack.build.report("nodes_needed"), stack.totalNodes());
+  EXPECT_EQ(stack.build.report("overflow"), 0.0);
+  EXPECT_EQ(stack.build.resource("nodes").bytes, size_t(stack.totalNodes()) * kPpllNodeBytes);
+}
+
+TEST(PpllBuildPass, OpaqueWhereverPhiIsOne) {
+  PpllStack stack(1.0);  // nothing see-through: one node a pixel
+  EXPECT_EQ(stack.build.report("nodes_needed"), 64.0 * 64.0);
+  for (const auto& [x, list] : stack.lists()) EXPECT_EQ(list.size(), 1u) << x;
+}
+
+TEST(PpllBuildPass, OverflowIsCountedAndNothingIsWrittenPastThePool) {
+  PpllStack stack(0.25, 0.5);  // a cap of half a node a pixel
+  const double needed = stack.build.report("nodes_needed");
+  EXPECT_EQ(stack.build.report("nodes_stored"), 2048.0);
+  EXPECT_EQ(stack.build.report("overflow"), needed - 2048.0);
+  EXPECT_EQ(stack.build.resource("nodes").bytes, 2048u * kPpllNodeBytes);
+  // Every head and next pointer refers inside the pool.
+  for (const auto& [x, list] : stack.lists())
+    for (const auto& n : list) EXPECT_LT(n.index, 2048u);
+}
+
+}  // namespace
+}  // namespace dof::test
