@@ -45,7 +45,8 @@ TEST(ForwardPass, ALitQuadGivesAmbientPlusLambert) {
     PassHarness forward("forward", {{"ambient", ambient}}, {32, 32}, scene);
     forward.camera() = originCamera(50, 2, 2);
     forward.run();
-    const float* c = forward.texture("color").at(16, 16);
+    const ImageF color = forward.texture("color");
+    const float* c = color.at(16, 16);
     for (int ch = 0; ch < 3; ++ch)
       EXPECT_NEAR(c[ch], base[ch] * (ambient + nl * E) + highlight, 1e-3)
           << "ambient " << ambient << ", channel " << ch;
