@@ -217,16 +217,30 @@ std::string passList(const Result& r) {
   return join(parts, ", ");
 }
 
-void writeOutputs(const BenchFile& b, const std::vector<Result>& results, const std::string& dir,
+// A render through the cache, keyed by everything that makes it.
+ImageF cachedRender(const RenderRequest& request, const std::string& cacheDir,
+                    const GlContext& gl) {
+  const std::string cached = cacheDir + "/" + referenceKey(request) + ".exr";
+  if (fs::is_regular_file(cached)) return readImage(cached);
+  Renderer renderer(request, gl);
+  renderer.render(false);
+  ImageF image = renderer.output();
+  writeImage(cached, image);
+  return image;
+}
+
+void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
+                  const std::map<std::string, ImageMetrics>& referenceNoise, const std::string& dir,
                   const GlInfo& gl, const std::string& command) {
   fs::create_directories(dir);
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
-         "ms\n";
+         "ms,reference_seed_psnr_db\n";
   for (const auto& r : results)
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
-        << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\"\n";
+        << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
+        << referenceNoise.at(r.scene).psnr << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
@@ -236,10 +250,16 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results, const 
      << " frames after a warm-up. PSNR and SSIM are on sRGB-encoded values against the "
         "accumulation-buffer reference (`"
      << fs::path(b.reference.graph).filename().string() << "` with "
-     << join(b.reference.overrides, " ") << ").\n\nReproduce: `" << command << "`\n\n";
+     << join(b.reference.overrides, " ")
+     << "). The reference's own noise is that reference against the same one with another seed "
+        "of its sample set (`accumulation.seed=1`): a method scoring near it is as close as the "
+        "reference can tell.\n\nReproduce: `"
+     << command << "`\n\n";
   std::map<std::string, std::vector<PlotCurve>> plots;
   for (const auto& scene : b.scenes) {
     md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
+       << "\n\nReference noise (seed 0 against seed 1): "
+       << formatMetrics(referenceNoise.at(scene.name))
        << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM | "
           "per pass (median ms) |\n"
        << "|---|---|---:|---:|---:|---:|---:|---|\n";
@@ -274,26 +294,23 @@ int runBench(const BenchOptions& options) {
   auto gl = createHeadlessContext(false);
   Progress progress(int(b.scenes.size() * (b.configs.size() + 1)));
   std::vector<Result> results;
+  std::map<std::string, ImageMetrics> referenceNoise;
   for (const auto& scene : b.scenes) {
     RenderRequest refRequest = requestFor(b, scene, b.reference);
     refRequest.overrides.push_back("accumulation.progress=false");
-    const std::string cached = cacheDir + "/" + referenceKey(refRequest) + ".exr";
-    ImageF reference;
-    if (fs::is_regular_file(cached)) {
-      reference = readImage(cached);
-    } else {
-      Renderer renderer(refRequest, *gl);
-      renderer.render(false);
-      reference = renderer.output();
-      writeImage(cached, reference);
-    }
+    const ImageF reference = cachedRender(refRequest, cacheDir, *gl);
+    refRequest.overrides.push_back("accumulation.seed=1");
+    referenceNoise[scene.name] = compareImages(reference, cachedRender(refRequest, cacheDir, *gl));
+    std::cout << scene.name << ": reference noise (seed 0 against seed 1): "
+              << formatMetrics(referenceNoise[scene.name]) << "\n";
     progress.step(scene.name + ": reference");
     for (const auto& config : b.configs) {
       results.push_back(measure(b, scene, config, reference, *gl));
       progress.step(scene.name + ": " + config.method + " " + config.label);
     }
   }
-  writeOutputs(b, results, outDir, gl->info(), "dofgraph bench " + options.benchFile);
+  writeOutputs(b, results, referenceNoise, outDir, gl->info(),
+               "dofgraph bench " + options.benchFile);
   std::cout << "wrote " << outDir << "/results.md, results.csv and plot_*.png\n";
   return 0;
 }

@@ -198,7 +198,13 @@ TEST_F(Cli, CompareAndBench) {
   ASSERT_EQ(run.code, 0) << run.output;
   for (const char* f : {"results.md", "results.csv", "plot_cubes.png"})
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
-  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 1);
+  // The reference and the same with another seed, which measures the reference's own noise.
+  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 2);
+  const size_t noise = run.output.find("cubes: reference noise (seed 0 against seed 1): psnr=");
+  ASSERT_NE(noise, std::string::npos) << run.output;
+  const double noisePsnr = std::stod(run.output.substr(run.output.find("psnr=", noise) + 5));
+  EXPECT_GT(noisePsnr, 15.0) << "16 samples of one scene, two seeds";
+  EXPECT_LT(noisePsnr, 60.0) << "two seeds give two sample sets";
   std::ifstream csv(out + "/results.csv");
   std::string header, ppll, acc;
   std::getline(csv, header);
@@ -208,6 +214,8 @@ TEST_F(Cli, CompareAndBench) {
             0u);
   EXPECT_EQ(ppll.rfind("cubes,ppll,\"K=2\",", 0), 0u) << ppll;
   EXPECT_NE(acc.find(",inf,1,0,0,"), std::string::npos) << acc;
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "reference_seed_psnr_db");
+  EXPECT_NEAR(std::stod(acc.substr(acc.rfind(',') + 1)), noisePsnr, 0.01 * noisePsnr);
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)

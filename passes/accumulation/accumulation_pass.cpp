@@ -25,7 +25,8 @@ class AccumulationPass : public Pass {
         perRun_(p.getInt("progressive_samples")),
         ambient_(static_cast<float>(p.getFloat("ambient"))),
         progress_(p.getBool("progress")),
-        jitter_(p.getBool("jitter")) {}
+        jitter_(p.getBool("jitter")),
+        seed_(static_cast<uint32_t>(p.getInt("seed"))) {}
 
   std::vector<SlotDecl> slots() const override {
     return {
@@ -62,7 +63,8 @@ class AccumulationPass : public Pass {
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
     n_ = samples_;
-    lens_ = apertureSamples(std::max(n_, 1), camera.apertureBlades, camera.apertureRotationDeg);
+    lens_ =
+        apertureSamples(std::max(n_, 1), camera.apertureBlades, camera.apertureRotationDeg, seed_);
     renderSample(ctx, lens_[0]);
     if (autoSamples_) {
       const double maxCoc = largestCoc(ctx);
@@ -70,7 +72,7 @@ class AccumulationPass : public Pass {
       ctx.report("max_coc_px", maxCoc);
       // Sample 0 stays the one rendered; the rest come from the set of n_.
       const LensSample first = lens_[0];
-      lens_ = apertureSamples(n_, camera.apertureBlades, camera.apertureRotationDeg);
+      lens_ = apertureSamples(n_, camera.apertureBlades, camera.apertureRotationDeg, seed_);
       lens_[0] = first;
     }
     done_ = 0;
@@ -135,6 +137,7 @@ class AccumulationPass : public Pass {
   float ambient_;
   bool progress_;
   bool jitter_;
+  uint32_t seed_;
   int n_ = 0;     // samples this result takes
   int done_ = 0;  // samples in it so far
   std::vector<LensSample> lens_;
@@ -176,7 +179,13 @@ PassType makeAccumulationPassType() {
                   .type = ParamType::Bool,
                   .defaultValue = true,
                   .doc = "sub-pixel jitter (anti-aliasing); off, pixel centres as the splatting "
-                         "methods use"}},
+                         "methods use"},
+                 {.name = "seed",
+                  .type = ParamType::Int,
+                  .defaultValue = 0,
+                  .min = 0.0,
+                  .max = 1e9,
+                  .doc = "shifts the sample set: two seeds measure the reference's own noise"}},
       .create = [](const ParamValues& p) { return std::make_unique<AccumulationPass>(p); }};
 }
 

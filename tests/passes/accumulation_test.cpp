@@ -170,6 +170,94 @@ TEST(AccumulationPass, ContinuingRunsOnlyWhatDependsOnTheRefinement) {
   EXPECT_THROW(aliased.render(false, RunKind::ProgressiveContinue), std::logic_error);
 }
 
+// The image of a 1-px square through a lens with jittered pixels, worked out apart from any
+// sample design: E over the aperture (a disc, or the hexagon with vertices up and down, of
+// diameter `cocPx`) of the area the shifted square shares with each pixel.
+ImageF apertureConvolvedWithPixel(glm::ivec2 size, glm::dvec2 centre, double cocPx, int blades) {
+  ImageF expected{size.x, size.y, std::vector<float>(size_t(size.x) * size.y * 4, 0.0f)};
+  std::vector<double> sum(size_t(size.x) * size.y, 0.0);
+  const double r = cocPx / 2.0;
+  const int steps = 301;
+  auto inside = [&](glm::dvec2 d) {
+    if (blades == 0) return glm::length(d) <= r;
+    // Regular hexagon inscribed in radius r, vertices at ±90°: flat sides at x = ±r·cos 30°.
+    for (int k = 0; k < 6; ++k) {
+      const double a = M_PI / 6.0 + k * M_PI / 3.0 + M_PI / 6.0;  // edge normals
+      if (d.x * std::cos(a) + d.y * std::sin(a) > r * std::cos(M_PI / 6.0)) return false;
+    }
+    return true;
+  };
+  double count = 0;
+  for (int i = 0; i < steps; ++i)
+    for (int j = 0; j < steps; ++j) {
+      const glm::dvec2 d(-r + 2.0 * r * (i + 0.5) / steps, -r + 2.0 * r * (j + 0.5) / steps);
+      if (!inside(d)) continue;
+      ++count;
+      const glm::dvec2 lo = centre + d - 0.5, hi = centre + d + 0.5;
+      for (int y = int(std::floor(lo.y)); y <= int(std::floor(hi.y)); ++y)
+        for (int x = int(std::floor(lo.x)); x <= int(std::floor(hi.x)); ++x) {
+          if (x < 0 || y < 0 || x >= size.x || y >= size.y) continue;
+          const double w = std::min(hi.x, x + 1.0) - std::max(lo.x, double(x));
+          const double h = std::min(hi.y, y + 1.0) - std::max(lo.y, double(y));
+          if (w > 0 && h > 0) sum[size_t(y) * size.x + x] += w * h;
+        }
+    }
+  for (size_t i = 0; i < sum.size(); ++i) expected.rgba[i * 4] = float(sum[i] / count);
+  return expected;
+}
+
+TEST(AccumulationPass, APointIsTheApertureConvolvedWithThePixelBox) {
+  // 50 mm f/0.25 focused at 2 m, 32 px: a point at 1 m has a CoC of
+  // A·f/Zf·W/S·|z − Zf|/z = 0.2·0.05/2 · 32/0.036 · 1 = 4.44 px. A square 1 px wide there
+  // (z·S/(f·W) = 0.0225 m) sits on the axis, its centre on the image centre (16, 16).
+  const Camera camera = originCamera(50, 0.25, 2);
+  const double coc = Lens::of(camera, 32).cocPixels(1.0);
+  ASSERT_NEAR(coc, 4.4444, 1e-3);
+  const Scene square =
+      quadScene({{{-0.01125f, -0.01125f}, {0.01125f, 0.01125f}, -1.0f, {1, 1, 1}}});
+  for (int blades : {0, 6}) {
+    Camera c = camera;
+    c.apertureBlades = blades;
+    PassHarness acc("accumulation", {{"samples", 4096}, {"progress", false}}, {32, 32}, square);
+    acc.camera() = c;
+    acc.run();
+    const ImageF got = acc.texture("color");
+    const ImageF expected = apertureConvolvedWithPixel({32, 32}, {16.0, 16.0}, coc, blades);
+    double worst = 0, total = 0, energy = 0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const double e = std::abs(got.at(x, y)[0] - expected.at(x, y)[0]);
+        worst = std::max(worst, e);
+        total += e;
+        energy += got.at(x, y)[0];
+      }
+    // The peak is about 1/(π·2.22²) = 0.065 a pixel; a sample design whose jitter follows its
+    // lens position misses it by several times these bounds.
+    EXPECT_LT(worst, 0.004) << "blades " << blades;
+    EXPECT_LT(total, 0.04) << "blades " << blades;
+    EXPECT_NEAR(energy, 1.0, 0.01) << "blades " << blades;
+  }
+}
+
+TEST(ApertureSamples, LensAndJitterAreUncorrelatedAndEachCentred) {
+  for (int blades : {0, 6}) {
+    const auto s = apertureSamples(1024, blades, 0.0);
+    glm::dvec2 lens(0.0), jitter(0.0);
+    double cross = 0;
+    for (const auto& p : s) {
+      lens += p.lens / double(s.size());
+      jitter += p.jitter / double(s.size());
+      cross += (p.lens.x * p.jitter.x + p.lens.y * p.jitter.y) / double(s.size());
+    }
+    EXPECT_LT(glm::length(lens), 2e-3) << blades;
+    EXPECT_LT(glm::length(jitter), 2e-3) << blades;
+    EXPECT_LT(std::abs(cross), 2e-3) << blades;
+  }
+  // Another seed, another set of the same spread.
+  const auto a = apertureSamples(64, 0, 0.0, 0), b = apertureSamples(64, 0, 0.0, 1);
+  EXPECT_NE(a[0].lens, b[0].lens);
+}
+
 TEST(ApertureSamples, StayInsideTheApertureAndCentred) {
   for (int blades : {0, 6}) {
     const auto s = apertureSamples(512, blades, 0.0);
