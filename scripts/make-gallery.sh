@@ -48,6 +48,16 @@ shot plant_single_layer "builtin:plant, single-layer scatter, same camera: the s
   graphs/scatter_single_layer.json --scene builtin:plant
 shot plant_focus_near "builtin:plant, PPLL DOF focused on the stems at 1.5 m: the wall blurs" \
   graphs/ppll_dof.json --scene builtin:plant --set camera.focus_distance_m=1.5
+shot fence_ppll "builtin:fence, PPLL DOF f/1.8 focused on the tiles at 4 m: the 1 cm bars 0.6 m away blur and turn see-through (the dark squares where bar meets rail are an artefact)" \
+  graphs/ppll_dof.json --scene builtin:fence --set camera.f_number=1.8
+shot fence_single_layer "builtin:fence, single-layer scatter, same camera: the bars blur but hide the tiles behind them" \
+  graphs/scatter_single_layer.json --scene builtin:fence --set camera.f_number=1.8
+shot fence_reference "builtin:fence, the accumulation-buffer reference (512 lens samples, jittered)" \
+  graphs/accumulation.json --scene builtin:fence --set camera.f_number=1.8 --set accumulation.samples=512
+shot foreground_ppll "builtin:foreground, PPLL DOF f/1.4 focused at 30 m: everything is in front of the focus, the boxes blur inside but keep crisp outlines over the backdrop" \
+  graphs/ppll_dof.json --scene builtin:foreground --set camera.f_number=1.4
+shot foreground_reference "builtin:foreground, the accumulation-buffer reference: each blurred box spreads half its CoC past its outline" \
+  graphs/accumulation.json --scene builtin:foreground --set camera.f_number=1.4 --set accumulation.samples=512
 if [ -d "$assets" ]; then
   potted="--scene $assets/PottedPlant02/PottedPlant02.gltf --set camera.position=[0.25,0.55,0.75] --set camera.target=[0,0.35,0] --set camera.focal_length_mm=35"
   shot potted_focus_far "PottedPlant02, focused on the pot (0.85 m): the nearest leaves blur and turn see-through at their edges" \

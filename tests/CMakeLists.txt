@@ -16,6 +16,7 @@ target_compile_options(dofgraph_test_support PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_test_support PUBLIC dofgraph_core GTest::gtest)
 
 add_executable(dofgraph_tests
+  builtin_scenes_test.cpp
   camera_controls_test.cpp
   cli_test.cpp
   dof_graphs_test.cpp

@@ -1,5 +1,5 @@
-// Procedural scenes that need no file: the thesis' cubes and a plant-like partial-occlusion
-// test, each with its own camera.
+// Procedural scenes that need no file: the thesis' cubes, partial-occlusion tests (a plant, a
+// fence), bokeh points and a foreground wholly in front of the focus, each with its own camera.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -156,6 +156,71 @@ Scene plant() {
   return scene;
 }
 
+// Tiles 10 cm wide between grout lines one texel wide (5.6 mm: about a pixel at 512² from 4 m):
+// the fine in-focus detail an aliased render shows first.
+ImageRGBA8 tileImage(int size, int period) {
+  ImageRGBA8 img;
+  img.width = img.height = size;
+  img.pixels.resize(static_cast<size_t>(size) * size * 4);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const bool grout = x % period == 0 || y % period == 0;
+      const int tile = (x / period) * 7 + (y / period) * 3;
+      uint8_t* p = &img.pixels[(static_cast<size_t>(y) * size + x) * 4];
+      p[0] = grout ? 30 : static_cast<uint8_t>(170 + 12 * (tile % 5));
+      p[1] = grout ? 30 : static_cast<uint8_t>(150 + 10 * (tile % 4));
+      p[2] = grout ? 35 : static_cast<uint8_t>(120 + 15 * (tile % 3));
+      p[3] = 255;
+    }
+  return img;
+}
+
+// A fence of 1 cm bars 0.6 m from the camera before a tiled wall in focus at 4 m: the bars blur
+// (a CoC of 28 px at f/1.8, 512²) and must turn see-through over the sharp tiles.
+Scene fence() {
+  Scene scene;
+  scene.name = "builtin:fence";
+  scene.images.push_back(tileImage(512, 18));
+  SceneBuilder b(scene);
+  const int wall = b.material(glm::vec3(1.0f), 0);
+  const int bar = b.material({0.09f, 0.1f, 0.08f});
+  b.quad({0.0f, 0.0f, -4.0f}, {1.44f, 0.0f, 0.0f}, {0.0f, 1.44f, 0.0f}, {0, 0, 1}, wall);
+  for (int i = -4; i <= 4; ++i)  // vertical bars 6 cm apart, across the whole view at 0.6 m
+    b.box({0.06f * i + 0.013f, 0.0f, -0.6f}, {0.01f, 0.5f, 0.01f}, bar);
+  b.box({0.0f, -0.08f, -0.61f}, {0.6f, 0.01f, 0.01f}, bar);  // one rail across them
+  b.directionalLight({-0.2f, -0.3f, -1.0f}, glm::vec3(1.5f));
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 4.0};
+  scene.computeBounds();
+  return scene;
+}
+
+// Coloured boxes 1 to 3 m away before a checker backdrop at 28 m, focused at 30 m: everything
+// lies in front of the focus plane, so every silhouette must spread over what is behind it.
+Scene foreground() {
+  Scene scene;
+  scene.name = "builtin:foreground";
+  scene.images.push_back(checkerImage(512, 16));
+  SceneBuilder b(scene);
+  b.quad({0.0f, 0.0f, -28.0f}, {14.0f, 0.0f, 0.0f}, {0.0f, 14.0f, 0.0f}, {0, 0, 1},
+         b.material(glm::vec3(1.0f), 0));
+  for (int i = 0; i < 7; ++i) {
+    const float z = -1.0f - 0.33f * i;
+    const float x = (i % 2 ? 0.35f : -0.3f) * (0.5f - z * 0.25f) + 0.05f * (i - 3);
+    const float y = 0.18f * (i % 3 - 1) * -z;
+    b.box({x, y, z}, glm::vec3(0.12f + 0.03f * i), b.material(hueToRgb(i / 7.0f)), 0.5f * i);
+  }
+  b.directionalLight({-0.4f, -0.6f, -1.0f}, glm::vec3(1.6f));
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 30.0};
+  scene.computeBounds();
+  return scene;
+}
+
 // Small bright emissive cubes scattered from 3 to 12 m on black: isolated points whose
 // bokeh shows the aperture's shape (the thesis' Fig. 4.2, cubes shrunk and spread out).
 Scene bokeh() {
@@ -195,7 +260,8 @@ Scene empty() {
 
 const std::map<std::string, std::function<Scene()>>& builtins() {
   static const std::map<std::string, std::function<Scene()>> table = {
-      {"bokeh", bokeh}, {"cubes", cubes}, {"plant", plant}, {"empty", empty}};
+      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty},
+      {"fence", fence}, {"foreground", foreground}, {"plant", plant}};
   return table;
 }
 
