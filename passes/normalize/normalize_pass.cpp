@@ -1,4 +1,6 @@
-// normalize: C / alpha (eq. 7); a pixel no splat reached shows the background.
+// normalize: C / alpha (eq. 7); a pixel no splat reached shows the background. The near field
+// (splats in front of the focus plane, splat's near_accum) is composited over that with its
+// coverage.
 #include <glm/gtc/type_ptr.hpp>
 
 #include "graph/registry.h"
@@ -14,6 +16,8 @@ class NormalizePass : public Pass {
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
+            SlotDecl::textureIn("near_accum", Format::Any,
+                                "the near field's Σ colour × weight, Σ weight (its coverage)"),
             SlotDecl::textureOut("color", Format::RGBA32F, "the depth-of-field image, linear")};
   }
 
@@ -28,6 +32,7 @@ class NormalizePass : public Pass {
     glProgramUniform1f(program, glGetUniformLocation(program, "u_minAlpha"), minAlpha_);
     glUseProgram(program);
     glBindTextureUnit(0, ctx.resource("accum").id());
+    glBindTextureUnit(1, ctx.resource("near_accum").id());
     drawFullscreenTriangle();
   }
 

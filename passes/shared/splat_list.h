@@ -1,6 +1,7 @@
 #pragma once
 // The splat list that ppll_sort and image_splats write and splat draws
-// (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat.
+// (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat:
+// pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC.
 #include <cstdint>
 #include <cstring>
 #include <string>

@@ -1,5 +1,8 @@
 // splat: every splat as a sprite of its CoC, weighted so each sums to one, added into a float
-// target that starts from the in-focus nodes resolved in place.
+// target that starts from the in-focus nodes resolved in place. With near_field "layer" the
+// splats in front of the focus plane add into a target of their own: its weight is the near
+// field's coverage, and normalize composites it over the rest (a blurred foreground spreads
+// over what is behind it instead of being averaged away by it).
 #include "graph/registry.h"
 #include "shared/splat_list.h"
 
@@ -10,16 +13,17 @@ class SplatPass : public Pass {
  public:
   explicit SplatPass(const ParamValues& p)
       : format_(parseFormat(p.getString("format"))),
-        autoThreshold_(p.getFloat("auto_threshold_px")) {}
+        autoThreshold_(p.getFloat("auto_threshold_px")),
+        nearLayer_(p.getString("near_field") == "layer") {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
             SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
             SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
-            format_ == Format::Any
-                ? SlotDecl::textureOutChosenAtRun(
-                      "accum", "Σ colour × weight, Σ weight; format by the largest CoC")
-                : SlotDecl::textureOut("accum", format_, "Σ colour × weight, Σ weight")};
+            accumSlot("accum", "Σ colour × weight, Σ weight, behind and in the focus plane"),
+            accumSlot("near_accum", nearLayer_
+                                        ? "Σ colour × weight, Σ weight in front of the focus plane"
+                                        : "zero: near_field mixed keeps every splat in accum")};
   }
 
   void execute(PassContext& ctx) override {
@@ -30,17 +34,25 @@ class SplatPass : public Pass {
       const float largest = readSplatStats(ctx.resource("splats").buffer.id()).maxCoc;
       const Format chosen = largest > autoThreshold_ ? Format::RGBA32F : Format::RGBA16F;
       ctx.setTextureFormat("accum", chosen);
+      ctx.setTextureFormat("near_accum", chosen);
       ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
     }
-    const RenderTarget target({ctx.resource("accum").id()}, 0, size.x, size.y);
-    const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
-    glUseProgram(copy);
-    glBindTextureUnit(0, ctx.resource("sharp").id());
-    drawFullscreenTriangle();
+    {
+      const RenderTarget sharp({ctx.resource("accum").id()}, 0, size.x, size.y);
+      const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
+      glUseProgram(copy);
+      glBindTextureUnit(0, ctx.resource("sharp").id());
+      drawFullscreenTriangle();
+    }
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    const RenderTarget target({ctx.resource("accum").id(), ctx.resource("near_accum").id()}, 0,
+                              size.x, size.y);
 
     const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"});
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_nearLayer"), nearLayer_);
     const GLuint splats = ctx.resource("splats").buffer.id();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, splats);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, splats);
@@ -60,8 +72,15 @@ class SplatPass : public Pass {
   }
 
  private:
+  SlotDecl accumSlot(const char* name, const char* doc) const {
+    return format_ == Format::Any ? SlotDecl::textureOutChosenAtRun(
+                                        name, std::string(doc) + "; format by the largest CoC")
+                                  : SlotDecl::textureOut(name, format_, doc);
+  }
+
   Format format_;  // Any: chosen from the largest CoC
   double autoThreshold_;
+  bool nearLayer_;
 };
 
 PassType makeSplatPassType() {
@@ -79,7 +98,14 @@ PassType makeSplatPassType() {
                       .defaultValue = 8.0,
                       .min = 1.0,
                       .max = 16384.0,
-                      .doc = "with format auto, a largest CoC above this takes rgba32f"}},
+                      .doc = "with format auto, a largest CoC above this takes rgba32f"},
+                     {.name = "near_field",
+                      .type = ParamType::Enum,
+                      .defaultValue = "layer",
+                      .choices = {"layer", "mixed"},
+                      .doc = "layer: splats in front of the focus plane form a layer of their "
+                             "own, composited over the rest with its coverage; mixed: one sum "
+                             "for all, normalized together (the thesis)"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -25,6 +25,6 @@ void main() {
     imageStore(u_sharp, p, vec4(color, 1.0));
   } else {
     imageStore(u_sharp, p, vec4(0.0));
-    appendSplat(p, color, 1.0, coc);
+    appendSplat(p, color, 1.0, coc, false);
   }
 }

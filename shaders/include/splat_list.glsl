@@ -1,7 +1,9 @@
 // The splat list: what the splat pass draws, one instanced quad a splat. Written by
 // ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}, then
 // the largest |CoC| of the list (float bits: for positive floats uint order is float order).
-// An entry: pixel (x | y << 16), half-float rgb and weight, signed CoC in pixels.
+// An entry: pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC in
+// pixels. `behind`: the node is not its pixel's nearest (a hidden one, seen through a blurred
+// foreground), so it never joins the near-field layer.
 layout(std430, binding = 1) buffer SplatList {
   uvec4 splatHeader;
   uvec4 splatStats;
@@ -10,14 +12,15 @@ layout(std430, binding = 1) buffer SplatList {
 uniform uint u_splatCapacity;
 
 // Appends a splat; returns false where the list is full (counted by the caller).
-bool appendSplat(ivec2 pixel, vec3 color, float weight, float coc) {
+bool appendSplat(ivec2 pixel, vec3 color, float weight, float coc, bool behind) {
   uint i = atomicAdd(splatHeader.y, 1u);
   if (i >= u_splatCapacity) {
     atomicAdd(splatHeader.y, 0xFFFFFFFFu);  // undo: the count stays the number stored
     return false;
   }
   atomicMax(splatStats.x, floatBitsToUint(abs(coc)));
-  splats[i] = uvec4(uint(pixel.x) | (uint(pixel.y) << 16), packHalf2x16(color.rg),
+  splats[i] = uvec4(uint(pixel.x) | (uint(pixel.y) << 16) | (behind ? 0x80000000u : 0u),
+                    packHalf2x16(color.rg),
                     packHalf2x16(vec2(color.b, weight)), floatBitsToUint(coc));
   return true;
 }

@@ -47,7 +47,7 @@ void main() {
     if (abs(coc) < u_sharpCoc)
       sharp += vec4(color * weight, weight);
     else
-      appendSplat(p, color, weight, coc);
+      appendSplat(p, color, weight, coc, k > 0);
   }
   imageStore(u_sharp, p, sharp);
   imageStore(u_complexity, p, vec4(float(listLength)));

@@ -6,9 +6,13 @@ flat in vec4 v_colorWeight;
 flat in vec2 v_origin;
 flat in float v_size;
 flat in float v_mirror;
+flat in float v_behind;
 
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
+uniform vec2 u_viewport;
+uniform bool u_nearLayer;  // the nearest nodes in front of the focus plane go to o_near
 layout(location = 0) out vec4 o_accum;
+layout(location = 1) out vec4 o_near;
 
 vec4 sat(vec2 uv) {
   if (v_mirror > 0.5) uv = 1.0 - uv;
@@ -16,14 +20,42 @@ vec4 sat(vec2 uv) {
   return texture(u_psfSat, (clamp(uv, 0.0, 1.0) * n + 0.5) / (n + 1.0));
 }
 
+// The PSF integrated over the pixel square [lo, hi] (pixels), by its four corners.
+vec4 integral(vec2 lo, vec2 hi) {
+  vec2 a = (lo - v_origin) / v_size, b = (hi - v_origin) / v_size;
+  // Mirrored, the square [a, b] maps to [1 − b, 1 − a]; the four-corner sum has the same signs
+  // at the same corners, so one formula serves both.
+  return sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a);
+}
+
+// The near field's coverage must reach one over a foreground that runs past the image's edge,
+// though nothing beyond the edge is splatted: there a near sprite folds what falls outside back
+// in, as the mirror image of the foreground would have sent it.
+vec4 foldedIntegral(vec2 pixel) {
+  vec4 w = vec4(0.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      // The pixel itself, its mirror across the lower edge, and across the upper one.
+      vec2 lo = pixel, hi = pixel + 1.0;
+      if (i == 1) { lo.x = -pixel.x - 1.0; hi.x = -pixel.x; }
+      if (i == 2) { lo.x = 2.0 * u_viewport.x - pixel.x - 1.0; hi.x = 2.0 * u_viewport.x - pixel.x; }
+      if (j == 1) { lo.y = -pixel.y - 1.0; hi.y = -pixel.y; }
+      if (j == 2) { lo.y = 2.0 * u_viewport.y - pixel.y - 1.0; hi.y = 2.0 * u_viewport.y - pixel.y; }
+      if (any(greaterThanEqual(lo, v_origin + v_size)) || any(lessThanEqual(hi, v_origin))) continue;
+      w += integral(lo, hi);
+    }
+  return w;
+}
+
 void main() {
   vec2 pixel = floor(gl_FragCoord.xy);
-  vec2 lo = (pixel - v_origin) / v_size;
-  vec2 hi = (pixel + 1.0 - v_origin) / v_size;
-  // Mirrored, the square [lo, hi] maps to [1 − hi, 1 − lo]; the four-corner sum has the
-  // same signs at the same corners, so one formula serves both.
-  vec4 w = sat(hi) - sat(vec2(lo.x, hi.y)) - sat(vec2(hi.x, lo.y)) + sat(lo);
+  // Mirrored: in front of the focus plane. A hidden node stays behind the near field, with
+  // what it is seen through composited over it.
+  bool near = u_nearLayer && v_mirror > 0.5 && v_behind < 0.5;
+  vec4 w = near ? foldedIntegral(pixel) : integral(pixel, pixel + 1.0);
   // Where the PSF is zero the four corners cancel to ±1 ulp: never let that be a negative weight.
   w = max(w, vec4(0.0)) * v_colorWeight.a;
-  o_accum = vec4(v_colorWeight.rgb * w.rgb, w.a);
+  vec4 splat = vec4(v_colorWeight.rgb * w.rgb, w.a);
+  o_accum = near ? vec4(0.0) : splat;
+  o_near = near ? splat : vec4(0.0);
 }

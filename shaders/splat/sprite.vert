@@ -9,10 +9,12 @@ flat out vec4 v_colorWeight;
 flat out vec2 v_origin;   // sprite square's lower-left corner, pixels
 flat out float v_size;    // its side, the CoC's diameter in pixels
 flat out float v_mirror;  // 1 in front of the focus plane: the bokeh is point-reflected
+flat out float v_behind;  // 1 for a node behind its pixel's nearest
 
 void main() {
   uvec4 s = splats[gl_InstanceID];
-  vec2 center = vec2(float(s.x & 0xFFFFu), float(s.x >> 16)) + 0.5;
+  vec2 center = vec2(float(s.x & 0xFFFFu), float((s.x >> 16) & 0x7FFFu)) + 0.5;
+  v_behind = (s.x >> 31) != 0u ? 1.0 : 0.0;
   float coc = uintBitsToFloat(s.w);
   float size = max(abs(coc), 1e-3);
   v_colorWeight = vec4(unpackHalf2x16(s.y), unpackHalf2x16(s.z));

@@ -29,8 +29,9 @@ std::vector<ListedSplat> readSplats(const std::vector<uint8_t>& buffer) {
     std::memcpy(e, buffer.data() + kSplatHeaderBytes + i * kSplatBytes, kSplatBytes);
     float coc;
     std::memcpy(&coc, &e[3], 4);
+    EXPECT_EQ(e[0] >> 31, 0u) << "a single layer has nothing behind its pixels' nearest";
     out.push_back({int(e[0] & 0xFFFF),
-                   int(e[0] >> 16),
+                   int((e[0] >> 16) & 0x7FFF),
                    {halfToFloat(uint16_t(e[1] & 0xFFFF)), halfToFloat(uint16_t(e[1] >> 16)),
                     halfToFloat(uint16_t(e[2] & 0xFFFF))},
                    halfToFloat(uint16_t(e[2] >> 16)),

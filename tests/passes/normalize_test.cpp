@@ -18,6 +18,7 @@ TEST(NormalizePass, DividesByAlphaAndFillsEmptyPixelsWithTheBackground) {
                 1e-8f, 0.0f, 0.0f, 1e-9f,  // under min_alpha: counts as nothing
                 3.0f, 3.0f, 3.0f, 0.5f}};
   pass.setTexture("accum", accum);
+  pass.setTexture("near_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
   pass.run();
   const ImageF out = pass.texture("color");
   const float expected[4][3] = {
@@ -27,6 +28,24 @@ TEST(NormalizePass, DividesByAlphaAndFillsEmptyPixelsWithTheBackground) {
       EXPECT_TRUE(std::isfinite(out.at(x, 0)[c]));
       EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << " " << c;
     }
+}
+
+TEST(NormalizePass, CompositesTheNearFieldOverTheRestWithItsCoverage) {
+  PassHarness pass("normalize", nlohmann::json::object(), {4, 1}, {},
+                   Background{.color = {0.1f, 0.2f, 0.3f}});
+  // Behind: blue, with weight 2, 0.5 (a hidden node's 1 − Phi: known all the same) and 2;
+  // nothing arrived behind the last pixel.
+  pass.setTexture("accum", ImageF{4, 1, {0, 0, 2, 2, 0, 0, 0.5f, 0.5f, 0, 0, 2, 2, 0, 0, 0, 0}});
+  // In front: red covering nothing, a quarter, all (weight 1.5: clamped to 1) and half.
+  pass.setTexture(
+      "near_accum",
+      ImageF{4, 1, {0, 0, 0, 0, 0.25f, 0, 0, 0.25f, 1.5f, 0, 0, 1.5f, 0.5f, 0, 0, 0.5f}});
+  pass.run();
+  const ImageF out = pass.texture("color");
+  // Blue alone; a quarter red over blue; red; red filling what nothing behind reached.
+  const float expected[4][3] = {{0, 0, 1}, {0.25f, 0, 0.75f}, {1, 0, 0}, {1, 0, 0}};
+  for (int x = 0; x < 4; ++x)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << c;
 }
 
 }  // namespace

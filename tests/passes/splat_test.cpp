@@ -23,10 +23,10 @@ uint32_t half(float v) {
   return floatToHalf(v);
 }
 
-// Runs the splat pass on the given splats (white, weight one) over an empty `sharp`.
-ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
-             const char* format = "rgba32f") {
-  PassHarness pass("splat", {{"format", format}}, {kSize, kSize});
+// Runs the splat pass on the given splats (white, weight one) over `sharp` (empty where not
+// given).
+void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
+              const ImageF& sharp = {}) {
   float largest = 0.0f;
   for (const auto& s : splats) largest = std::max(largest, std::abs(s.coc));
   uint32_t largestBits;
@@ -39,7 +39,9 @@ ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
                              half(1.0f) | half(1.0f) << 16, coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
-  pass.setTexture("sharp", ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)});
+  pass.setTexture("sharp", sharp.rgba.empty()
+                               ? ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)}
+                               : sharp);
   const Psf psf = makePsf(spec);
   const auto sat = summedAreaTable(psf);
   ImageF table{psf.n + 1, psf.n + 1, std::vector<float>(sat.size() * 4)};
@@ -51,7 +53,17 @@ ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
   glTextureParameteri(pass.resource("psf_sat").id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(pass.resource("psf_sat").id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   pass.run();
-  return pass.texture("accum");
+}
+
+// All that was splatted: behind the focus plane (accum) and in front of it (near_accum).
+ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
+             const char* format = "rgba32f") {
+  PassHarness pass("splat", {{"format", format}}, {kSize, kSize});
+  runSplat(pass, splats, spec);
+  ImageF sum = pass.texture("accum");
+  const ImageF near = pass.texture("near_accum");
+  for (size_t i = 0; i < sum.rgba.size(); ++i) sum.rgba[i] += near.rgba[i];
+  return sum;
 }
 
 double energy(const ImageF& image) {
@@ -141,6 +153,75 @@ TEST(SplatPass, HalfFloatTargetLosesPrecisionAtLargeCoc) {
   const double expected = 64.0 * 64.0 * (4.0 / M_PI) / (120.0 * 120.0);
   EXPECT_NEAR(full, expected, expected * 1e-3);
   EXPECT_GT(std::abs(half16 - full), 0.0);
+}
+
+// Coverage of a pixel (GL coordinates) by a square [lo, hi)² of sources each spread over a
+// disc of radius r, worked out apart from the pass: the pixel's area averaged over the disc,
+// of the share of it whose offset lands in the square.
+double squareCoverage(int x, int y, double lo, double hi, double r) {
+  const int sub = 8, steps = 48;
+  int inside = 0, total = 0;
+  for (int a = 0; a < sub; ++a)
+    for (int b = 0; b < sub; ++b)
+      for (int i = 0; i < steps; ++i)
+        for (int j = 0; j < steps; ++j) {
+          const double dx = -r + 2 * r * (i + 0.5) / steps, dy = -r + 2 * r * (j + 0.5) / steps;
+          if (dx * dx + dy * dy > r * r) continue;
+          const double u = x + (a + 0.5) / sub + dx, v = y + (b + 0.5) / sub + dy;
+          ++total;
+          inside += u >= lo && u < hi && v >= lo && v < hi;
+        }
+  return double(inside) / total;
+}
+
+// A 24 px white square of splats in front of the focus (CoC 16) over a sharp blue background,
+// known behind the square too (as hidden nodes bring it), through splat and normalize: as a
+// layer of its own the square spreads half its CoC past its silhouette both ways, with the
+// profile of the disc convolved with its edge.
+ImageF composite(const char* nearField) {
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+  std::vector<Splat> square;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (x >= 20 && x < 44 && y >= 20 && y < 44) square.push_back({x, y, -16.0f});
+      float* p = sharp.at(x, kSize - 1 - y);  // blue in place, weight one (ImageF is top-down)
+      p[2] = p[3] = 1.0f;
+    }
+  PassHarness splatPass("splat", {{"near_field", nearField}}, {kSize, kSize});
+  runSplat(splatPass, square, {}, sharp);
+  PassHarness normalize("normalize", nlohmann::json::object(), {kSize, kSize}, {},
+                        Background{.color = {0, 0, 1}});
+  normalize.share("accum", splatPass.resource("accum"));
+  normalize.share("near_accum", splatPass.resource("near_accum"));
+  normalize.run();
+  return normalize.texture("color");
+}
+
+TEST(SplatPass, ANearFieldLayerSpreadsPastItsSilhouetteOverWhatIsBehind) {
+  const ImageF layered = composite("layer");
+  double worst = 0;
+  for (int x = 30; x < kSize; ++x) {  // across the square's right edge at x = 44, row 32
+    const double coverage = squareCoverage(x, 32, 20.0, 44.0, 8.0);
+    const float* p = glPixel(layered, x, 32);
+    worst = std::max(worst, std::abs(p[0] - coverage));  // white over blue:
+    worst = std::max(worst, std::abs(p[2] - 1.0));       // red = coverage,
+    EXPECT_NEAR(p[1], p[0], 1e-5) << x;                  // green = red, blue = 1
+  }
+  EXPECT_LT(worst, 0.02);
+  // Pixel 48's centre is 4.5 px out, t/R = 0.5625: the disc's segment past its chord,
+  // (acos(0.5625) − 0.5625·√(1 − 0.5625²)) / π = 0.1618.
+  EXPECT_NEAR(glPixel(layered, 48, 32)[0], 0.1618, 0.01);
+  // Pixels 43 and 44 lie half a pixel either side of the silhouette: their coverages add to one.
+  EXPECT_NEAR(glPixel(layered, 43, 32)[0] + glPixel(layered, 44, 32)[0], 1.0, 0.02);
+  EXPECT_LT(glPixel(layered, 53, 32)[0], 1e-4);   // past the CoC's reach: background
+  EXPECT_GT(glPixel(layered, 35, 32)[0], 0.999);  // deep inside: the square alone
+
+  // Mixed into one normalization (the thesis), the blue behind counts as much as the square
+  // wherever it is known: the square turns see-through all over, and its spread outside is
+  // averaged down (a pixel half covered shows a third of it).
+  const ImageF mixed = composite("mixed");
+  EXPECT_LT(glPixel(mixed, 35, 32)[0], 0.6);
+  EXPECT_NEAR(glPixel(mixed, 44, 32)[0], 0.46 / 1.46, 0.02);
 }
 
 }  // namespace
