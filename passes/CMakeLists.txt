@@ -12,6 +12,7 @@ add_library(dofgraph_passes OBJECT
   ppll_sort/ppll_sort_pass.cpp
   psf/psf.cpp
   psf/psf_pass.cpp
+  resolve/resolve_pass.cpp
   splat/splat_pass.cpp
 )
 target_include_directories(dofgraph_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -105,7 +105,7 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
   std::vector<GlQuery> queries;
   for (int p : passesToRun(kind)) {
     PassNode& node = graph_.passes[p];
-    ExecutionContext context(node.name, graph_.size, camera, scene_, shaders_, reports_, kind);
+    ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind);
     for (size_t s = 0; s < node.slots.size(); ++s)
       context.bind(node.slots[s].name, &resource(graph_.slotResource[p][s]));
     // GL_TIME_ELAPSED under-reports on llvmpipe: there, time the CPU around a glFinish.

@@ -68,6 +68,12 @@ class GraphCompiler {
         fail(at, e.what());
       }
       node.slots = node.pass->slots();
+      node.size = TextureSize::ofOutput(spec.scale).extent(options_.size);
+      if (node.size.x < 1 || node.size.y < 1 || node.size.x > options_.maxTextureSize ||
+          node.size.y > options_.maxTextureSize)
+        fail(at.withField("scale"), "renders at " + std::to_string(node.size.x) + "x" +
+                                        std::to_string(node.size.y) + ", outside 1.." +
+                                        std::to_string(options_.maxTextureSize));
       graph_.passes.push_back(std::move(node));
     }
     graph_.slotResource.resize(graph_.passes.size());
@@ -215,7 +221,7 @@ class GraphCompiler {
         VirtualResource r;
         r.producer = p;
         r.decl = decl;
-        sizeResource(r, node.name);
+        sizeResource(r, node);
         r.firstUse = r.lastUse = position[p];
         for (const auto& out : graph_.file.outputs)
           if (out.pass == node.name && out.slot == decl.name) r.marked = true;
@@ -228,6 +234,7 @@ class GraphCompiler {
         const auto [src, slot] = inputSource_[p][s];
         if (src < 0) continue;
         const int r = graph_.slotResource[src][slot];
+        checkInputSize(p, s, graph_.resources[r]);
         graph_.slotResource[p][s] = r;
         graph_.resources[r].lastUse = std::max(graph_.resources[r].lastUse, position[p]);
       }
@@ -259,13 +266,29 @@ class GraphCompiler {
     graph_.physicalCount = static_cast<int>(physical.size());
   }
 
-  void sizeResource(VirtualResource& r, const std::string& passName) const {
-    const Where at = where().withPass(passName).withField(r.decl.name);
+  // An image-sized texture input is the size its pass renders at, unless the slot takes any
+  // size (a resolve pass filtering a supersampled image down). Tables of a size of their own
+  // (the PSF's) go anywhere.
+  void checkInputSize(int p, size_t s, const VirtualResource& r) const {
+    const PassNode& node = graph_.passes[p];
+    const SlotDecl& in = node.slots[s];
+    if (in.kind != ResourceKind::Texture2D || in.anySize || !r.decl.textureSize.relative) return;
+    const glm::ivec2 expected = in.textureSize.extent(node.size);
+    if (r.width != expected.x || r.height != expected.y)
+      fail(where().withPass(node.name).withField(in.name),
+           "'" + r.name(graph_.passes) + "' is " + std::to_string(r.width) + "x" +
+               std::to_string(r.height) + " but this pass renders at " +
+               std::to_string(expected.x) + "x" + std::to_string(expected.y) +
+               ": give both passes the same scale, or filter it with a resolve pass");
+  }
+
+  void sizeResource(VirtualResource& r, const PassNode& node) const {
+    const Where at = where().withPass(node.name).withField(r.decl.name);
     const auto& d = r.decl;
     if (d.kind == ResourceKind::Texture2D) {
       if (d.format == Format::Any && !d.formatChosenAtRun)
         fail(at, "an output texture needs a concrete format");
-      const glm::ivec2 extent = d.textureSize.extent(options_.size);
+      const glm::ivec2 extent = d.textureSize.extent(node.size);
       r.width = extent.x;
       r.height = extent.y;
       if (r.width < 1 || r.height < 1 || r.width > options_.maxTextureSize ||
@@ -274,7 +297,7 @@ class GraphCompiler {
                      " is outside 1.." + std::to_string(options_.maxTextureSize));
       r.bytes = bytesPerTexel(d.allocationFormat()) * static_cast<size_t>(r.width) * r.height;
     } else {
-      r.bytes = d.bufferSize.bytesFor(options_.size);
+      r.bytes = d.bufferSize.bytesFor(node.size);
     }
   }
 

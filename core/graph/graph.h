@@ -17,6 +17,7 @@ struct PassNode {
   ParamValues params;
   std::unique_ptr<Pass> pass;
   std::vector<SlotDecl> slots;
+  glm::ivec2 size{0};  // what the pass renders at: the output size times its scale
   bool culled = false;
   int fileIndex = 0;
 };

@@ -113,9 +113,16 @@ GraphFile parseGraphText(const std::string& text, const std::string& path) {
     spec.type = requireString(p, "type", named);
     if (p.contains("params")) spec.params = p["params"];
     if (!spec.params.is_object()) fail(named.withField("params"), "expected an object");
+    if (p.contains("scale")) {
+      const auto& scale = p["scale"];
+      if (!scale.is_number() || scale.get<double>() < 0.125 || scale.get<double>() > 8.0)
+        fail(named.withField("scale"), "expected a number from 0.125 to 8, got " + scale.dump());
+      spec.scale = scale.get<double>();
+    }
     for (const auto& [key, value] : p.items())
-      if (key != "name" && key != "type" && key != "params" && key != "doc")
-        fail(named.withField(key), "unknown field" + suggestion(key, {"name", "type", "params"}));
+      if (key != "name" && key != "type" && key != "params" && key != "scale" && key != "doc")
+        fail(named.withField(key),
+             "unknown field" + suggestion(key, {"name", "type", "params", "scale"}));
     for (const auto& other : graph.passes)
       if (other.name == spec.name) fail(named.withField("name"), "duplicate pass name");
     graph.passes.push_back(std::move(spec));

@@ -21,6 +21,9 @@ struct PassSpec {
   std::string name;
   std::string type;
   nlohmann::json params = nlohmann::json::object();
+  // The pass runs at this multiple of the graph's output size: 2 renders supersampled, for a
+  // resolve pass to filter down.
+  double scale = 1.0;
 };
 
 struct Connection {

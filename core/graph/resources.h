@@ -73,6 +73,8 @@ struct SlotDecl {
   // An output texture whose format the pass picks while it runs (PassContext::
   // setTextureFormat); planned at the largest format, never shared with another resource.
   bool formatChosenAtRun = false;
+  // An input texture of any size (else it must be the size its pass renders at).
+  bool anySize = false;
 
   // The format an output texture is allocated with: a format chosen while running starts at
   // the largest it may take.
@@ -80,6 +82,11 @@ struct SlotDecl {
 
   static SlotDecl textureIn(std::string n, Format f, std::string d) {
     return {std::move(n), SlotDir::Input, ResourceKind::Texture2D, f, {}, {}, std::move(d)};
+  }
+  static SlotDecl textureInAnySize(std::string n, Format f, std::string d) {
+    SlotDecl s = textureIn(std::move(n), f, std::move(d));
+    s.anySize = true;
+    return s;
   }
   static SlotDecl textureOut(std::string n, Format f, std::string d,
                              TextureSize size = TextureSize::ofOutput()) {
