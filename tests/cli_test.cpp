@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/text.h"
 #include "run_command.h"
 #include "scratch_test.h"
 #include "test_paths.h"
@@ -27,8 +28,7 @@ class Cli : public ScratchTest {
     const CommandResult r = dofgraph("render " + args + size + " --out " + out, env);
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
-    std::ifstream in(out);
-    std::string kept((std::istreambuf_iterator<char>(in)), {});
+    const std::string kept = readTextFile(out);
     EXPECT_EQ(kept, "previous") << "a failed run clobbered its output";
     for (const auto& f : fs::directory_iterator(dir_))
       EXPECT_EQ(f.path().filename().string().rfind(".tmp-", 0), std::string::npos)
@@ -116,9 +116,7 @@ TEST_F(Cli, ViewChecksItsInputBeforeOpeningAWindow) {
 TEST_F(Cli, ShaderCompileErrorNamesFileAndLine) {
   const std::string shaders = dir_ + "/shaders";
   fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
-  std::ifstream in(shaders + "/forward/shade.frag");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  in.close();
+  const std::string text = readTextFile(shaders + "/forward/shade.frag");
   // Line 15 of forward/shade.frag becomes a type error.
   std::vector<std::string> lines;
   std::istringstream ss(text);

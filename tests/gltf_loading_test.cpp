@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "input_error.h"
 #include "scene/scene.h"
 #include "test_paths.h"
@@ -136,8 +137,7 @@ namespace dof::test {
 namespace {
 
 TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
-  std::ifstream in(sourceDir() + "/tests/fuzz/corpus/gltf/indexed_quad.gltf");
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text = readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/indexed_quad.gltf");
   const Scene s = loadGltfSceneFromMemory(text, "quad.gltf");
   EXPECT_EQ(s.triangleCount(), 2u);
   EXPECT_FLOAT_EQ(s.boundsMin.z, -3.0f);  // the node's translation

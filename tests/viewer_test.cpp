@@ -10,9 +10,11 @@
 #include <regex>
 #include <thread>
 
+#include "base/text.h"
 #include "gl_environment.h"
 #include "graph/executor.h"
 #include "graph/renderer.h"
+#include "render_helpers.h"
 #include "run_command.h"
 #include "scratch_test.h"
 #include "test_paths.h"
@@ -91,7 +93,7 @@ TEST_F(Viewer, ABadGraphAtTheStartFailsAsRenderDoes) {
 
 TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
   // The nearest surface away from the border, from the graph's own depth rendered headless.
-  RenderRequest request{graphFile("ppll_dof.json"), "builtin:cubes", {128, 128}, {}, 0, true};
+  const RenderRequest request = inspectableRequest("ppll_dof.json", "builtin:cubes", {128, 128});
   Renderer headless(request, gl());
   headless.render();
   const CompiledGraph& g = headless.graph();
@@ -151,7 +153,8 @@ TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
   EXPECT_NE(v.output.find("showing occlusion.occlusion: r32f, false colour "), std::string::npos);
   EXPECT_NE(v.output.find("showing normalize.color: rgba32f"), std::string::npos);
 
-  RenderRequest request{graphFile("ppll_dof.json"), std::nullopt, {96, 96}, {}, 0, true};
+  RenderRequest request = inspectableRequest("ppll_dof.json", "builtin:cubes", {96, 96});
+  request.scene = std::nullopt;  // the graph's own scene
   Renderer headless(request, gl());
   headless.render();
   const CompiledGraph& g = headless.graph();
@@ -261,9 +264,7 @@ bool appears(const std::string& file) {
 }
 
 void replaceIn(const std::string& file, const std::string& from, const std::string& to) {
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  in.close();
+  std::string text = readTextFile(file);
   const size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from << " in " << file;
   text.replace(at, from.size(), to);
@@ -291,8 +292,7 @@ TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
     std::ofstream(path("edit" + std::to_string(step))) << "go";
   };
   const std::string normalize = shaders + "/normalize/normalize.frag";
-  std::ifstream in(normalize);
-  const std::string goodShader((std::istreambuf_iterator<char>(in)), {});
+  const std::string goodShader = readTextFile(normalize);
   edit(2, [&] { replaceIn(path("g.json"), "\"f_number\": 1.0", "\"f_number\": 16.0"); });
   edit(3, [&] { replaceIn(path("g.json"), "\"type\": \"occlusion\"", "\"type\": \"occlusoin\""); });
   edit(4, [&] {

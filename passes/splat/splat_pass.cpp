@@ -46,13 +46,20 @@ class SplatPass : public Pass {
     }
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
-    const RenderTarget target({ctx.resource("accum").id(), ctx.resource("near_accum").id()}, 0,
-                              size.x, size.y);
+    // One draw a layer, each into its own target: a fragment writes one texture, and a splat
+    // of the other layer is dropped in the vertex shader before it makes any.
+    if (nearLayer_) drawSplats(ctx, "near_accum", "#define LAYER_NEAR");
+    drawSplats(ctx, "accum", nearLayer_ ? "#define LAYER_FAR" : "");
+  }
 
-    const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"});
+ private:
+  // Adds the splats `layer` selects (every one where it is empty) into the target `slot`.
+  static void drawSplats(PassContext& ctx, const char* slot, const std::string& layer) {
+    const glm::ivec2 size = ctx.outputSize();
+    const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
+    const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
-    glProgramUniform1i(program, glGetUniformLocation(program, "u_nearLayer"), nearLayer_);
     const GLuint splats = ctx.resource("splats").buffer.id();
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, splats);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, splats);
@@ -71,7 +78,6 @@ class SplatPass : public Pass {
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
   }
 
- private:
   SlotDecl accumSlot(const char* name, const char* doc) const {
     return format_ == Format::Any ? SlotDecl::textureOutChosenAtRun(
                                         name, std::string(doc) + "; format by the largest CoC")

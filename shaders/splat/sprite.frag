@@ -6,13 +6,11 @@ flat in vec4 v_colorWeight;
 flat in vec2 v_origin;
 flat in float v_size;
 flat in float v_mirror;
-flat in float v_behind;
+flat in int v_fold;
 
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
 uniform vec2 u_viewport;
-uniform bool u_nearLayer;  // the nearest nodes in front of the focus plane go to o_near
 layout(location = 0) out vec4 o_accum;
-layout(location = 1) out vec4 o_near;
 
 vec4 sat(vec2 uv) {
   if (v_mirror > 0.5) uv = 1.0 - uv;
@@ -32,9 +30,13 @@ vec4 integral(vec2 lo, vec2 hi) {
 // though nothing beyond the edge is splatted: there a near sprite folds what falls outside back
 // in, as the mirror image of the foreground would have sent it.
 vec4 foldedIntegral(vec2 pixel) {
+  if (v_fold == 0) return integral(pixel, pixel + 1.0);  // most sprites: inside the image
   vec4 w = vec4(0.0);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
+      if ((i == 1 && (v_fold & 1) == 0) || (i == 2 && (v_fold & 2) == 0) ||
+          (j == 1 && (v_fold & 4) == 0) || (j == 2 && (v_fold & 8) == 0))
+        continue;
       // The pixel itself, its mirror across the lower edge, and across the upper one.
       vec2 lo = pixel, hi = pixel + 1.0;
       if (i == 1) { lo.x = -pixel.x - 1.0; hi.x = -pixel.x; }
@@ -49,13 +51,12 @@ vec4 foldedIntegral(vec2 pixel) {
 
 void main() {
   vec2 pixel = floor(gl_FragCoord.xy);
-  // Mirrored: in front of the focus plane. A hidden node stays behind the near field, with
-  // what it is seen through composited over it.
-  bool near = u_nearLayer && v_mirror > 0.5 && v_behind < 0.5;
-  vec4 w = near ? foldedIntegral(pixel) : integral(pixel, pixel + 1.0);
+#ifdef LAYER_NEAR
+  vec4 w = foldedIntegral(pixel);
+#else
+  vec4 w = integral(pixel, pixel + 1.0);
+#endif
   // Where the PSF is zero the four corners cancel to ±1 ulp: never let that be a negative weight.
   w = max(w, vec4(0.0)) * v_colorWeight.a;
-  vec4 splat = vec4(v_colorWeight.rgb * w.rgb, w.a);
-  o_accum = near ? vec4(0.0) : splat;
-  o_near = near ? splat : vec4(0.0);
+  o_accum = vec4(v_colorWeight.rgb * w.rgb, w.a);
 }

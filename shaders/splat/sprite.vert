@@ -1,6 +1,8 @@
 #version 450 core
 // splat: one quad a splat, covering every pixel its CoC-wide square touches (quads, not
 // points: a sprite whose centre is off-screen still lands, and no point-size limit applies).
+// With LAYER_NEAR only the near field's splats are drawn (a pixel's nearest node, in front of
+// the focus plane), with LAYER_FAR only the others, without either every splat.
 #include "include/splat_list.glsl"
 
 uniform vec2 u_viewport;
@@ -9,12 +11,12 @@ flat out vec4 v_colorWeight;
 flat out vec2 v_origin;   // sprite square's lower-left corner, pixels
 flat out float v_size;    // its side, the CoC's diameter in pixels
 flat out float v_mirror;  // 1 in front of the focus plane: the bokeh is point-reflected
-flat out float v_behind;  // 1 for a node behind its pixel's nearest
+flat out int v_fold;      // the image edges the sprite crosses: 1 left, 2 right, 4 bottom, 8 top
 
 void main() {
   uvec4 s = splats[gl_InstanceID];
   vec2 center = vec2(float(s.x & 0xFFFFu), float((s.x >> 16) & 0x7FFFu)) + 0.5;
-  v_behind = (s.x >> 31) != 0u ? 1.0 : 0.0;
+  bool behind = (s.x >> 31) != 0u;
   float coc = uintBitsToFloat(s.w);
   float size = max(abs(coc), 1e-3);
   v_colorWeight = vec4(unpackHalf2x16(s.y), unpackHalf2x16(s.z));
@@ -27,4 +29,12 @@ void main() {
   int corner = kCorner[gl_VertexID];
   vec2 c = vec2((corner & 1) != 0 ? hi.x : lo.x, (corner & 2) != 0 ? hi.y : lo.y);
   gl_Position = vec4(c / u_viewport * 2.0 - 1.0, 0.0, 1.0);
+  bool near = coc < 0.0 && !behind;
+  v_fold = (v_origin.x < 0.0 ? 1 : 0) | (v_origin.x + size > u_viewport.x ? 2 : 0) |
+           (v_origin.y < 0.0 ? 4 : 0) | (v_origin.y + size > u_viewport.y ? 8 : 0);
+#if defined(LAYER_NEAR)
+  if (!near) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: no fragment
+#elif defined(LAYER_FAR)
+  if (near) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+#endif
 }
