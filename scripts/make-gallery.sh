@@ -54,7 +54,7 @@ shot fence_single_layer "builtin:fence, single-layer scatter, same camera: the b
   graphs/scatter_single_layer.json --scene builtin:fence --set camera.f_number=1.8
 shot fence_reference "builtin:fence, the accumulation-buffer reference (512 lens samples, jittered)" \
   graphs/accumulation.json --scene builtin:fence --set camera.f_number=1.8 --set accumulation.samples=512
-shot foreground_ppll "builtin:foreground, PPLL DOF f/1.4 focused at 30 m: everything is in front of the focus, the boxes blur inside but keep crisp outlines over the backdrop" \
+shot foreground_ppll "builtin:foreground, PPLL DOF f/1.4 focused at 30 m: everything is in front of the focus; the near-field layer spreads each blurred box past its outline over the backdrop (with splat.near_field=mixed, the thesis, the outlines stay crisp)" \
   graphs/ppll_dof.json --scene builtin:foreground --set camera.f_number=1.4
 shot foreground_reference "builtin:foreground, the accumulation-buffer reference: each blurred box spreads half its CoC past its outline" \
   graphs/accumulation.json --scene builtin:foreground --set camera.f_number=1.4 --set accumulation.samples=512
