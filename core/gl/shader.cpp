@@ -52,12 +52,12 @@ ShaderLibrary::Found ShaderLibrary::findInclude(const std::string& file,
   return fs::is_regular_file(beside) ? found(beside) : find(file);
 }
 
-void ShaderLibrary::expand(const Found& found, const std::string& defines, Source& out, int depth) {
-  if (depth > 16) throw InputError(found.display + ": #include nests too deep");
-  const std::string text = readTextFile(found.path);
-  filesRead_.insert(found.path);
+void ShaderLibrary::expand(const Found& file, const std::string& defines, Source& out, int depth) {
+  if (depth > 16) throw InputError(file.display + ": #include nests too deep");
+  const std::string text = readTextFile(file.path);
+  filesRead_.insert(file.path);
   const int index = static_cast<int>(out.fileOfIndex.size());
-  out.fileOfIndex.push_back(found.display);
+  out.fileOfIndex.push_back(file.display);
   static const std::regex include(R"(^\s*#include\s+"([^"]+)\"\s*$)");
   std::istringstream lines(text);
   std::string line;
@@ -66,7 +66,7 @@ void ShaderLibrary::expand(const Found& found, const std::string& defines, Sourc
     ++number;
     std::smatch m;
     if (std::regex_match(line, m, include)) {
-      expand(findInclude(m[1].str(), found.path), defines, out, depth + 1);
+      expand(findInclude(m[1].str(), file.path), defines, out, depth + 1);
       out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
     } else {
       out.text += line + "\n";

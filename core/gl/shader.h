@@ -29,7 +29,6 @@ class ShaderLibrary {
 
   // Every file read so far, includes too (the viewer watches them).
   const std::set<std::string>& filesRead() const { return filesRead_; }
-  const std::vector<std::string>& directories() const { return directories_; }
 
  private:
   struct Source {
@@ -44,7 +43,7 @@ class ShaderLibrary {
   Found find(const std::string& file) const;
   Found findInclude(const std::string& file, const std::string& includer) const;
   Source load(const std::string& file, const std::string& defines);
-  void expand(const Found& found, const std::string& defines, Source& out, int depth);
+  void expand(const Found& file, const std::string& defines, Source& out, int depth);
   std::string locate(const std::string& log, const Source& source) const;
 
   std::vector<std::string> directories_;

@@ -133,10 +133,8 @@ void GpuScene::draw(GLuint program) const {
 void GpuScene::drawEnvironment(GLuint program, const ViewUniforms& view) const {
   if (!hasEnvironment()) return;
   glUseProgram(program);
-  const glm::mat4 inverseViewProjection =
-      glm::inverse(view.projection * glm::mat4(glm::mat3(view.view)));
   glProgramUniformMatrix4fv(program, glGetUniformLocation(program, "u_inverseViewProjection"), 1,
-                            GL_FALSE, glm::value_ptr(inverseViewProjection));
+                            GL_FALSE, glm::value_ptr(directionUnprojection(view)));
   glProgramUniform1f(program, glGetUniformLocation(program, "u_exposure"), view.exposure);
   glBindTextureUnit(0, environment_.id());
   GLboolean depthMask = GL_TRUE;

@@ -19,10 +19,6 @@ struct Splat {
   float coc;  // signed: negative in front of the focus plane
 };
 
-uint32_t half(float v) {
-  return floatToHalf(v);
-}
-
 // Runs the splat pass on the given splats (white, weight one) over `sharp` (empty where not
 // given).
 void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
@@ -32,11 +28,11 @@ void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec
   uint32_t largestBits;
   std::memcpy(&largestBits, &largest, 4);
   std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
+  const uint32_t ones = floatToHalf(1.0f) | uint32_t(floatToHalf(1.0f)) << 16;  // two halves
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);
-    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16, half(1.0f) | half(1.0f) << 16,
-                             half(1.0f) | half(1.0f) << 16, coc});
+    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16, ones, ones, coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
   pass.setTexture("sharp", sharp.rgba.empty()
