@@ -136,6 +136,17 @@ TEST(GltfLoading, CameraNodeGivesPlacementAndFov) {
 namespace dof::test {
 namespace {
 
+TEST(GltfLoading, AnUnknownComponentTypeIsNamed) {
+  // componentType 5127 is no glTF type: found by the glTF fuzzer, where tinygltf's size of -1
+  // wrapped the accessor's offsets.
+  const std::string text =
+      readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/bad_component_type.gltf");
+  const std::string error = inputErrorOf([&] { loadGltfSceneFromMemory(text, "bad.gltf"); });
+  EXPECT_NE(error.find("bad.gltf: accessor 0 has component type 5127, which glTF does not define"),
+            std::string::npos)
+      << error;
+}
+
 TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
   const std::string text = readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/indexed_quad.gltf");
   const Scene s = loadGltfSceneFromMemory(text, "quad.gltf");

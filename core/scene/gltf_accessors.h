@@ -26,7 +26,7 @@ class GltfReader {
           std::to_string(componentsOf(acc.type)) + " components, expected " +
           std::to_string(components));
     std::vector<float> out(acc.count * static_cast<size_t>(components));
-    const size_t elemSize = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    const size_t elemSize = componentBytes(acc, accessorIndex);
     forEachElement(acc, elemSize * components, [&](size_t i, const unsigned char* p) {
       for (int c = 0; c < components; ++c)
         out[i * components + c] =
@@ -38,7 +38,7 @@ class GltfReader {
   std::vector<uint32_t> readIndices(int accessorIndex) const {
     const auto& acc = accessor(accessorIndex);
     if (acc.type != TINYGLTF_TYPE_SCALAR) bad("index accessor is not scalar");
-    const size_t elemSize = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    const size_t elemSize = componentBytes(acc, accessorIndex);
     std::vector<uint32_t> out(acc.count);
     forEachElement(acc, elemSize, [&](size_t i, const unsigned char* p) {
       switch (acc.componentType) {
@@ -68,6 +68,16 @@ class GltfReader {
   }
 
  private:
+  // Bytes a component of the accessor takes; an unknown component type is the file's error
+  // (tinygltf answers -1, which as a size would wrap every offset computed from it).
+  size_t componentBytes(const tinygltf::Accessor& acc, int accessorIndex) const {
+    const int bytes = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    if (bytes <= 0)
+      bad("accessor " + std::to_string(accessorIndex) + " has component type " +
+          std::to_string(acc.componentType) + ", which glTF does not define");
+    return static_cast<size_t>(bytes);
+  }
+
   static int componentsOf(int type) {
     switch (type) {
       case TINYGLTF_TYPE_SCALAR:
