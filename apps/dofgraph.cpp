@@ -55,7 +55,8 @@ void printStatistics(Renderer& renderer) {
             << "\n";
   const MemoryReport m = renderer.executor().memory();
   std::cout << std::setprecision(2) << "memory: " << m.allocatedBytes / 1048576.0 << " MiB in "
-            << m.objects << " GL objects for " << m.resources << " resources ("
+            << m.objects << " GL objects for " << m.resources << " resources and "
+            << m.scratchBytes / 1048576.0 << " MiB of pass scratch ("
             << m.withoutReuseBytes / 1048576.0 << " MiB without reuse)\n";
   for (const auto& r : renderer.executor().reports())
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";

@@ -14,6 +14,7 @@ add_library(dofgraph_passes OBJECT
   psf/psf_pass.cpp
   resolve/resolve_pass.cpp
   splat/splat_pass.cpp
+  splat/sprite_pyramid.cpp
 )
 target_include_directories(dofgraph_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_passes PRIVATE ${DOFGRAPH_WARNINGS})

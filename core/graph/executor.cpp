@@ -149,6 +149,10 @@ MemoryReport GraphExecutor::memory() const {
   m.objects = graph_.physicalCount;
   for (const auto& p : physical_)
     if (p) m.allocatedBytes += p->bytes;
+  for (const auto& r : reports_)
+    if (r.key == kScratchBytesReport) m.scratchBytes += static_cast<size_t>(r.value);
+  m.allocatedBytes += m.scratchBytes;
+  m.withoutReuseBytes += m.scratchBytes;
   for (const auto& r : graph_.resources)
     m.withoutReuseBytes +=
         (r.physical < static_cast<int>(physical_.size()) && physical_[r.physical])

@@ -26,7 +26,8 @@ struct PassReport {
 };
 
 struct MemoryReport {
-  size_t allocatedBytes = 0;     // GL objects actually created
+  size_t allocatedBytes = 0;     // GL objects actually created, pass scratch included
+  size_t scratchBytes = 0;       // what passes hold outside their slots ("scratch_bytes")
   size_t withoutReuseBytes = 0;  // had every resource its own object
   int objects = 0;
   int resources = 0;

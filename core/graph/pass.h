@@ -16,6 +16,8 @@ namespace dof {
 
 class GpuScene;
 
+inline constexpr const char* kScratchBytesReport = "scratch_bytes";
+
 // How one run of a graph relates to the run before it. The viewer runs a graph again while
 // nothing changed, so a progressive pass (accumulation) adds a few steps a run to what it has.
 enum class RunKind {
@@ -50,7 +52,8 @@ class PassContext {
   // plugin's folder); InputError naming file and line if it fails.
   virtual GLuint program(const std::vector<std::string>& files,
                          const std::string& defines = "") = 0;
-  // A statistic the pass wants shown (nodes stored, overflow, sprites drawn...).
+  // A statistic the pass wants shown (nodes stored, overflow, sprites drawn...). Under
+  // kScratchBytesReport, the bytes a pass holds outside its slots: the graph's memory counts it.
   virtual void report(const std::string& key, double value) = 0;
   virtual RunKind runKind() const = 0;
 };

@@ -10,7 +10,8 @@ class OcclusionPass : public Pass {
   explicit OcclusionPass(const ParamValues& p)
       : threshold_(static_cast<float>(p.getFloat("threshold_px"))),
         epsilon_(static_cast<float>(p.getFloat("epsilon"))),
-        maxCoc_(p.getFloat("max_coc_px")) {}
+        maxCoc_(p.getFloat("max_coc_px")),
+        taps_(p.getInt("taps")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("linear_depth", Format::R32F, "planar view depth"),
@@ -25,6 +26,7 @@ class OcclusionPass : public Pass {
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_thresholdPx"), threshold_);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_epsilon"), epsilon_);
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_taps"), taps_);
     glUseProgram(program);
     glBindTextureUnit(0, ctx.resource("linear_depth").id());
     drawFullscreenTriangle();
@@ -34,6 +36,7 @@ class OcclusionPass : public Pass {
   float threshold_;
   float epsilon_;
   double maxCoc_;
+  int taps_;
 };
 
 PassType makeOcclusionPassType() {
@@ -57,7 +60,14 @@ PassType makeOcclusionPassType() {
                   .defaultValue = 128.0,
                   .min = 1.0,
                   .max = 4096.0,
-                  .doc = "the window is at most this wide (the thesis clamps at 128)"}},
+                  .doc = "the window is at most this wide (the thesis clamps at 128)"},
+                 {.name = "taps",
+                  .type = ParamType::Int,
+                  .defaultValue = 12,
+                  .min = 0.0,
+                  .max = 256.0,
+                  .doc = "a window wider than this counts taps × taps stratum centres instead "
+                         "of every pixel (a cost independent of the CoC); 0: every pixel"}},
       .create = [](const ParamValues& p) { return std::make_unique<OcclusionPass>(p); }};
 }
 

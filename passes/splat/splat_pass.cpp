@@ -2,9 +2,12 @@
 // target that starts from the in-focus nodes resolved in place. With near_field "layer" the
 // splats in front of the focus plane add into a target of their own: its weight is the near
 // field's coverage, and normalize composites it over the rest (a blurred foreground spreads
-// over what is behind it instead of being averaged away by it).
+// over what is behind it instead of being averaged away by it). With spread "pyramid" a CoC
+// wider than sprite_px is splatted on a coarser level (sprite_pyramid.h), so no sprite covers
+// more than sprite_px² texels and the cost stops growing with the blur.
 #include "graph/registry.h"
 #include "shared/splat_list.h"
+#include "splat/sprite_pyramid.h"
 
 namespace dof {
 namespace {
@@ -14,7 +17,8 @@ class SplatPass : public Pass {
   explicit SplatPass(const ParamValues& p)
       : format_(parseFormat(p.getString("format"))),
         autoThreshold_(p.getFloat("auto_threshold_px")),
-        nearLayer_(p.getString("near_field") == "layer") {}
+        nearLayer_(p.getString("near_field") == "layer"),
+        pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
@@ -28,11 +32,14 @@ class SplatPass : public Pass {
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
+    const SplatListStats list = readSplatStats(ctx.resource("splats").buffer.id());
+    pyramid_.prepare(size, pyramid_.levelsFor(list.maxCoc, size));
+    ctx.report("pyramid_levels", pyramid_.levels());
+    ctx.report(kScratchBytesReport, double(pyramid_.bytes()));
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).
-      const float largest = readSplatStats(ctx.resource("splats").buffer.id()).maxCoc;
-      const Format chosen = largest > autoThreshold_ ? Format::RGBA32F : Format::RGBA16F;
+      const Format chosen = list.maxCoc > autoThreshold_ ? Format::RGBA32F : Format::RGBA16F;
       ctx.setTextureFormat("accum", chosen);
       ctx.setTextureFormat("near_accum", chosen);
       ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
@@ -48,21 +55,26 @@ class SplatPass : public Pass {
     glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
     // One draw a layer, each into its own target: a fragment writes one texture, and a splat
     // of the other layer is dropped in the vertex shader before it makes any.
-    if (nearLayer_) drawSplats(ctx, "near_accum", "#define LAYER_NEAR");
-    drawSplats(ctx, "accum", nearLayer_ ? "#define LAYER_FAR" : "");
+    if (nearLayer_) drawSplats(ctx, list.count, "near_accum", "#define LAYER_NEAR");
+    drawSplats(ctx, list.count, "accum", nearLayer_ ? "#define LAYER_FAR" : "");
+    pyramid_.splat(ctx, list.count, nearLayer_);
+    pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
+    if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
   }
 
  private:
-  // Adds the splats `layer` selects (every one where it is empty) into the target `slot`.
-  static void drawSplats(PassContext& ctx, const char* slot, const std::string& layer) {
+  // Adds the splats `layer` selects (every one where it is empty) of level 0 into the target
+  // `slot`.
+  void drawSplats(PassContext& ctx, uint32_t count, const char* slot,
+                  const std::string& layer) const {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer);
+    pyramid_.setLayout(program);
+    glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
-    const GLuint splats = ctx.resource("splats").buffer.id();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, splats);
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, splats);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);
@@ -71,11 +83,10 @@ class SplatPass : public Pass {
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
     glBindVertexArray(vao);
-    glDrawArraysIndirect(GL_TRIANGLES, nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * count));
     glBindVertexArray(0);
     glDeleteVertexArrays(1, &vao);
     glDisable(GL_BLEND);
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
   }
 
   SlotDecl accumSlot(const char* name, const char* doc) const {
@@ -87,6 +98,7 @@ class SplatPass : public Pass {
   Format format_;  // Any: chosen from the largest CoC
   double autoThreshold_;
   bool nearLayer_;
+  SpritePyramid pyramid_;
 };
 
 PassType makeSplatPassType() {
@@ -111,7 +123,22 @@ PassType makeSplatPassType() {
                       .choices = {"layer", "mixed"},
                       .doc = "layer: splats in front of the focus plane form a layer of their "
                              "own, composited over the rest with its coverage; mixed: one sum "
-                             "for all, normalized together (the thesis)"}},
+                             "for all, normalized together (the thesis)"},
+                     {.name = "spread",
+                      .type = ParamType::Enum,
+                      .defaultValue = "pyramid",
+                      .choices = {"pyramid", "exact"},
+                      .doc = "pyramid: a CoC wider than sprite_px splats at the level of an "
+                             "image pyramid where it is sprite_px wide at most, merged with "
+                             "its block's splats (a cost that does not grow with the CoC); "
+                             "exact: every sprite at full resolution (cost ∝ CoC²)"},
+                     {.name = "sprite_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 16.0,
+                      .min = 2.0,
+                      .max = 1024.0,
+                      .doc = "with spread pyramid, the widest sprite drawn at any level, "
+                             "texels"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -9,7 +9,8 @@ flat in float v_mirror;
 flat in int v_fold;
 
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
-uniform vec2 u_viewport;
+uniform vec2 u_viewport;      // the image, or the pyramid level drawn, in its texels
+uniform vec2 u_regionOrigin;  // where that lies in the target (a level's region of an atlas)
 layout(location = 0) out vec4 o_accum;
 
 vec4 sat(vec2 uv) {
@@ -50,7 +51,7 @@ vec4 foldedIntegral(vec2 pixel) {
 }
 
 void main() {
-  vec2 pixel = floor(gl_FragCoord.xy);
+  vec2 pixel = floor(gl_FragCoord.xy) - u_regionOrigin;
 #ifdef LAYER_NEAR
   vec4 w = foldedIntegral(pixel);
 #else

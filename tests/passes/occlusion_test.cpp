@@ -17,7 +17,7 @@ ImageF depthStep(int w, int h) {
 
 TEST(OcclusionPass, PhiProfileAcrossADepthStep) {
   const int w = 64, h = 16;
-  PassHarness pass("occlusion", {{"threshold_px", 8}, {"epsilon", 0.02}}, {w, h});
+  PassHarness pass("occlusion", {{"threshold_px", 8}, {"epsilon", 0.02}, {"taps", 0}}, {w, h});
   // 100 mm f/1 on a 36 mm, 64 px sensor: CoC(1 m) = 0.1·0.1/10 · 9 · 64/0.036 = 16 px, so the
   // window is ±8 px; the near limit is 6.4 m.
   pass.camera() = originCamera(100, 1, 10);
@@ -38,6 +38,30 @@ TEST(OcclusionPass, PhiProfileAcrossADepthStep) {
   EXPECT_NEAR(phi.at(31, 8)[0], 9.0 / 17.0, 1e-6);
   EXPECT_NEAR(phi.at(24, 8)[0], 16.0 / 17.0, 1e-6);
   EXPECT_FLOAT_EQ(phi.at(23, 8)[0], 1.0f);
+}
+
+TEST(OcclusionPass, AWideWindowCountedOnStratumCentresIsWithinAStratumOfTheExactCount) {
+  // The same step on 256 px: CoC 64, a 65 px window counted on 12 × 12 taps. Across the
+  // step, only the stratum holding the edge can be miscounted: |error| ≤ 1/12.
+  const int w = 256, h = 16;
+  PassHarness pass("occlusion", {{"threshold_px", 8}, {"taps", 12}}, {w, h});
+  pass.camera() = originCamera(100, 1, 10);
+  ASSERT_NEAR(Lens::of(pass.camera(), w).cocPixels(1.0), 64.0, 1e-9);
+  pass.setTexture("linear_depth", depthStep(w, h));
+  pass.run();
+  const ImageF phi = pass.texture("occlusion");
+  double worst = 0, sum = 0;
+  for (int x = 0; x < w / 2; ++x) {
+    const int lo = std::max(0, x - 32), hi = std::min(w - 1, x + 32);
+    const double exact = double(std::min(hi, w / 2 - 1) - lo + 1) / (hi - lo + 1);
+    const double error = std::abs(phi.at(x, h / 2)[0] - exact);
+    worst = std::max(worst, error);
+    sum += error;
+  }
+  EXPECT_LE(worst, 1.0 / 12.0 + 1e-6);
+  EXPECT_LT(sum / (w / 2), 0.01);
+  EXPECT_FLOAT_EQ(phi.at(w / 2 - 33, 8)[0], 1.0f);  // the window clear of the step
+  EXPECT_LT(phi.at(w / 2 - 1, 8)[0], 0.56);         // at the edge, about half
 }
 
 TEST(OcclusionPass, SmallCocIsOpaque) {

@@ -22,7 +22,7 @@ struct Splat {
 // Runs the splat pass on the given splats (white, weight one) over `sharp` (empty where not
 // given).
 void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
-              const ImageF& sharp = {}) {
+              const ImageF& sharp = {}, int size = kSize) {
   float largest = 0.0f;
   for (const auto& s : splats) largest = std::max(largest, std::abs(s.coc));
   uint32_t largestBits;
@@ -35,9 +35,10 @@ void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec
     list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16, ones, ones, coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
-  pass.setTexture("sharp", sharp.rgba.empty()
-                               ? ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)}
-                               : sharp);
+  pass.setTexture("sharp",
+                  sharp.rgba.empty()
+                      ? ImageF{size, size, std::vector<float>(size_t(size) * size * 4, 0.0f)}
+                      : sharp);
   const Psf psf = makePsf(spec);
   const auto sat = summedAreaTable(psf);
   ImageF table{psf.n + 1, psf.n + 1, std::vector<float>(sat.size() * 4)};
@@ -52,10 +53,11 @@ void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec
 }
 
 // All that was splatted: behind the focus plane (accum) and in front of it (near_accum).
+// `spread` exact unless asked: the sprite's own geometry, pixel for pixel.
 ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
-             const char* format = "rgba32f") {
-  PassHarness pass("splat", {{"format", format}}, {kSize, kSize});
-  runSplat(pass, splats, spec);
+             const char* format = "rgba32f", const char* spread = "exact", int size = kSize) {
+  PassHarness pass("splat", {{"format", format}, {"spread", spread}}, {size, size});
+  runSplat(pass, splats, spec, {}, size);
   ImageF sum = pass.texture("accum");
   const ImageF near = pass.texture("near_accum");
   for (size_t i = 0; i < sum.rgba.size(); ++i) sum.rgba[i] += near.rgba[i];
@@ -151,6 +153,93 @@ TEST(SplatPass, HalfFloatTargetLosesPrecisionAtLargeCoc) {
   EXPECT_GT(std::abs(half16 - full), 0.0);
 }
 
+// The weight's mass, centroid, and spread and skew along x (GL coordinates).
+struct Moments {
+  double mass = 0, cx = 0, cy = 0, sdX = 0, skewX = 0;
+};
+Moments moments(const ImageF& image) {
+  Moments m;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double w = glPixel(image, x, y)[3];
+      m.mass += w;
+      m.cx += (x + 0.5) * w;
+      m.cy += (y + 0.5) * w;
+    }
+  m.cx /= m.mass;
+  m.cy /= m.mass;
+  double var = 0, third = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double w = glPixel(image, x, y)[3], d = x + 0.5 - m.cx;
+      var += d * d * w;
+      third += d * d * d * w;
+    }
+  m.sdX = std::sqrt(var / m.mass);
+  m.skewX = third / m.mass / std::pow(m.sdX, 3);
+  return m;
+}
+
+// The share of the weight one image has where the other has not: half their L1 distance.
+double misplaced(const ImageF& a, const ImageF& b) {
+  double d = 0;
+  for (size_t i = 3; i < a.rgba.size(); i += 4) d += std::abs(a.rgba[i] - b.rgba[i]);
+  return 0.5 * d;
+}
+
+TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
+  // A pentagon (a vertex left behind the focus plane, right in front) at a CoC that stays on
+  // level 0 (8), goes to level 2 (64: 16 texels of 4 px) and to level 5 (300: 9.4 texels of
+  // 32 px), against the exact sprite of the same and of the opposite side of the focus plane.
+  PsfSpec pentagon;
+  pentagon.blades = 5;
+  const int size = 320;
+  for (float coc : {8.0f, 64.0f, 300.0f}) {
+    ImageF exact[2], pyramid[2];
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<Splat> one = {{160, 160, side == 0 ? coc : -coc}};
+      exact[side] = splat(one, pentagon, "rgba32f", "exact", size);
+      pyramid[side] = splat(one, pentagon, "rgba32f", "pyramid", size);
+    }
+    for (int side = 0; side < 2; ++side) {
+      SCOPED_TRACE(testing::Message() << "CoC " << coc << (side == 0 ? " behind" : " in front"));
+      const Moments e = moments(exact[side]), p = moments(pyramid[side]);
+      EXPECT_NEAR(p.mass, 1.0, 1e-4);
+      EXPECT_NEAR(p.cx, e.cx, 0.05);
+      EXPECT_NEAR(p.cy, e.cy, 0.05);
+      EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.04);  // the level's texels add a little blur
+      const double right = misplaced(pyramid[side], exact[side]);
+      const double flipped = misplaced(pyramid[side], exact[1 - side]);
+      if (coc <= 16.0f) {
+        EXPECT_EQ(right, 0.0);  // level 0 is the exact splat
+      }
+      EXPECT_LT(right, 0.11);
+      // Oriented as its side of the focus plane has it: far from the point-reflected shape.
+      EXPECT_GT(flipped, right + 0.025) << right;
+    }
+  }
+}
+
+TEST(SplatPass, PyramidMergesABlockOfSplatsIntoSpritesOfTheSameSum) {
+  // A 24 px square of splats at CoC 40 (level 2) and a ring of CoC 20 (level 1) around it,
+  // over 128²: each block of 4×4 (or 2×2) merges into one sprite, and the sum is the exact
+  // one's, blurred a little, with every splat's energy.
+  std::vector<Splat> splats;
+  for (int y = 40; y < 88; ++y)
+    for (int x = 40; x < 88; ++x) {
+      const bool inner = x >= 52 && x < 76 && y >= 52 && y < 76;
+      splats.push_back({x, y, inner ? 40.0f : 20.0f});
+    }
+  const ImageF exact = splat(splats, {}, "rgba32f", "exact", 128);
+  const ImageF pyramid = splat(splats, {}, "rgba32f", "pyramid", 128);
+  EXPECT_NEAR(energy(pyramid), double(splats.size()), 1e-3 * double(splats.size()));
+  EXPECT_LT(misplaced(pyramid, exact) / double(splats.size()), 0.01);
+  const Moments e = moments(exact), p = moments(pyramid);
+  EXPECT_NEAR(p.cx, e.cx, 0.05);
+  EXPECT_NEAR(p.cy, e.cy, 0.05);
+  EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.02);
+}
+
 // Coverage of a pixel (GL coordinates) by a square [lo, hi)² of sources each spread over a
 // disc of radius r, worked out apart from the pass: the pixel's area averaged over the disc,
 // of the share of it whose offset lands in the square.
@@ -174,16 +263,16 @@ double squareCoverage(int x, int y, double lo, double hi, double r) {
 // known behind the square too (as hidden nodes bring it), through splat and normalize: as a
 // layer of its own the square spreads half its CoC past its silhouette both ways, with the
 // profile of the disc convolved with its edge.
-ImageF composite(const char* nearField) {
+ImageF composite(const char* nearField, const char* spread = "exact", float coc = -16.0f) {
   ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
   std::vector<Splat> square;
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
-      if (x >= 20 && x < 44 && y >= 20 && y < 44) square.push_back({x, y, -16.0f});
+      if (x >= 20 && x < 44 && y >= 20 && y < 44) square.push_back({x, y, coc});
       float* p = sharp.at(x, kSize - 1 - y);  // blue in place, weight one (ImageF is top-down)
       p[2] = p[3] = 1.0f;
     }
-  PassHarness splatPass("splat", {{"near_field", nearField}}, {kSize, kSize});
+  PassHarness splatPass("splat", {{"near_field", nearField}, {"spread", spread}}, {kSize, kSize});
   runSplat(splatPass, square, {}, sharp);
   PassHarness normalize("normalize", nlohmann::json::object(), {kSize, kSize}, {},
                         Background{.color = {0, 0, 1}});
@@ -218,6 +307,21 @@ TEST(SplatPass, ANearFieldLayerSpreadsPastItsSilhouetteOverWhatIsBehind) {
   const ImageF mixed = composite("mixed");
   EXPECT_LT(glPixel(mixed, 35, 32)[0], 0.6);
   EXPECT_NEAR(glPixel(mixed, 44, 32)[0], 0.46 / 1.46, 0.02);
+}
+
+TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {
+  // CoC 40 (level 2, merged 4×4): the same layered compositing from the coarse level, within
+  // a few hundredths of the disc convolved with the square.
+  const ImageF layered = composite("layer", "pyramid", -40.0f);
+  double worst = 0;
+  for (int x = 0; x < kSize; ++x) {
+    const double coverage = squareCoverage(x, 32, 20.0, 44.0, 20.0);
+    const float* p = glPixel(layered, x, 32);
+    worst = std::max(worst, std::abs(p[0] - coverage));
+    EXPECT_NEAR(p[2], 1.0, 1e-5) << x;
+  }
+  EXPECT_LT(worst, 0.025);
+  EXPECT_NEAR(glPixel(layered, 32, 32)[0], 576.0 / (M_PI * 400.0), 0.02);  // the disc on the square
 }
 
 }  // namespace

@@ -1,0 +1,145 @@
+#include "splat/sprite_pyramid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shared/splat_list.h"
+
+namespace dof {
+namespace {
+
+constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
+constexpr int kSourceKinds = 3;
+constexpr int kSumRows = 2;  // far, near
+constexpr int kKindNear = 2;
+constexpr size_t kCellBytes = 32;  // shaders/splat/gather_sources.comp
+
+int uniform(GLuint program, const char* name) {
+  return glGetUniformLocation(program, name);
+}
+
+// The core profile draws only with a vertex array bound, even one without attributes.
+GlVertexArray emptyVertexArray() {
+  GLuint id = 0;
+  glCreateVertexArrays(1, &id);
+  return GlVertexArray(id);
+}
+
+}  // namespace
+
+int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
+  if (limit_ <= 0.0f || largestCoc <= limit_) return 1;
+  // The coarsest level is the first one texel wide or high: nothing coarser has room.
+  const int coarsest = std::max(1, int(std::ceil(std::log2(double(std::min(image.x, image.y))))));
+  const int wanted = int(std::ceil(std::log2(double(largestCoc) / limit_)));
+  return std::min({wanted, coarsest, kMaxLevels - 1}) + 1;
+}
+
+void SpritePyramid::prepare(glm::ivec2 image, int levels) {
+  if (image == image_ && levels == levels_ && !levelX_.empty()) return;
+  image_ = image;
+  levels_ = levels;
+  levelX_.assign(kMaxLevels, 0);
+  levelSize_.assign(kMaxLevels, image);
+  int x = 0;
+  for (int level = 1; level < levels; ++level) {
+    const int texel = 1 << level;
+    levelSize_[level] = {(image.x + texel - 1) / texel, (image.y + texel - 1) / texel};
+    levelX_[level] = x;
+    x += levelSize_[level].x;
+  }
+  rowHeight_ = levels > 1 ? levelSize_[1].y : 0;
+  atlas_ = {x, rowHeight_};
+  if (levels == 1) {
+    cells_.reset();
+    sums_.reset();
+    return;
+  }
+  cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
+  sums_ = createTexture2D(GL_RGBA32F, x, kSumRows * rowHeight_);
+}
+
+size_t SpritePyramid::bytes() const {
+  if (levels_ == 1) return 0;
+  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + 16 * kSumRows);
+}
+
+void SpritePyramid::setLayout(GLuint program) const {
+  glProgramUniform1f(program, uniform(program, "u_spriteLimitPx"), limit_ > 0 ? limit_ : 1e30f);
+  glProgramUniform1i(program, uniform(program, "u_pyramidLevels"), levels_);
+  glProgramUniform1iv(program, uniform(program, "u_levelX"), kMaxLevels, levelX_.data());
+  glProgramUniform2iv(program, uniform(program, "u_levelSize"), kMaxLevels, &levelSize_[0].x);
+  glProgramUniform1i(program, uniform(program, "u_rowHeight"), rowHeight_);
+}
+
+void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer) {
+  if (levels_ == 1) return;
+  gatherSources(ctx, splatCount);
+  const RenderTarget target({sums_.id()}, 0, atlas_.x, kSumRows * rowHeight_);
+  const float zero[4] = {0, 0, 0, 0};
+  glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  glBindTextureUnit(0, ctx.resource("psf_sat").id());
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquation(GL_FUNC_ADD);
+  glEnable(GL_SCISSOR_TEST);
+  for (int level = 1; level < levels_; ++level) {
+    splatLevel(ctx, level, 0, 0, nearLayer ? kKindNear : kSourceKinds);
+    if (nearLayer) splatLevel(ctx, level, 1, kKindNear, 1);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+}
+
+void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount) {
+  const float zero = 0.0f;
+  glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+  const GLuint program = ctx.program({"splat/gather_sources.comp"});
+  setLayout(program);
+  glProgramUniform1ui(program, uniform(program, "u_splatCount"), splatCount);
+  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
+  glUseProgram(program);
+  glDispatchCompute((splatCount + 63) / 64, 1, 1);
+}
+
+void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKind,
+                               int kinds) const {
+  const glm::ivec2 size = levelSize_[level];
+  const glm::ivec2 origin{levelX_[level], row * rowHeight_};
+  glViewport(origin.x, origin.y, size.x, size.y);
+  glScissor(origin.x, origin.y, size.x, size.y);
+  const GLuint program = ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
+                                     row == 1 ? "#define LAYER_NEAR" : "#define LAYER_FAR");
+  setLayout(program);
+  glProgramUniform1i(program, uniform(program, "u_level"), level);
+  glProgramUniform1i(program, uniform(program, "u_firstKind"), firstKind);
+  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
+  glProgramUniform2f(program, uniform(program, "u_viewport"), float(size.x), float(size.y));
+  glProgramUniform2f(program, uniform(program, "u_regionOrigin"), float(origin.x), float(origin.y));
+  glUseProgram(program);
+  const GlVertexArray vao = emptyVertexArray();
+  glBindVertexArray(vao.id());
+  glDrawArrays(GL_TRIANGLES, 0, 6 * size.x * size.y * kinds);
+  glBindVertexArray(0);
+}
+
+void SpritePyramid::addInto(PassContext& ctx, GLuint target, int row) const {
+  if (levels_ == 1) return;
+  const RenderTarget framebuffer({target}, 0, image_.x, image_.y);
+  const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"});
+  setLayout(program);
+  glProgramUniform1i(program, uniform(program, "u_row"), row);
+  glUseProgram(program);
+  glBindTextureUnit(0, sums_.id());
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquation(GL_FUNC_ADD);
+  drawFullscreenTriangle();
+  glDisable(GL_BLEND);
+}
+
+}  // namespace dof

@@ -1,0 +1,52 @@
+#pragma once
+// Splatting at a cost that does not grow with the CoC: a splat wider than the sprite limit goes
+// to the coarser level L where CoC / 2^L fits the limit, merged with the splats of its
+// 2^L × 2^L block that share its level and kind (behind the focus plane, hidden in front, near
+// field) into one sprite with their summed weight and their weighted mean colour, position and
+// CoC. Each level's sprites integrate the PSF over that level's texels, so each still weighs
+// one, and the levels are added into the image upsampled. A sprite covers at most
+// (limit + 1)² texels at any level, and a level holds a 4^L-th of the splats.
+#include <glm/glm.hpp>
+
+#include "gl/gl.h"
+#include "graph/pass.h"
+
+namespace dof {
+
+class SpritePyramid {
+ public:
+  // `spriteLimitPx`: the widest sprite drawn, texels; 0 splats every sprite exactly (one level).
+  explicit SpritePyramid(float spriteLimitPx) : limit_(spriteLimitPx) {}
+
+  // Levels (level 0, the image, included) that splats up to `largestCoc` need on `image`.
+  int levelsFor(float largestCoc, glm::ivec2 image) const;
+  // Allocates the atlases for `levels` levels on `image` (nothing for one level).
+  void prepare(glm::ivec2 image, int levels);
+  // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
+  void setLayout(GLuint program) const;
+  // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
+  // cells level by level into the sums (far row; near row where `nearLayer`, else all in the far
+  // row).
+  void splat(PassContext& ctx, uint32_t splatCount, bool nearLayer);
+  // Adds the far (row 0) or near (row 1) sums of every coarse level into `target`.
+  void addInto(PassContext& ctx, GLuint target, int row) const;
+
+  int levels() const { return levels_; }
+  size_t bytes() const;
+
+ private:
+  void gatherSources(PassContext& ctx, uint32_t splatCount);
+  void splatLevel(PassContext& ctx, int level, int row, int firstKind, int kinds) const;
+
+  float limit_;
+  int levels_ = 1;
+  glm::ivec2 image_{0, 0};
+  glm::ivec2 atlas_{0, 0};
+  int rowHeight_ = 0;
+  std::vector<int> levelX_;
+  std::vector<glm::ivec2> levelSize_;
+  GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas
+  GlTexture sums_;
+};
+
+}  // namespace dof
