@@ -28,6 +28,7 @@ struct BenchScene {
   std::string name;
   std::string scene;
   std::vector<std::string> overrides;
+  std::string sweep;  // scenes of one sweep share a plot of frame time against largest CoC
 };
 
 struct BenchConfig {
@@ -54,6 +55,7 @@ struct Result {
   std::map<std::string, double> passMs;  // median per pass
   size_t memoryBytes = 0;
   ImageMetrics metrics;
+  double largestCoc = 0;  // the largest CoC a pass reported (max_coc_px), 0 if none did
 };
 
 std::vector<std::string> stringList(const nlohmann::json& j, const Where& at) {
@@ -107,8 +109,11 @@ BenchFile parseBenchFile(const std::string& path) {
     const Where at = where.withField("scenes[" + std::to_string(i) + "]");
     if (!s.is_object() || !s.contains("scene") || !s["scene"].is_string())
       fail(at, "expected {\"scene\": …}");
+    if (s.contains("sweep") && !s["sweep"].is_string())
+      fail(at.withField("sweep"), "expected the sweep's name");
     b.scenes.push_back({s.value("name", s["scene"].get<std::string>()), resolve(path, s["scene"]),
-                        stringList(s.value("set", nlohmann::json()), at.withField("set"))});
+                        stringList(s.value("set", nlohmann::json()), at.withField("set")),
+                        s.value("sweep", "")});
   }
   if (!j.contains("configs") || !j["configs"].is_array() || j["configs"].empty())
     fail(where.withField("configs"), "missing or empty");
@@ -197,6 +202,8 @@ Result measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
   for (auto& [pass, ms] : passes) r.passMs[pass] = median(ms);
   r.memoryBytes = renderer.executor().memory().allocatedBytes;
   r.metrics = compareImages(renderer.output(), reference);
+  for (const auto& report : renderer.executor().reports())
+    if (report.key == "max_coc_px") r.largestCoc = std::max(r.largestCoc, report.value);
   return r;
 }
 
@@ -229,18 +236,52 @@ ImageF cachedRender(const RenderRequest& request, const std::string& cacheDir,
   return image;
 }
 
+// A scene's largest CoC: the camera's, so the same for every configuration that reports one.
+double sceneLargestCoc(const std::vector<Result>& results, const std::string& scene) {
+  double largest = 0;
+  for (const auto& r : results)
+    if (r.scene == scene) largest = std::max(largest, r.largestCoc);
+  return largest;
+}
+
+// For each sweep, frame time against the scene's largest CoC (log-log), a curve a configuration.
+void writeSweepPlots(const BenchFile& b, const std::vector<Result>& results, const std::string& dir,
+                     const GlInfo& gl, std::ostream& md) {
+  std::map<std::string, std::vector<PlotCurve>> sweeps;
+  for (const auto& scene : b.scenes) {
+    const double coc = sceneLargestCoc(results, scene.name);
+    if (scene.sweep.empty() || !(coc > 0)) continue;
+    auto& curves = sweeps[scene.sweep];
+    for (const auto& r : results) {
+      if (r.scene != scene.name) continue;
+      const std::string name = r.method + " " + r.label;
+      auto it = std::find_if(curves.begin(), curves.end(),
+                             [&](const PlotCurve& c) { return c.name == name; });
+      if (it == curves.end()) it = curves.insert(curves.end(), {name, {}});
+      it->points.push_back({coc, r.medianMs, ""});
+    }
+  }
+  for (const auto& [sweep, curves] : sweeps) {
+    const std::string plot = "sweep_" + sweep + ".png";
+    writeImage(dir + "/" + plot,
+               plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")",
+                          "largest CoC, px (log)", "median frame ms (log)", curves, 900, 600, true));
+    md << "## Sweep: " << sweep << "\n\n![frame time against largest CoC](" << plot << ")\n\n";
+  }
+}
+
 void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
                   const std::map<std::string, ImageMetrics>& referenceNoise, const std::string& dir,
                   const GlInfo& gl, const std::string& command) {
   fs::create_directories(dir);
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
-         "ms,reference_seed_psnr_db\n";
+         "ms,reference_seed_psnr_db,largest_coc_px\n";
   for (const auto& r : results)
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
         << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
-        << referenceNoise.at(r.scene).psnr << "\n";
+        << referenceNoise.at(r.scene).psnr << "," << sceneLargestCoc(results, r.scene) << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
@@ -259,8 +300,9 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
   for (const auto& scene : b.scenes) {
     md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
        << "\n\nReference noise (seed 0 against seed 1): "
-       << formatMetrics(referenceNoise.at(scene.name))
-       << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM | "
+       << formatMetrics(referenceNoise.at(scene.name)) << ". Largest CoC: " << std::fixed
+       << std::setprecision(1) << sceneLargestCoc(results, scene.name)
+       << " px.\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM | "
           "per pass (median ms) |\n"
        << "|---|---|---:|---:|---:|---:|---:|---|\n";
     std::vector<PlotCurve> curves;
@@ -283,6 +325,7 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
                                             "median frame time, ms (log)", "PSNR dB", curves));
     md << "\n![time against PSNR](" << plot << ")\n\n";
   }
+  writeSweepPlots(b, results, dir, gl, md);
 }
 
 }  // namespace
@@ -311,7 +354,7 @@ int runBench(const BenchOptions& options) {
   }
   writeOutputs(b, results, referenceNoise, outDir, gl->info(),
                "dofgraph bench " + options.benchFile);
-  std::cout << "wrote " << outDir << "/results.md, results.csv and plot_*.png\n";
+  std::cout << "wrote " << outDir << "/results.md, results.csv, plot_*.png and sweep_*.png\n";
   return 0;
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <iterator>
 
 #include "image/metrics.h"
 
@@ -61,37 +63,52 @@ std::string fmt(double v) {
 }  // namespace
 
 ImageF plotCurves(const std::string& title, const std::string& xLabel, const std::string& yLabel,
-                  const std::vector<PlotCurve>& curves, int width, int height) {
+                  const std::vector<PlotCurve>& curves, int width, int height, bool logY) {
   Canvas canvas(width, height);
   const float black[3] = {0, 0, 0}, grey[3] = {0.8f, 0.8f, 0.8f};
   const int left = 90, right = 230, top = 70, bottom = 70;
+  auto ty = [&](double v) { return logY ? std::log10(v) : v; };
+  auto plotted = [&](const PlotPoint& p) { return p.x > 0 && std::isfinite(ty(p.y)); };
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
   for (const auto& c : curves)
     for (const auto& p : c.points) {
-      if (!(p.x > 0) || !std::isfinite(p.y)) continue;
+      if (!plotted(p)) continue;
       x0 = std::min(x0, std::log10(p.x));
       x1 = std::max(x1, std::log10(p.x));
-      y0 = std::min(y0, p.y);
-      y1 = std::max(y1, p.y);
+      y0 = std::min(y0, ty(p.y));
+      y1 = std::max(y1, ty(p.y));
     }
   if (x0 > x1) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   x0 = std::floor(x0 * 2) / 2 - 0.1, x1 = std::ceil(x1 * 2) / 2 + 0.1;
-  y0 = std::floor(y0 / 2) * 2 - 1, y1 = std::ceil(y1 / 2) * 2 + 1;
+  if (logY)
+    y0 = std::floor(y0 * 2) / 2 - 0.1, y1 = std::ceil(y1 * 2) / 2 + 0.1;
+  else
+    y0 = std::floor(y0 / 2) * 2 - 1, y1 = std::ceil(y1 / 2) * 2 + 1;
   const double pw = width - left - right, ph = height - top - bottom;
   auto px = [&](double v) { return left + (std::log10(v) - x0) / (x1 - x0) * pw; };
-  auto py = [&](double v) { return top + (1.0 - (v - y0) / (y1 - y0)) * ph; };
+  auto py = [&](double v) { return top + (1.0 - (ty(v) - y0) / (y1 - y0)) * ph; };
 
-  for (double e = std::ceil(x0); e <= x1; e += 1)
-    for (double m : {1.0, 2.0, 5.0}) {
-      const double v = m * std::pow(10.0, e);
-      if (std::log10(v) < x0 || std::log10(v) > x1) continue;
-      canvas.line(px(v), top, px(v), top + ph, grey);
-      canvas.text(px(v) - Canvas::textWidth(fmt(v)) / 2, top + ph + 8, fmt(v), black);
-    }
-  const double yStep = (y1 - y0) > 24 ? 5 : 2;
-  for (double v = std::ceil(y0 / yStep) * yStep; v <= y1; v += yStep) {
+  // Ticks at 1, 2 and 5 a decade on a log axis from lo to hi (in log10).
+  auto logTicks = [](double lo, double hi, const std::function<void(double)>& tick) {
+    for (double e = std::floor(lo); e <= hi; e += 1)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double v = m * std::pow(10.0, e);
+        if (std::log10(v) >= lo && std::log10(v) <= hi) tick(v);
+      }
+  };
+  logTicks(x0, x1, [&](double v) {
+    canvas.line(px(v), top, px(v), top + ph, grey);
+    canvas.text(px(v) - Canvas::textWidth(fmt(v)) / 2, top + ph + 8, fmt(v), black);
+  });
+  auto yTick = [&](double v) {
     canvas.line(left, py(v), left + pw, py(v), grey);
     canvas.text(left - 10 - Canvas::textWidth(fmt(v)), py(v) - 7, fmt(v), black);
+  };
+  if (logY) {
+    logTicks(y0, y1, yTick);
+  } else {
+    const double yStep = (y1 - y0) > 24 ? 5 : 2;
+    for (double v = std::ceil(y0 / yStep) * yStep; v <= y1; v += yStep) yTick(v);
   }
   canvas.line(left, top, left, top + ph, black, 2);
   canvas.line(left, top + ph, left + pw, top + ph, black, 2);
@@ -102,14 +119,15 @@ ImageF plotCurves(const std::string& title, const std::string& xLabel, const std
   for (size_t i = 0; i < curves.size(); ++i) {
     float color[3];
     falseColor(curves.size() == 1 ? 0.5 : 0.1 + 0.75 * double(i) / (curves.size() - 1), color);
-    auto points = curves[i].points;
+    std::vector<PlotPoint> points;
+    std::copy_if(curves[i].points.begin(), curves[i].points.end(), std::back_inserter(points),
+                 plotted);
     std::sort(points.begin(), points.end(),
               [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
     for (size_t k = 0; k + 1 < points.size(); ++k)
       canvas.line(px(points[k].x), py(points[k].y), px(points[k + 1].x), py(points[k + 1].y), color,
                   2);
     for (const auto& p : points) {
-      if (!std::isfinite(p.y)) continue;
       canvas.rect(int(px(p.x)) - 3, int(py(p.y)) - 3, int(px(p.x)) + 3, int(py(p.y)) + 3, color);
       canvas.text(px(p.x) + 6, py(p.y) - 14, p.label, black, 1);
     }

@@ -1,6 +1,6 @@
 #pragma once
-// A small raster plot for the benchmark: time (log scale) against PSNR, one curve per method,
-// labels in stb_easy_font's bitmap font.
+// A small raster plot for the benchmark: x on a log scale (time, CoC) against y (PSNR, or time
+// on a log scale too), one curve per method, labels in stb_easy_font's bitmap font.
 #include <string>
 #include <vector>
 
@@ -20,6 +20,7 @@ struct PlotCurve {
 };
 
 ImageF plotCurves(const std::string& title, const std::string& xLabel, const std::string& yLabel,
-                  const std::vector<PlotCurve>& curves, int width = 900, int height = 600);
+                  const std::vector<PlotCurve>& curves, int width = 900, int height = 600,
+                  bool logY = false);
 
 }  // namespace dof

@@ -167,15 +167,18 @@ TEST(Extremes, SkyAtInfinityKeepsDepthPrecisionAndItsLimitCoc) {
   build.run();
   PassHarness sort("ppll_sort", nlohmann::json::object(), {64, 64});
   sort.camera() = c;
-  for (const char* slot : {"heads", "nodes", "counter"}) sort.share(slot, build.resource(slot));
+  for (const char* slot : {"heads", "nodes", "counter", "resolved"}) sort.share(slot, build.resource(slot));
   sort.run();
   const double limit = Lens::of(c, 64).cocPixelsAtInfinity();  // 0.05·0.05/5·64/0.036 = 0.89 px
   EXPECT_NEAR(limit, 0.888889, 1e-5);
   const ImageF sharp = sort.texture("sharp");  // 0.89 < 1 px: the sky resolves in place
   EXPECT_NEAR(sharp.at(50, 2)[0], 0.25f, 1e-3f);
   EXPECT_NEAR(sharp.at(50, 2)[3], 1.0f, 1e-6f);
+  EXPECT_EQ(sort.report("pixels_resolved_in_place"), 64.0 * 64.0);  // no list at all
   // Wider open, the sky blurs: its splats carry exactly the limit.
   c.fNumber = 0.25;
+  build.camera() = c;
+  build.run();
   sort.camera() = c;
   sort.run();
   EXPECT_NEAR(sort.report("max_coc_px"), Lens::of(c, 64).cocPixelsAtInfinity(), 1e-3);
@@ -208,7 +211,7 @@ TEST(Extremes, PpllOverflowIsCountedAndNeverWrittenPastThePool) {
   PassHarness sort("ppll_sort", nlohmann::json::object(), {32, 32});
   sort.camera() = camera;
   sort.guardBuffers(4096);
-  for (const char* slot : {"heads", "nodes", "counter"}) sort.share(slot, build.resource(slot));
+  for (const char* slot : {"heads", "nodes", "counter", "resolved"}) sort.share(slot, build.resource(slot));
   sort.run();
   EXPECT_TRUE(sort.guardIntact("splats"));
   for (float v : sort.texture("sharp").rgba) ASSERT_TRUE(std::isfinite(v));

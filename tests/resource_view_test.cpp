@@ -33,8 +33,8 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTexture) {
   for (const auto& v : viewer::viewableTextures(graph)) names.push_back(v.name);
   const std::vector<std::string> expected = {
       "normalize.color", "depth.linear_depth", "depth.depth",     "occlusion.occlusion",
-      "build.heads",     "sort.sharp",         "sort.complexity", "psf.psf",
-      "psf.psf_sat",     "splat.accum",        "splat.near_accum"};
+      "build.heads",     "build.resolved",     "sort.sharp",      "sort.complexity",
+      "psf.psf",         "psf.psf_sat",        "splat.accum",     "splat.near_accum"};
   EXPECT_EQ(names, expected);
   EXPECT_TRUE(viewer::viewableTextures(graph)[0].output);
   EXPECT_FALSE(viewer::viewableTextures(graph)[1].output);

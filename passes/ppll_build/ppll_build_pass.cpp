@@ -1,6 +1,8 @@
 // ppll_build: the scene, shaded as the forward pass shades it, appended to per-pixel linked
 // lists: each pixel's visible fragment and, where Phi < 1, the hidden ones (weight 1 − Phi),
-// the background at infinity included. The node pool is sized from what this frame needs.
+// the background at infinity included. The node pool is sized from what this frame needs, and
+// a pixel whose visible surface is in focus with nothing hidden behind it takes no node at all:
+// it is resolved in place (at f/8 hardly a pixel needs a list).
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
@@ -19,7 +21,8 @@ class PpllBuildPass : public Pass {
   explicit PpllBuildPass(const ParamValues& p)
       : ambient_(static_cast<float>(p.getFloat("ambient"))),
         countFirst_(p.getString("pool_sizing") == "count"),
-        maxPerPixel_(p.getFloat("max_nodes_per_pixel")) {}
+        maxPerPixel_(p.getFloat("max_nodes_per_pixel")),
+        resolveSharp_(static_cast<float>(p.getFloat("resolve_sharp_px"))) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("linear_depth", Format::R32F, "visible depth, from the depth pass"),
@@ -27,7 +30,9 @@ class PpllBuildPass : public Pass {
             SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
             SlotDecl::bufferOut("nodes", BufferSize::dynamic(),
                                 "node pool, 16 B a node: sized from the fragments counted"),
-            SlotDecl::counterOut("counter", "fragments appended (stored or not)")};
+            SlotDecl::counterOut("counter", "fragments appended (stored or not)"),
+            SlotDecl::textureOut("resolved", Format::RGBA32F,
+                                 "in-focus pixels with no list: rgb, weight 1; else zero")};
   }
 
   void execute(PassContext& ctx) override {
@@ -65,7 +70,11 @@ class PpllBuildPass : public Pass {
     Resource& heads = ctx.resource("heads");
     Resource& counter = ctx.resource("counter");
     const uint32_t null = 0xFFFFFFFFu, zero = 0;
-    if (!countOnly) glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
+    if (!countOnly) {
+      glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
+      const float none[4] = {0, 0, 0, 0};
+      glClearTexImage(ctx.resource("resolved").id(), 0, GL_RGBA, GL_FLOAT, none);
+    }
     glNamedBufferSubData(counter.buffer.id(), 0, 4, &zero);
 
     const std::string defines = countOnly ? "#define COUNT_ONLY" : "";
@@ -76,10 +85,13 @@ class PpllBuildPass : public Pass {
     const ViewUniforms view = viewUniformsFor(ctx.camera(), size);
     GpuScene& gpuScene = ctx.scene();
     gpuScene.setViewUniforms(scene, view);
-    setLensUniforms(background, ctx.lens(), 1.0);
-    for (GLuint program : {scene, background})
+    for (GLuint program : {scene, background}) {
+      // The CoC unclamped (the limit only matters past any sharp threshold).
+      setLensUniforms(program, ctx.lens(), 1e30);
       glProgramUniform1ui(program, glGetUniformLocation(program, "u_capacity"),
                           static_cast<GLuint>(std::min<uint64_t>(capacity, 0xFFFFFFFEu)));
+      glProgramUniform1f(program, glGetUniformLocation(program, "u_resolveSharpPx"), resolveSharp_);
+    }
     glProgramUniform1f(scene, glGetUniformLocation(scene, "u_ambient"), ambient_);
     glProgramUniform1i(background, glGetUniformLocation(background, "u_hasEnvironment"),
                        gpuScene.hasEnvironment());
@@ -92,6 +104,8 @@ class PpllBuildPass : public Pass {
 
     const RenderTarget target({}, 0, size.x, size.y);
     glBindImageTexture(0, heads.texture.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindImageTexture(1, ctx.resource("resolved").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
     glBindTextureUnit(4, ctx.resource("linear_depth").id());
@@ -110,6 +124,7 @@ class PpllBuildPass : public Pass {
   float ambient_;
   bool countFirst_;
   double maxPerPixel_;
+  float resolveSharp_;
   uint64_t previousNeed_ = 0;
 };
 
@@ -135,7 +150,15 @@ PassType makePpllBuildPassType() {
             .min = 0.001,
             .max = 1024.0,
             .doc = "cap on the pool, in nodes per output pixel; fragments past it are counted, not "
-                   "stored"}},
+                   "stored"},
+           {.name = "resolve_sharp_px",
+            .type = ParamType::Float,
+            .defaultValue = 1.0,
+            .min = 0.0,
+            .max = 64.0,
+            .doc = "a visible surface with a CoC under this and nothing hidden behind it is "
+                   "resolved in place with no list (ppll_sort's sharp_coc_px); 0: every pixel "
+                   "gets a list (the thesis)"}},
       .create = [](const ParamValues& p) { return std::make_unique<PpllBuildPass>(p); }};
 }
 

@@ -21,6 +21,8 @@ class PpllSortPass : public Pass {
     return {SlotDecl::textureIn("heads", Format::R32UI, "list heads, from ppll_build"),
             SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
             SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
+            SlotDecl::textureIn("resolved", Format::RGBA32F,
+                                "pixels resolved in place with no list, from ppll_build"),
             splatListSlot(),
             sharpSlot(),
             SlotDecl::textureOut("complexity", Format::R32F,
@@ -48,10 +50,15 @@ class PpllSortPass : public Pass {
                        GL_RGBA32F);
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
+    glBindImageTexture(3, ctx.resource("resolved").texture.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                       GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
     reportSplatList(ctx);
+    const uint32_t unlisted = readSplatStats(ctx.resource("splats").buffer.id()).resolvedInPlace;
+    ctx.report("pixels_resolved_in_place", unlisted);
+    ctx.report("pixels_listed", double(size.x) * size.y - unlisted);
   }
 
  private:

@@ -10,7 +10,7 @@
 
 namespace dof {
 
-constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, then the largest |CoC|
+constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, the largest |CoC|, ...
 constexpr size_t kSplatBytes = 16;
 
 // The parameters every producer of a splat list takes.
@@ -54,6 +54,7 @@ inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) 
 struct SplatListStats {
   uint32_t count = 0;
   float maxCoc = 0.0f;
+  uint32_t resolvedInPlace = 0;  // pixels with no list (ppll_sort; 0 from image_splats)
 };
 
 // Reads a splat list's header back (waits for its producer).
@@ -64,6 +65,7 @@ inline SplatListStats readSplatStats(GLuint buffer) {
   SplatListStats s;
   s.count = header[1];
   std::memcpy(&s.maxCoc, &header[4], 4);
+  s.resolvedInPlace = header[5];
   return s;
 }
 

@@ -1,6 +1,7 @@
 // The splat list: what the splat pass draws, one instanced quad a splat. Written by
 // ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}, then
-// the largest |CoC| of the list (float bits: for positive floats uint order is float order).
+// the largest |CoC| of the list (float bits: for positive floats uint order is float order) and
+// the pixels ppll_sort found resolved in place, with no list.
 // An entry: pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC in
 // pixels. `behind`: the node is not its pixel's nearest (a hidden one, seen through a blurred
 // foreground), so it never joins the near-field layer.

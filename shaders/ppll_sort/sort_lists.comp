@@ -1,7 +1,8 @@
 #version 450 core
 // ppll_sort: walks each pixel's list, keeps its K nearest nodes in depth order, and hands
 // them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
-// `sharp`; the others become splats. Also writes the list length (depth complexity).
+// `sharp`, on top of what ppll_build resolved there without a list; the others become splats.
+// Also writes the list length (depth complexity) and counts the pixels with no list.
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
 #include "include/splat_list.glsl"
@@ -10,6 +11,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
+layout(binding = 3, rgba32f) uniform readonly image2D u_resolved;
 uniform int u_keep;  // K
 uniform float u_sharpCoc;
 uniform uint u_nodeCapacity;
@@ -38,7 +40,8 @@ void main() {
     keptDepth[j] = z;
     count = min(count + 1, u_keep);
   }
-  vec4 sharp = vec4(0.0);
+  vec4 sharp = imageLoad(u_resolved, p);
+  if (listLength == 0u && sharp.a > 0.0) atomicAdd(splatStats.y, 1u);
   for (int k = 0; k < count; ++k) {
     uvec4 n = nodes[keptNode[k]];
     float coc = signedCoc(keptDepth[k]);

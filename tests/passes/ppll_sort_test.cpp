@@ -17,7 +17,7 @@ struct Sorted {
 Sorted sortStack(PpllStack& stack, int keep, const Camera& camera) {
   PassHarness sort("ppll_sort", {{"keep", keep}}, {64, 64});
   sort.camera() = camera;
-  for (const char* slot : {"heads", "nodes", "counter"})
+  for (const char* slot : {"heads", "nodes", "counter", "resolved"})
     sort.share(slot, stack.build.resource(slot));
   sort.run();
   return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats")};

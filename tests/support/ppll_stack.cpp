@@ -31,11 +31,12 @@ std::vector<uint32_t> readHeads(const Resource& heads) {
 
 }  // namespace
 
-PpllStack::PpllStack(double phi, double maxNodesPerPixel)
+PpllStack::PpllStack(double phi, double maxNodesPerPixel, double resolveSharpPx, double fNumber)
     : depth("depth", nlohmann::json::object(), {64, 64}, stackScene()),
-      build("ppll_build", {{"max_nodes_per_pixel", maxNodesPerPixel}}, {64, 64}, stackScene(),
-            Background{{0.2f, 0.2f, 0.2f}, ""}) {
-  depth.camera() = originCamera(50, 2, 3);
+      build("ppll_build",
+            {{"max_nodes_per_pixel", maxNodesPerPixel}, {"resolve_sharp_px", resolveSharpPx}},
+            {64, 64}, stackScene(), Background{{0.2f, 0.2f, 0.2f}, ""}) {
+  depth.camera() = originCamera(50, fNumber, 3);
   build.camera() = depth.camera();
   depth.run();
   build.share("linear_depth", depth.resource("linear_depth"));

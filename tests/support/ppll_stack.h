@@ -20,7 +20,9 @@ struct ListNode {
 };
 
 struct PpllStack {
-  explicit PpllStack(double phi, double maxNodesPerPixel = 16.0);
+  // Focus 3 m (B) with a 50 mm lens at fNumber. resolveSharpPx 0: every pixel gets a list.
+  explicit PpllStack(double phi, double maxNodesPerPixel = 16.0, double resolveSharpPx = 0.0,
+                     double fNumber = 2.0);
 
   // The lists along row 32 (columns 5, 16, 30, 45), walked on the CPU, nearest first.
   std::map<int, std::vector<ListNode>> lists();
