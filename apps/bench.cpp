@@ -36,6 +36,7 @@ struct BenchConfig {
   std::string label;
   std::string graph;
   std::vector<std::string> overrides;
+  int repeats = 0;  // frames timed; 0: the file's
 };
 
 struct BenchFile {
@@ -78,8 +79,15 @@ BenchConfig parseConfig(const nlohmann::json& j, const std::string& path, const 
   if (!j.is_object()) fail(at, "expected an object with graph, method, label and set");
   for (const char* key : {"graph", "method", "label"})
     if (!j.contains(key) || !j[key].is_string()) fail(at.withField(key), "missing or not a string");
-  return {j["method"], j["label"], resolve(path, j["graph"]),
-          stringList(j.value("set", nlohmann::json()), at.withField("set"))};
+  BenchConfig c{j["method"], j["label"], resolve(path, j["graph"]),
+                stringList(j.value("set", nlohmann::json()), at.withField("set"))};
+  if (j.contains("repeats")) {
+    if (!j["repeats"].is_number_integer() || j["repeats"].get<int>() < 1)
+      fail(at.withField("repeats"), "expected a whole number of at least 1");
+    c.repeats = j["repeats"].get<int>();
+    c.label += " (" + std::to_string(c.repeats) + (c.repeats == 1 ? " frame)" : " frames)");
+  }
+  return c;
 }
 
 BenchFile parseBenchFile(const std::string& path) {
@@ -182,7 +190,7 @@ Result measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
   renderer.render(false);  // warm-up: shaders compile, resources allocate
   std::vector<double> frames;
   std::map<std::string, std::vector<double>> passes;
-  for (int i = 0; i < b.repeats; ++i) {
+  for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) {
     glFinish();
     const auto start = std::chrono::steady_clock::now();
     renderer.render(true);

@@ -3,8 +3,9 @@
 // splats in front of the focus plane add into a target of their own: its weight is the near
 // field's coverage, and normalize composites it over the rest (a blurred foreground spreads
 // over what is behind it instead of being averaged away by it). With spread "pyramid" a CoC
-// wider than sprite_px is splatted on a coarser level (sprite_pyramid.h), so no sprite covers
-// more than sprite_px² texels and the cost stops growing with the blur.
+// wider than sprite_px is merged with its neighbours on a coarser level (sprite_pyramid.h), so
+// a source pixel costs no more fragments than one of CoC sprite_px and the cost stops growing
+// with the blur.
 #include "graph/registry.h"
 #include "shared/splat_list.h"
 #include "splat/sprite_pyramid.h"
@@ -18,7 +19,8 @@ class SplatPass : public Pass {
       : format_(parseFormat(p.getString("format"))),
         autoThreshold_(p.getFloat("auto_threshold_px")),
         nearLayer_(p.getString("near_field") == "layer"),
-        pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f) {}
+        pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
+                 p.getInt("detail")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
@@ -134,11 +136,18 @@ PassType makeSplatPassType() {
                              "exact: every sprite at full resolution (cost ∝ CoC²)"},
                      {.name = "sprite_px",
                       .type = ParamType::Float,
-                      .defaultValue = 16.0,
+                      .defaultValue = 8.0,
                       .min = 2.0,
                       .max = 1024.0,
-                      .doc = "with spread pyramid, the widest sprite drawn at any level, "
-                             "texels"}},
+                      .doc = "with spread pyramid, the widest CoC splatted unmerged at full "
+                             "resolution; wider ones merge on coarser levels"},
+                     {.name = "detail",
+                      .type = ParamType::Int,
+                      .defaultValue = 1,
+                      .min = 0.0,
+                      .max = 4.0,
+                      .doc = "with spread pyramid, how many levels finer than its merge level a "
+                             "merged sprite is drawn (sprites up to sprite_px · 2^detail texels)"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

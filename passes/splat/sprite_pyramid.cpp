@@ -70,12 +70,12 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1iv(program, uniform(program, "u_levelX"), kMaxLevels, levelX_.data());
   glProgramUniform2iv(program, uniform(program, "u_levelSize"), kMaxLevels, &levelSize_[0].x);
   glProgramUniform1i(program, uniform(program, "u_rowHeight"), rowHeight_);
+  glProgramUniform1i(program, uniform(program, "u_detail"), detail_);
 }
 
 void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer) {
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount);
-  const RenderTarget target({sums_.id()}, 0, atlas_.x, kSumRows * rowHeight_);
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
@@ -108,8 +108,14 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount) {
 
 void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKind,
                                int kinds) const {
-  const glm::ivec2 size = levelSize_[level];
-  const glm::ivec2 origin{levelX_[level], row * rowHeight_};
+  // Drawn on level 0 the sprites go straight into the image's sums.
+  const int drawn = std::max(level - detail_, 0);
+  const glm::ivec2 size = levelSize_[drawn];
+  const glm::ivec2 origin = drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
+  const GLuint texture =
+      drawn > 0 ? sums_.id() : ctx.resource(row == 1 ? "near_accum" : "accum").id();
+  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, kSumRows * rowHeight_) : image_;
+  const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
   const GLuint program = ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
@@ -123,7 +129,8 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   glUseProgram(program);
   const GlVertexArray vao = emptyVertexArray();
   glBindVertexArray(vao.id());
-  glDrawArrays(GL_TRIANGLES, 0, 6 * size.x * size.y * kinds);
+  const glm::ivec2 cells = levelSize_[level];
+  glDrawArrays(GL_TRIANGLES, 0, 6 * cells.x * cells.y * kinds);
   glBindVertexArray(0);
 }
 

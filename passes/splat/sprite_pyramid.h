@@ -3,9 +3,10 @@
 // to the coarser level L where CoC / 2^L fits the limit, merged with the splats of its
 // 2^L × 2^L block that share its level and kind (behind the focus plane, hidden in front, near
 // field) into one sprite with their summed weight and their weighted mean colour, position and
-// CoC. Each level's sprites integrate the PSF over that level's texels, so each still weighs
-// one, and the levels are added into the image upsampled. A sprite covers at most
-// (limit + 1)² texels at any level, and a level holds a 4^L-th of the splats.
+// CoC. The merged sprite is drawn `detail` levels finer than it was merged (at most
+// limit · 2^detail texels wide), integrating the PSF over that level's texels so it still
+// weighs one, and the levels are added into the image upsampled. A source pixel of level L
+// costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
 #include <glm/glm.hpp>
 
 #include "gl/gl.h"
@@ -15,8 +16,9 @@ namespace dof {
 
 class SpritePyramid {
  public:
-  // `spriteLimitPx`: the widest sprite drawn, texels; 0 splats every sprite exactly (one level).
-  explicit SpritePyramid(float spriteLimitPx) : limit_(spriteLimitPx) {}
+  // `spriteLimitPx`: the widest CoC splatted unmerged, pixels; 0 splats every sprite exactly (one
+  // level). `detail`: how many levels finer than its merge level a merged sprite is drawn.
+  SpritePyramid(float spriteLimitPx, int detail) : limit_(spriteLimitPx), detail_(detail) {}
 
   // Levels (level 0, the image, included) that splats up to `largestCoc` need on `image`.
   int levelsFor(float largestCoc, glm::ivec2 image) const;
@@ -39,6 +41,7 @@ class SpritePyramid {
   void splatLevel(PassContext& ctx, int level, int row, int firstKind, int kinds) const;
 
   float limit_;
+  int detail_;
   int levels_ = 1;
   glm::ivec2 image_{0, 0};
   glm::ivec2 atlas_{0, 0};

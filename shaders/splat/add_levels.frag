@@ -11,7 +11,7 @@ layout(location = 0) out vec4 o_accum;
 void main() {
   vec2 p = floor(gl_FragCoord.xy) + 0.5;
   vec4 sum = vec4(0.0);
-  for (int level = 1; level < u_pyramidLevels; ++level) {
+  for (int level = 1; level <= drawLevel(u_pyramidLevels - 1); ++level) {
     float texelPx = float(1 << level);
     vec2 u = p / texelPx - 0.5;
     vec2 f = u - floor(u);

@@ -1,7 +1,8 @@
 #version 450 core
-// splat (pyramid): one quad a merged source of level u_level, in that level's texels: its
-// weighted mean position and CoC, its mean colour and summed weight. Drawn with the viewport
-// and scissor on the level's region of the sum atlas, so the quad is clipped to the level.
+// splat (pyramid): one quad a merged source of level u_level, in the texels of the level it is
+// drawn on: its weighted mean position and CoC, its mean colour and summed weight. Drawn with
+// the viewport and scissor on that level's region of the sum atlas (or on the image), so the
+// quad is clipped to the level.
 #include "splat/pyramid.glsl"
 
 layout(std430, binding = 2) readonly buffer Cells { float cells[]; };  // gather_sources.comp
@@ -28,7 +29,8 @@ void main() {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // an empty cell: no fragment
     return;
   }
-  float scale = 1.0 / float(1 << u_level);
+  int drawn = drawLevel(u_level);
+  float scale = 1.0 / float(1 << drawn);
   vec2 center = m.xy / cw.a * scale;
   float coc = m.z / cw.a * scale;
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
@@ -39,7 +41,7 @@ void main() {
   const int kCorner[6] = int[6](0, 1, 2, 2, 1, 3);
   int corner = kCorner[gl_VertexID % 6];
   vec2 c = vec2((corner & 1) != 0 ? hi.x : lo.x, (corner & 2) != 0 ? hi.y : lo.y);
-  vec2 extent = vec2(size);
+  vec2 extent = vec2(u_levelSize[drawn]);
   gl_Position = vec4(c / extent * 2.0 - 1.0, 0.0, 1.0);
   v_fold = (v_origin.x < 0.0 ? 1 : 0) | (v_origin.x + coc > extent.x ? 2 : 0) |
            (v_origin.y < 0.0 ? 4 : 0) | (v_origin.y + coc > extent.y ? 8 : 0);

@@ -1,14 +1,16 @@
 // The sprite pyramid's layout, set by passes/splat/sprite_pyramid.cpp. Level 0 is the image;
 // a splat whose CoC is wider than u_spriteLimitPx goes to the first level L where CoC / 2^L
-// fits, merged there with the splats of its 2^L × 2^L block of the same kind. Levels L ≥ 1
-// live side by side in atlases: level L's column starts at u_levelX[L], and each kind of
-// splat (or of sum) has a row of regions u_rowHeight texels tall.
+// fits, merged there with the splats of its 2^L × 2^L block of the same kind, and the merged
+// sprite is drawn u_detail levels finer (drawLevel). Levels L ≥ 1 live side by side in
+// atlases: level L's column starts at u_levelX[L], and each kind of splat (or of sum) has a
+// row of regions u_rowHeight texels tall.
 const int kMaxLevels = 16;
 uniform float u_spriteLimitPx;
 uniform int u_pyramidLevels;  // levels in use, level 0 included: 1 splats every sprite exactly
 uniform int u_levelX[kMaxLevels];
 uniform ivec2 u_levelSize[kMaxLevels];
 uniform int u_rowHeight;
+uniform int u_detail;
 
 // Source kinds: behind the focus plane; in front but hidden (far sum, point-reflected); the
 // near field (a pixel's nearest node in front of the focus plane).
@@ -20,5 +22,7 @@ int pyramidLevel(float absCoc) {
   if (absCoc <= u_spriteLimitPx) return 0;
   return min(int(ceil(log2(absCoc / u_spriteLimitPx))), u_pyramidLevels - 1);
 }
+
+int drawLevel(int mergeLevel) { return max(mergeLevel - u_detail, 0); }
 
 ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_rowHeight); }

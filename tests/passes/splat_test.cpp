@@ -189,8 +189,9 @@ double misplaced(const ImageF& a, const ImageF& b) {
 
 TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
   // A pentagon (a vertex left behind the focus plane, right in front) at a CoC that stays on
-  // level 0 (8), goes to level 2 (64: 16 texels of 4 px) and to level 5 (300: 9.4 texels of
-  // 32 px), against the exact sprite of the same and of the opposite side of the focus plane.
+  // level 0 (8, the default sprite_px), merges on level 3 and is drawn on level 2 (64: 16
+  // texels of 4 px), merges on level 6 and is drawn on level 5 (300: 9.4 texels of 32 px),
+  // against the exact sprite of the same and of the opposite side of the focus plane.
   PsfSpec pentagon;
   pentagon.blades = 5;
   const int size = 320;
@@ -210,7 +211,7 @@ TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
       EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.04);  // the level's texels add a little blur
       const double right = misplaced(pyramid[side], exact[side]);
       const double flipped = misplaced(pyramid[side], exact[1 - side]);
-      if (coc <= 16.0f) {
+      if (coc <= 8.0f) {
         EXPECT_EQ(right, 0.0);  // level 0 is the exact splat
       }
       EXPECT_LT(right, 0.11);
@@ -221,9 +222,9 @@ TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
 }
 
 TEST(SplatPass, PyramidMergesABlockOfSplatsIntoSpritesOfTheSameSum) {
-  // A 24 px square of splats at CoC 40 (level 2) and a ring of CoC 20 (level 1) around it,
-  // over 128²: each block of 4×4 (or 2×2) merges into one sprite, and the sum is the exact
-  // one's, blurred a little, with every splat's energy.
+  // A 24 px square of splats at CoC 40 (merged on level 3) and a ring of CoC 20 (level 2)
+  // around it, over 128²: each block of 8×8 (or 4×4) merges into one sprite, and the sum is
+  // the exact one's, blurred a little, with every splat's energy.
   std::vector<Splat> splats;
   for (int y = 40; y < 88; ++y)
     for (int x = 40; x < 88; ++x) {
@@ -310,8 +311,8 @@ TEST(SplatPass, ANearFieldLayerSpreadsPastItsSilhouetteOverWhatIsBehind) {
 }
 
 TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {
-  // CoC 40 (level 2, merged 4×4): the same layered compositing from the coarse level, within
-  // a few hundredths of the disc convolved with the square.
+  // CoC 40 (merged 8×8, drawn on level 2): the same layered compositing from the coarse
+  // level, within a few hundredths of the disc convolved with the square.
   const ImageF layered = composite("layer", "pyramid", -40.0f);
   double worst = 0;
   for (int x = 0; x < kSize; ++x) {
