@@ -185,7 +185,7 @@ TEST_F(Cli, CompareAndBench) {
     "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
                                                    graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]},
-    "scenes": [{"name": "cubes", "scene": "builtin:cubes"}],
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]}],
     "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
                                                    graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
@@ -212,8 +212,14 @@ TEST_F(Cli, CompareAndBench) {
             0u);
   EXPECT_EQ(ppll.rfind("cubes,ppll,\"K=2\",", 0), 0u) << ppll;
   EXPECT_NE(acc.find(",inf,1,0,0,"), std::string::npos) << acc;
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "reference_seed_psnr_db");
-  EXPECT_NEAR(std::stod(acc.substr(acc.rfind(',') + 1)), noisePsnr, 0.01 * noisePsnr);
+  EXPECT_EQ(header.substr(header.rfind(',', header.rfind(',') - 1) + 1),
+            "reference_seed_psnr_db,largest_coc_px");
+  const std::string accNoise = acc.substr(0, acc.rfind(','));
+  EXPECT_NEAR(std::stod(accNoise.substr(accNoise.rfind(',') + 1)), noisePsnr, 0.01 * noisePsnr);
+  // The scene's largest CoC, as ppll_sort reported it, on every line of the scene.
+  const double largest = std::stod(ppll.substr(ppll.rfind(',') + 1));
+  EXPECT_GT(largest, 1.0);
+  EXPECT_EQ(std::stod(acc.substr(acc.rfind(',') + 1)), largest);
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)

@@ -65,15 +65,19 @@ TEST(DofGraphs, PpllDiffersFromSingleLayerWhereForegroundTurnsSeeThrough) {
 TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   Renderer ppll(plant("ppll_dof.json"), gl());
   ppll.render();
-  double needed = -1, pool = -1;
+  double needed = -1, pool = -1, listed = -1, inPlace = -1;
   for (const auto& r : ppll.executor().reports()) {
     if (r.key == "nodes_needed") needed = r.value;
     if (r.key == "pool_bytes") pool = r.value;
+    if (r.key == "pixels_listed") listed = r.value;
+    if (r.key == "pixels_resolved_in_place") inPlace = r.value;
   }
-  // One node a pixel at least, and a few more where the stems are see-through: far under a
-  // worst-case pool of 16 a pixel.
-  EXPECT_GT(needed, 256.0 * 256.0);
-  EXPECT_LT(needed, 256.0 * 256.0 * 4.0);
+  // In-focus pixels take no node; the others one at least, and a few more where the stems are
+  // see-through: far under a worst-case pool of 16 a pixel.
+  EXPECT_GT(inPlace, 0.0);
+  EXPECT_EQ(listed + inPlace, 256.0 * 256.0);
+  EXPECT_GT(needed, listed);
+  EXPECT_LT(needed, listed * 4.0);
   EXPECT_EQ(pool, needed * 16.0);
 }
 

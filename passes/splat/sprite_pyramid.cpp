@@ -111,7 +111,8 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   // Drawn on level 0 the sprites go straight into the image's sums.
   const int drawn = std::max(level - detail_, 0);
   const glm::ivec2 size = levelSize_[drawn];
-  const glm::ivec2 origin = drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
+  const glm::ivec2 origin =
+      drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
   const GLuint texture =
       drawn > 0 ? sums_.id() : ctx.resource(row == 1 ? "near_accum" : "accum").id();
   const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, kSumRows * rowHeight_) : image_;
