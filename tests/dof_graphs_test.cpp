@@ -12,12 +12,14 @@
 namespace dof::test {
 namespace {
 
-RenderRequest plant(const std::string& graph) {
-  return inspectableRequest(graph, "builtin:plant", {256, 256});
+RenderRequest plant(const std::string& graph, std::vector<std::string> overrides = {}) {
+  return inspectableRequest(graph, "builtin:plant", {256, 256}, std::move(overrides));
 }
 
 TEST(DofGraphs, PpllDiffersFromSingleLayerWhereForegroundTurnsSeeThrough) {
-  Renderer ppll(plant("ppll_dof.json"), gl());
+  // The PPLL graph's in-focus pixels single-sampled, as the single-layer graph's are: the two
+  // differ only where partial occlusion does.
+  Renderer ppll(plant("ppll_dof.json", {"pinhole.samples=1"}), gl());
   Renderer single(plant("scatter_single_layer.json"), gl());
   ppll.render();
   single.render();
@@ -81,8 +83,8 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   EXPECT_EQ(pool, needed * 16.0);
 }
 
-// ppll_dof against the accumulation reference (N = 256, no jitter: pixel centres, as the
-// splatting methods sample) at 192²; the floors sit about 1 dB under what it measures.
+// ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
+// 192²; the floors sit about 1 dB under what it measures.
 struct Floor {
   const char* scene;
   double ppllFloorDb;
@@ -97,9 +99,8 @@ ImageF renderAt(const std::string& graph, const std::string& scene,
 
 TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
   const std::string scene = std::string("builtin:") + GetParam().scene;
-  const ImageF reference = renderAt(
-      "accumulation.json", scene,
-      {"accumulation.samples=256", "accumulation.jitter=false", "accumulation.progress=false"});
+  const ImageF reference = renderAt("accumulation.json", scene,
+                                    {"accumulation.samples=256", "accumulation.progress=false"});
   const double ppll = compareImages(renderAt("ppll_dof.json", scene), reference).psnr;
   const double pinhole = compareImages(renderAt("pinhole.json", scene), reference).psnr;
   const double single = compareImages(renderAt("scatter_single_layer.json", scene), reference).psnr;
@@ -111,17 +112,16 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
-                         ::testing::Values(Floor{"cubes", 25.0}, Floor{"plant", 28.0}),
+                         ::testing::Values(Floor{"cubes", 29.0}, Floor{"plant", 27.8}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
-  const ImageF reference = renderAt(
-      "accumulation.json", "builtin:plant",
-      {"accumulation.samples=256", "accumulation.jitter=false", "accumulation.progress=false"});
+  const ImageF reference = renderAt("accumulation.json", "builtin:plant",
+                                    {"accumulation.samples=256", "accumulation.progress=false"});
   const double ppll = compareImages(renderAt("ppll_dof.json", "builtin:plant"), reference).psnr;
   const double single =
       compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
-  EXPECT_GT(ppll, single + 0.3);  // measured 29.29 against 28.77 dB
+  EXPECT_GT(ppll, single + 0.8);  // measured 28.83 against 27.65 dB (anti-aliased reference)
 }
 
 }  // namespace

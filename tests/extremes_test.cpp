@@ -20,14 +20,15 @@ namespace dof::test {
 namespace {
 
 // The DOF graphs in graphs/, each with what it needs to be quick here (the accumulation
-// buffer's jitter is anti-aliasing, not depth of field: off where pixels are compared).
+// buffer's jitter and the PPLL graph's multisampled pinhole are anti-aliasing, not depth of
+// field: off where pixels are compared).
 struct DofGraph {
   const char* file;
   std::vector<std::string> overrides;
 };
 const std::vector<DofGraph>& dofGraphs() {
   static const std::vector<DofGraph> graphs = {
-      {"ppll_dof.json", {}},
+      {"ppll_dof.json", {"pinhole.samples=1"}},
       {"scatter_single_layer.json", {}},
       {"accumulation.json",
        {"accumulation.samples=8", "accumulation.jitter=false", "accumulation.progress=false"}}};
@@ -165,13 +166,17 @@ TEST(Extremes, SkyAtInfinityKeepsDepthPrecisionAndItsLimitCoc) {
   build.share("linear_depth", depth.resource("linear_depth"));
   build.setTexture("occlusion", ImageF{64, 64, std::vector<float>(64 * 64 * 4, 1.0f)});
   build.run();
+  PassHarness pinhole("forward", nlohmann::json::object(), {64, 64}, walls, background);
+  pinhole.camera() = c;
+  pinhole.run();
   PassHarness sort("ppll_sort", nlohmann::json::object(), {64, 64});
   sort.camera() = c;
-  for (const char* slot : {"heads", "nodes", "counter", "resolved"}) sort.share(slot, build.resource(slot));
+  for (const char* slot : {"heads", "nodes", "counter"}) sort.share(slot, build.resource(slot));
+  sort.share("pinhole", pinhole.resource("color"));
   sort.run();
   const double limit = Lens::of(c, 64).cocPixelsAtInfinity();  // 0.05·0.05/5·64/0.036 = 0.89 px
   EXPECT_NEAR(limit, 0.888889, 1e-5);
-  const ImageF sharp = sort.texture("sharp");  // 0.89 < 1 px: the sky resolves in place
+  const ImageF sharp = sort.texture("sharp");  // 0.89 < 1 px: the sky is the pinhole's
   EXPECT_NEAR(sharp.at(50, 2)[0], 0.25f, 1e-3f);
   EXPECT_NEAR(sharp.at(50, 2)[3], 1.0f, 1e-6f);
   EXPECT_EQ(sort.report("pixels_resolved_in_place"), 64.0 * 64.0);  // no list at all
@@ -211,7 +216,8 @@ TEST(Extremes, PpllOverflowIsCountedAndNeverWrittenPastThePool) {
   PassHarness sort("ppll_sort", nlohmann::json::object(), {32, 32});
   sort.camera() = camera;
   sort.guardBuffers(4096);
-  for (const char* slot : {"heads", "nodes", "counter", "resolved"}) sort.share(slot, build.resource(slot));
+  for (const char* slot : {"heads", "nodes", "counter"}) sort.share(slot, build.resource(slot));
+  sort.setTexture("pinhole", ImageF{32, 32, std::vector<float>(32 * 32 * 4, 0.5f)});
   sort.run();
   EXPECT_TRUE(sort.guardIntact("splats"));
   for (float v : sort.texture("sharp").rgba) ASSERT_TRUE(std::isfinite(v));

@@ -124,20 +124,16 @@ TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
   EXPECT_EQ(std::stoi(m[2]), nearest.x);
   EXPECT_EQ(std::stoi(m[3]), nearest.y);
 
-  // Sharp now: the high frequencies around the object (the squared Laplacian of green) grow.
-  auto contrast = [&](const Png& png) {
-    double sum = 0;
-    for (int y = std::max(1, nearest.y - 8); y < std::min(127, nearest.y + 8); ++y)
-      for (int x = std::max(1, nearest.x - 8); x < std::min(127, nearest.x + 8); ++x) {
-        const double laplacian = 4.0 * png.at(x, y)[1] - png.at(x - 1, y)[1] - png.at(x + 1, y)[1] -
-                                 png.at(x, y - 1)[1] - png.at(x, y + 1)[1];
-        sum += laplacian * laplacian;
-      }
-    return sum;
-  };
-  const double before = contrast(readPng(path("before.png")));
-  const double after = contrast(readPng(path("after.png")));
-  EXPECT_GT(after, 2.0 * before) << "before " << before << ", after " << after;
+  // Sharp now: the picture is the graph's at that focus distance, rendered headless, and far
+  // from the one before the click.
+  RenderRequest refocused = inspectableRequest("ppll_dof.json", "builtin:cubes", {128, 128},
+                                               {"camera.focus_distance_m=" + std::string(m[1])});
+  refocused.scene = std::nullopt;  // the graph's own scene, as the viewer has it
+  Renderer atFocus(refocused, gl());
+  atFocus.render();
+  const Png expectedAfter = fromImage(atFocus.output());
+  EXPECT_LE(largestStep(readPng(path("after.png")), expectedAfter), 1);
+  EXPECT_GT(largestStep(readPng(path("before.png")), expectedAfter), 32);
 }
 
 TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {

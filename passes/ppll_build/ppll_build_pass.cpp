@@ -2,7 +2,7 @@
 // lists: each pixel's visible fragment and, where Phi < 1, the hidden ones (weight 1 − Phi),
 // the background at infinity included. The node pool is sized from what this frame needs, and
 // a pixel whose visible surface is in focus with nothing hidden behind it takes no node at all:
-// it is resolved in place (at f/8 hardly a pixel needs a list).
+// ppll_sort takes the pinhole render there (at f/8 hardly a pixel needs a list).
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
@@ -30,9 +30,7 @@ class PpllBuildPass : public Pass {
             SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
             SlotDecl::bufferOut("nodes", BufferSize::dynamic(),
                                 "node pool, 16 B a node: sized from the fragments counted"),
-            SlotDecl::counterOut("counter", "fragments appended (stored or not)"),
-            SlotDecl::textureOut("resolved", Format::RGBA32F,
-                                 "in-focus pixels with no list: rgb, weight 1; else zero")};
+            SlotDecl::counterOut("counter", "fragments appended (stored or not)")};
   }
 
   void execute(PassContext& ctx) override {
@@ -70,11 +68,7 @@ class PpllBuildPass : public Pass {
     Resource& heads = ctx.resource("heads");
     Resource& counter = ctx.resource("counter");
     const uint32_t null = 0xFFFFFFFFu, zero = 0;
-    if (!countOnly) {
-      glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
-      const float none[4] = {0, 0, 0, 0};
-      glClearTexImage(ctx.resource("resolved").id(), 0, GL_RGBA, GL_FLOAT, none);
-    }
+    if (!countOnly) glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
     glNamedBufferSubData(counter.buffer.id(), 0, 4, &zero);
 
     const std::string defines = countOnly ? "#define COUNT_ONLY" : "";
@@ -104,8 +98,6 @@ class PpllBuildPass : public Pass {
 
     const RenderTarget target({}, 0, size.x, size.y);
     glBindImageTexture(0, heads.texture.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-    glBindImageTexture(1, ctx.resource("resolved").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
     glBindTextureUnit(4, ctx.resource("linear_depth").id());
@@ -156,9 +148,9 @@ PassType makePpllBuildPassType() {
             .defaultValue = 1.0,
             .min = 0.0,
             .max = 64.0,
-            .doc = "a visible surface with a CoC under this and nothing hidden behind it is "
-                   "resolved in place with no list (ppll_sort's sharp_coc_px); 0: every pixel "
-                   "gets a list (the thesis)"}},
+            .doc = "a visible surface with a CoC under this and nothing hidden behind it gets "
+                   "no list: ppll_sort takes the pinhole render there (its sharp_coc_px); 0: "
+                   "every pixel gets a list (the thesis)"}},
       .create = [](const ParamValues& p) { return std::make_unique<PpllBuildPass>(p); }};
 }
 

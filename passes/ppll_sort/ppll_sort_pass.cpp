@@ -15,14 +15,15 @@ class PpllSortPass : public Pass {
   explicit PpllSortPass(const ParamValues& p)
       : keep_(p.getInt("keep")),
         sharpCoc_(static_cast<float>(p.getFloat("sharp_coc_px"))),
+        nearestFromPinhole_(p.getString("nearest_color") == "pinhole"),
         maxCoc_(p.getFloat("max_coc_px")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("heads", Format::R32UI, "list heads, from ppll_build"),
             SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
             SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
-            SlotDecl::textureIn("resolved", Format::RGBA32F,
-                                "pixels resolved in place with no list, from ppll_build"),
+            SlotDecl::textureIn("pinhole", Format::Any,
+                                "the pinhole render (forward), taken where a pixel has no list"),
             splatListSlot(),
             sharpSlot(),
             SlotDecl::textureOut("complexity", Format::R32F,
@@ -41,6 +42,8 @@ class PpllSortPass : public Pass {
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_sharpCoc"), sharpCoc_);
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_nearestFromPinhole"),
+                       nearestFromPinhole_);
     glProgramUniform1ui(program, glGetUniformLocation(program, "u_nodeCapacity"),
                         static_cast<GLuint>(nodeCapacity));
     resetSplatList(ctx, capacity, program);
@@ -50,8 +53,7 @@ class PpllSortPass : public Pass {
                        GL_RGBA32F);
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
-    glBindImageTexture(3, ctx.resource("resolved").texture.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
-                       GL_RGBA32F);
+    glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
@@ -64,6 +66,7 @@ class PpllSortPass : public Pass {
  private:
   int keep_;
   float sharpCoc_;
+  bool nearestFromPinhole_;
   double maxCoc_;
 };
 
@@ -78,6 +81,13 @@ PassType makePpllSortPassType() {
                   .max = 8.0,
                   .doc = "K, nodes kept a pixel (the thesis keeps 2)"},
                  sharpCocParam(),
+                 {.name = "nearest_color",
+                  .type = ParamType::Enum,
+                  .defaultValue = "pinhole",
+                  .choices = {"pinhole", "node"},
+                  .doc = "where a pixel's nearest node takes its colour: from `pinhole` "
+                         "(multisampled, the mean over the pixel's area: a blurred edge is not "
+                         "an aliased edge blurred) or from its own node (the pixel's centre)"},
                  maxCocParam()},
       .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};
 }

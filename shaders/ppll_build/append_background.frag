@@ -12,7 +12,6 @@ layout(binding = 4) uniform sampler2D u_linearDepth;
 layout(binding = 5) uniform sampler2D u_occlusion;
 layout(binding = 6) uniform sampler2D u_environment;
 layout(binding = 0, offset = 0) uniform atomic_uint u_counter;
-layout(binding = 1, rgba32f) uniform writeonly image2D u_resolved;
 uniform uint u_capacity;
 uniform float u_resolveSharpPx;
 uniform bool u_hasEnvironment;
@@ -24,19 +23,12 @@ void main() {
   bool sky = texelFetch(u_linearDepth, p, 0).r >= kSkyDepth;
   float weight = sky ? 1.0 : 1.0 - texelFetch(u_occlusion, p, 0).r;
   if (weight <= 0.0) discard;
-  vec3 color = u_backgroundColor;
-#ifndef COUNT_ONLY
-  if (u_hasEnvironment) color = environmentAt(u_environment, v_ndc);
-#endif
-  if (sky && abs(signedCoc(kSkyDepth)) < u_resolveSharpPx) {  // a sharp sky needs no list either
-#ifndef COUNT_ONLY
-    imageStore(u_resolved, p, vec4(color * u_exposure, 1.0));
-#endif
-    return;
-  }
+  if (sky && abs(signedCoc(kSkyDepth)) < u_resolveSharpPx) return;  // a sharp sky: no list either
   uint node = atomicCounterIncrement(u_counter);
 #ifndef COUNT_ONLY
   if (node < u_capacity) {
+    vec3 color = u_backgroundColor;
+    if (u_hasEnvironment) color = environmentAt(u_environment, v_ndc);
     uint next = imageAtomicExchange(u_heads, p, node);
     nodes[node] = packNode(color * u_exposure, weight, kSkyDepth, next);
   }

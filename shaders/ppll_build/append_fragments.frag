@@ -2,7 +2,7 @@
 // ppll_build: appends to each pixel's list the visible fragment and, where Phi < 1, the hidden
 // ones with weight 1 − Phi. With COUNT_ONLY it only counts what it would append. A visible
 // fragment in focus (CoC under u_resolveSharpPx) with nothing hidden behind it needs no list:
-// it is written in place into `resolved`, and its pixel costs no node.
+// its pixel costs no node, and ppll_sort takes the (anti-aliased) pinhole render there.
 #include "include/scene.glsl"
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
@@ -16,7 +16,6 @@ in float v_viewDepth;
 layout(binding = 4) uniform sampler2D u_linearDepth;
 layout(binding = 5) uniform sampler2D u_occlusion;
 layout(binding = 0, offset = 0) uniform atomic_uint u_counter;
-layout(binding = 1, rgba32f) uniform writeonly image2D u_resolved;
 uniform uint u_capacity;
 uniform float u_ambient;
 uniform float u_resolveSharpPx;
@@ -29,13 +28,8 @@ void main() {
   float weight;
   if (v_viewDepth <= visibleDepth * (1.0 + 1e-5)) {
     weight = 1.0;
-    if (abs(signedCoc(v_viewDepth)) < u_resolveSharpPx && texelFetch(u_occlusion, p, 0).r >= 1.0) {
-#ifndef COUNT_ONLY
-      vec3 n = shadingNormal(v_normal, v_tangent, v_uv, gl_FrontFacing);
-      imageStore(u_resolved, p, vec4(shadeSurface(v_worldPosition, n, base, v_uv, u_ambient), 1.0));
-#endif
+    if (abs(signedCoc(v_viewDepth)) < u_resolveSharpPx && texelFetch(u_occlusion, p, 0).r >= 1.0)
       return;
-    }
   } else {
     float phi = texelFetch(u_occlusion, p, 0).r;
     if (phi >= 1.0) discard;

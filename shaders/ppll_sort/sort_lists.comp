@@ -1,8 +1,10 @@
 #version 450 core
 // ppll_sort: walks each pixel's list, keeps its K nearest nodes in depth order, and hands
 // them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
-// `sharp`, on top of what ppll_build resolved there without a list; the others become splats.
-// Also writes the list length (depth complexity) and counts the pixels with no list.
+// `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
+// takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
+// nearest node (nearest_color "pinhole"). Also writes the list
+// length (depth complexity) and counts the pixels with no list.
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
 #include "include/splat_list.glsl"
@@ -11,9 +13,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
-layout(binding = 3, rgba32f) uniform readonly image2D u_resolved;
+layout(binding = 3) uniform sampler2D u_pinhole;
 uniform int u_keep;  // K
 uniform float u_sharpCoc;
+uniform bool u_nearestFromPinhole;
 uniform uint u_nodeCapacity;
 
 const int kMaxKeep = 8;
@@ -40,12 +43,18 @@ void main() {
     keptDepth[j] = z;
     count = min(count + 1, u_keep);
   }
-  vec4 sharp = imageLoad(u_resolved, p);
-  if (listLength == 0u && sharp.a > 0.0) atomicAdd(splatStats.y, 1u);
+  vec4 sharp = vec4(0.0);
+  if (listLength == 0u) {
+    sharp = vec4(texelFetch(u_pinhole, p, 0).rgb, 1.0);
+    atomicAdd(splatStats.y, 1u);
+  }
   for (int k = 0; k < count; ++k) {
     uvec4 n = nodes[keptNode[k]];
     float coc = signedCoc(keptDepth[k]);
     vec3 color = nodeColor(n);
+    // The nearest node's colour from the multisampled pinhole render: its pixel's area, not
+    // its centre, so a slightly blurred edge is not an aliased edge blurred.
+    if (k == 0 && u_nearestFromPinhole) color = texelFetch(u_pinhole, p, 0).rgb;
     float weight = nodeWeight(n);
     if (abs(coc) < u_sharpCoc)
       sharp += vec4(color * weight, weight);

@@ -53,5 +53,33 @@ TEST(ForwardPass, ALitQuadGivesAmbientPlusLambert) {
   }
 }
 
+TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
+  // A white quad's edges at ±0.3 m, 2 m away: 6.67 px either side of the centre (a pixel is
+  // 2·2·0.36/32 = 0.045 m), so column 22 is two thirds covered and the quad is 13.33 px wide.
+  auto render = [](int samples) {
+    PassHarness forward("forward", {{"samples", samples}}, {32, 32}, quadAt2m(glm::vec3(1.0f)),
+                        Background{.color = {0, 0, 0}});
+    forward.camera() = originCamera(50, 2, 2);
+    forward.run();
+    return forward.texture("color");
+  };
+  const ImageF one = render(1), four = render(4);
+  EXPECT_FLOAT_EQ(four.at(16, 16)[0], 1.0f);  // inside and outside, as one sample gives them
+  EXPECT_FLOAT_EQ(four.at(2, 16)[0], 0.0f);
+  double area = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const float v = four.at(x, y)[0];
+      area += v;
+      EXPECT_FLOAT_EQ(v * 4.0f, std::round(v * 4.0f)) << x << "," << y;  // a mean of 4
+      EXPECT_TRUE(one.at(x, y)[0] == 0.0f || one.at(x, y)[0] == 1.0f) << x << "," << y;
+    }
+  const float edge = four.at(22, 16)[0];  // two thirds covered: a half or three quarters
+  EXPECT_TRUE(edge == 0.5f || edge == 0.75f) << edge;
+  // 177.8 px²; four samples miss at most an eighth of each of the 4 × 14 edge pixels.
+  EXPECT_NEAR(area, (0.6 / 0.045) * (0.6 / 0.045), 4 * 14 / 8.0);
+  EXPECT_EQ(four.width, 32);
+}
+
 }  // namespace
 }  // namespace dof::test

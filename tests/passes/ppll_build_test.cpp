@@ -1,6 +1,7 @@
 // ppll_build on a stack of overlapping quads: every fragment a pixel should get, in each list.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "ppll_stack.h"
@@ -39,23 +40,18 @@ TEST(PpllBuildPass, OpaqueWhereverPhiIsOne) {
   for (const auto& [x, list] : stack.lists()) EXPECT_EQ(list.size(), 1u) << x;
 }
 
-TEST(PpllBuildPass, AnInFocusSurfaceWithNothingHiddenIsResolvedInPlaceWithNoList) {
+TEST(PpllBuildPass, AnInFocusSurfaceWithNothingHiddenGetsNoList) {
   // f/0.25: A (2 m) blurs by 3 px, C (4 m) by 1.5 px, the sky by 5.9 px; B, at the 3 m focus,
   // is sharp. With Phi 1 nothing is hidden, so B's pixels need no node.
   PpllStack stack(1.0, 16.0, 1.0, 0.25);
   const auto lists = stack.lists();
-  EXPECT_TRUE(lists.at(45).empty());  // B
+  EXPECT_TRUE(lists.at(45).empty());                                 // B
   for (int x : {5, 16, 30}) EXPECT_EQ(lists.at(x).size(), 1u) << x;  // sky, A, A
-  const ImageF resolved = stack.build.texture("resolved");
-  int inPlace = 0;
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x) {
-      const float* p = resolved.at(x, y);
-      if (p[3] == 0.0f) continue;
-      ++inPlace;
-      EXPECT_EQ(glm::vec4(p[0], p[1], p[2], p[3]), glm::vec4(0, 1, 0, 1)) << x << "," << y;
-    }
-  EXPECT_GT(inPlace, 64 * 8);  // B's strip right of A, below and above C's rows included
+  const ImageF depth = stack.depth.texture("linear_depth");
+  int inPlace = 0;  // B's pixels: its strip between A's edge and its own
+  for (size_t i = 0; i < depth.rgba.size(); i += 4)
+    inPlace += std::abs(depth.rgba[i] - 3.0f) < 1e-4f;
+  EXPECT_GT(inPlace, 300);
   EXPECT_EQ(stack.build.report("nodes_needed"), 64.0 * 64.0 - inPlace);
   EXPECT_EQ(stack.build.resource("nodes").bytes, size_t(64 * 64 - inPlace) * kPpllNodeBytes);
 }

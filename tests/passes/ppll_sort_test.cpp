@@ -14,11 +14,16 @@ struct Sorted {
   double splats;
 };
 
-Sorted sortStack(PpllStack& stack, int keep, const Camera& camera) {
-  PassHarness sort("ppll_sort", {{"keep", keep}}, {64, 64});
+// The lists' own colours unless `nearestColor` says "pinhole".
+Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
+                 const char* nearestColor = "node") {
+  PassHarness sort("ppll_sort", {{"keep", keep}, {"nearest_color", nearestColor}}, {64, 64});
   sort.camera() = camera;
-  for (const char* slot : {"heads", "nodes", "counter", "resolved"})
+  for (const char* slot : {"heads", "nodes", "counter"})
     sort.share(slot, stack.build.resource(slot));
+  ImageF magenta{64, 64, std::vector<float>(64 * 64 * 4, 1.0f)};
+  for (size_t i = 1; i < magenta.rgba.size(); i += 4) magenta.rgba[i] = 0.0f;
+  sort.setTexture("pinhole", magenta);  // where a pixel has no list
   sort.run();
   return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats")};
 }
@@ -47,6 +52,26 @@ TEST(PpllSortPass, KeepsTheKNearestInDepthOrder) {
   expectPixel(one.sharp, 30, {1.0f, 0.0f, 0.0f, 1.0f});  // the nearest alone: A
   const Sorted four = sortStack(stack, 4, pinhole);
   expectPixel(four.sharp, 30, {1.15f, 0.9f, 0.9f, 3.25f});  // A, B, C and the grey sky
+}
+
+TEST(PpllSortPass, APixelWithNoListTakesThePinholeRender) {
+  // B is in focus at f/0.25 and nothing hides behind it (Phi 1): ppll_build gave its pixels no
+  // list, so they take the pinhole render (magenta here), with weight one; A's pixels do not.
+  PpllStack stack(1.0, 16.0, 1.0, 0.25);
+  const Sorted s = sortStack(stack, 2, stack.depth.camera());
+  expectPixel(s.sharp, 45, {1.0f, 0.0f, 1.0f, 1.0f});
+  EXPECT_EQ(s.complexity.at(45, 31)[0], 0.0f);
+  expectPixel(s.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});  // A, blurred: a splat
+  EXPECT_EQ(s.complexity.at(30, 31)[0], 1.0f);
+}
+
+TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
+  // At the pinhole limit every kept node is sharp: with nearest_color "pinhole" each pixel's
+  // nearest takes the pinhole render's colour (magenta), the hidden ones keep their own.
+  PpllStack stack(0.25);
+  const Sorted s = sortStack(stack, 2, originCamera(50, 1e6, 3), "pinhole");
+  expectPixel(s.sharp, 5, {1.0f, 0.0f, 1.0f, 1.0f});     // the sky's node: magenta
+  expectPixel(s.sharp, 30, {1.0f, 0.75f, 1.0f, 1.75f});  // magenta for A + 0.75·B (green)
 }
 
 TEST(PpllSortPass, BlurredNodesBecomeSplats) {
