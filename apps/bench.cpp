@@ -16,6 +16,7 @@
 
 #include "base/error.h"
 #include "base/text.h"
+#include "gl/shader.h"
 #include "graph/renderer.h"
 #include "image/metrics.h"
 #include "plot.h"
@@ -141,10 +142,21 @@ RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchCon
   return r;
 }
 
-// The reference is keyed by everything that makes it: graph text, scene, size, overrides.
+// Raised when the accumulation pass' C++ renders a reference differently (2: textures looked
+// up at each jittered sample's own footprint), so cached references from before are not used.
+constexpr int kReferenceRevision = 2;
+
+// The reference is keyed by everything that makes it: graph text, scene, size, overrides, the
+// host's shaders and the reference revision.
 std::string referenceKey(const RenderRequest& r) {
   std::string key = readTextFile(r.graphPath) + "\n" + r.scene.value_or("") + "\n" +
-                    std::to_string(r.size.x) + "x" + std::to_string(r.size.y);
+                    std::to_string(r.size.x) + "x" + std::to_string(r.size.y) + "\n" +
+                    std::to_string(kReferenceRevision);
+  std::vector<fs::path> shaders;
+  for (const auto& f : fs::recursive_directory_iterator(ShaderLibrary::defaultDirectory()))
+    if (f.is_regular_file()) shaders.push_back(f.path());
+  std::sort(shaders.begin(), shaders.end());
+  for (const auto& f : shaders) key += "\n" + readTextFile(f.string());
   for (const auto& o : r.overrides) key += "\n" + o;
   if (r.scene && fs::is_regular_file(*r.scene))
     key += "\n" + std::to_string(fs::last_write_time(*r.scene).time_since_epoch().count());
@@ -271,9 +283,9 @@ void writeSweepPlots(const BenchFile& b, const std::vector<Result>& results, con
   }
   for (const auto& [sweep, curves] : sweeps) {
     const std::string plot = "sweep_" + sweep + ".png";
-    writeImage(dir + "/" + plot,
-               plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")",
-                          "largest CoC, px (log)", "median frame ms (log)", curves, 900, 600, true));
+    writeImage(dir + "/" + plot, plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")",
+                                            "largest CoC, px (log)", "median frame ms (log)",
+                                            curves, 900, 600, true));
     md << "## Sweep: " << sweep << "\n\n![frame time against largest CoC](" << plot << ")\n\n";
   }
 }
@@ -310,7 +322,8 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
        << "\n\nReference noise (seed 0 against seed 1): "
        << formatMetrics(referenceNoise.at(scene.name)) << ". Largest CoC: " << std::fixed
        << std::setprecision(1) << sceneLargestCoc(results, scene.name)
-       << " px.\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM | "
+       << " px.\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
+          "| "
           "per pass (median ms) |\n"
        << "|---|---|---:|---:|---:|---:|---:|---|\n";
     std::vector<PlotCurve> curves;

@@ -19,7 +19,7 @@ RenderRequest plant(const std::string& graph, std::vector<std::string> overrides
 TEST(DofGraphs, PpllDiffersFromSingleLayerWhereForegroundTurnsSeeThrough) {
   // The PPLL graph's in-focus pixels single-sampled, as the single-layer graph's are: the two
   // differ only where partial occlusion does.
-  Renderer ppll(plant("ppll_dof.json", {"pinhole.samples=1"}), gl());
+  Renderer ppll(plant("ppll_dof.json", {"pinhole.samples=1", "pinhole.supersample=1"}), gl());
   Renderer single(plant("scatter_single_layer.json"), gl());
   ppll.render();
   single.render();

@@ -28,7 +28,7 @@ struct DofGraph {
 };
 const std::vector<DofGraph>& dofGraphs() {
   static const std::vector<DofGraph> graphs = {
-      {"ppll_dof.json", {"pinhole.samples=1"}},
+      {"ppll_dof.json", {"pinhole.samples=1", "pinhole.supersample=1"}},
       {"scatter_single_layer.json", {}},
       {"accumulation.json",
        {"accumulation.samples=8", "accumulation.jitter=false", "accumulation.progress=false"}}};

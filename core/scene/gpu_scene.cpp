@@ -10,9 +10,9 @@ namespace {
 
 constexpr int kMaxLights = 8;
 
-GlTexture uploadRGBA8(int w, int h, const uint8_t* pixels, bool mipmaps) {
+GlTexture uploadRGBA8(int w, int h, const uint8_t* pixels, bool mipmaps, bool srgb = false) {
   const int levels = mipmaps ? 1 + static_cast<int>(std::floor(std::log2(std::max(w, h)))) : 1;
-  GlTexture t = createTexture2D(GL_RGBA8, w, h, levels);
+  GlTexture t = createTexture2D(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h, levels);
   glTextureSubImage2D(t.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   if (mipmaps) glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
   if (mipmaps) glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -41,10 +41,25 @@ GpuScene::GpuScene(const Scene& scene, const Background& background)
     glVertexArrayAttribFormat(vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
     glVertexArrayAttribBinding(vao, a, 0);
   }
-  for (const auto& img : scene.images)
-    textures_.push_back(img.pixels.empty()
-                            ? GlTexture()
-                            : uploadRGBA8(img.width, img.height, img.pixels.data(), true));
+  std::vector<bool> asSrgb(scene.images.size(), false), asLinear(scene.images.size(), false);
+  auto mark = [](std::vector<bool>& uses, int image) {
+    if (image >= 0 && static_cast<size_t>(image) < uses.size()) uses[image] = true;
+  };
+  for (const Material& m : scene.materials) {
+    mark(asSrgb, m.baseColorTexture);
+    mark(asSrgb, m.emissiveTexture);
+    mark(asLinear, m.normalTexture);
+  }
+  linearTextures_.resize(scene.images.size());
+  srgbTextures_.resize(scene.images.size());
+  for (size_t i = 0; i < scene.images.size(); ++i) {
+    const ImageRGBA8& img = scene.images[i];
+    if (img.pixels.empty()) continue;
+    if (asLinear[i])
+      linearTextures_[i] = uploadRGBA8(img.width, img.height, img.pixels.data(), true);
+    if (asSrgb[i])
+      srgbTextures_[i] = uploadRGBA8(img.width, img.height, img.pixels.data(), true, true);
+  }
   const uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
   white_ = uploadRGBA8(1, 1, white, false);
   flatNormal_ = uploadRGBA8(1, 1, flat, false);
@@ -71,6 +86,7 @@ void GpuScene::setViewUniforms(GLuint program, const ViewUniforms& view) const {
                             glm::value_ptr(view.projection));
   glProgramUniform3fv(program, loc("u_cameraPosition"), 1, glm::value_ptr(view.cameraPosition));
   glProgramUniform1f(program, loc("u_exposure"), view.exposure);
+  glProgramUniform1f(program, loc("u_textureLodBias"), view.textureLodBias);
   glProgramUniform3fv(program, loc("u_backgroundColor"), 1, glm::value_ptr(background_.color));
   const int count = std::min<int>(kMaxLights, static_cast<int>(scene_.lights.size()));
   glProgramUniform1i(program, loc("u_lightCount"), count);
@@ -94,10 +110,11 @@ const GpuScene::MaterialLocations& GpuScene::locations(GLuint program) const {
              loc("u_hasNormalTexture"), loc("u_hasEmissiveTexture")};
 }
 
-GLuint GpuScene::textureOr(int image, GLuint fallback) const {
-  if (image < 0 || static_cast<size_t>(image) >= textures_.size() || !textures_[image].id())
+GLuint GpuScene::textureOr(int image, bool srgb, GLuint fallback) const {
+  const std::vector<GlTexture>& textures = srgb ? srgbTextures_ : linearTextures_;
+  if (image < 0 || static_cast<size_t>(image) >= textures.size() || !textures[image].id())
     return fallback;
-  return textures_[image].id();
+  return textures[image].id();
 }
 
 void GpuScene::draw(GLuint program) const {
@@ -115,9 +132,9 @@ void GpuScene::draw(GLuint program) const {
     glProgramUniform1i(program, l.hasBase, m.baseColorTexture >= 0);
     glProgramUniform1i(program, l.hasNormal, m.normalTexture >= 0);
     glProgramUniform1i(program, l.hasEmissive, m.emissiveTexture >= 0);
-    const GLuint units[3] = {textureOr(m.baseColorTexture, white_.id()),
-                             textureOr(m.normalTexture, flatNormal_.id()),
-                             textureOr(m.emissiveTexture, white_.id())};
+    const GLuint units[3] = {textureOr(m.baseColorTexture, true, white_.id()),
+                             textureOr(m.normalTexture, false, flatNormal_.id()),
+                             textureOr(m.emissiveTexture, true, white_.id())};
     glBindTextures(0, 3, units);
     if (m.doubleSided)
       glDisable(GL_CULL_FACE);

@@ -16,6 +16,9 @@ struct ViewUniforms {
   glm::mat4 projection{1.0f};
   glm::vec3 cameraPosition{0.0f};
   float exposure = 1.0f;  // 2^exposure_ev
+  // Added to every texture lookup's level of detail: negative where many jittered samples a
+  // pixel already integrate its footprint (the mip filter must not blur it a second time).
+  float textureLodBias = 0.0f;
 };
 
 class GpuScene {
@@ -43,14 +46,17 @@ class GpuScene {
     GLint baseColor, emissive, unlit, alphaMode, alphaCutoff, hasBase, hasNormal, hasEmissive;
   };
   const MaterialLocations& locations(GLuint program) const;
-  GLuint textureOr(int image, GLuint fallback) const;
+  // The image as the colour space its use wants (sRGB: base colour, emissive), or `fallback`.
+  GLuint textureOr(int image, bool srgb, GLuint fallback) const;
 
   const Scene& scene_;
   Background background_;
   GlVertexArray vao_;
   GlBuffer vertices_;
   GlBuffer indices_;
-  std::vector<GlTexture> textures_;  // per scene image, mipmapped; sRGB decoding in the shader
+  // Per scene image, mipmapped, uploaded in each colour space a material uses it in: sRGB ones
+  // decode before filtering and mipmapping, so both average light, not encoded values.
+  std::vector<GlTexture> linearTextures_, srgbTextures_;
   GlTexture white_;
   GlTexture flatNormal_;
   GlTexture environment_;

@@ -91,6 +91,10 @@ class AccumulationPass : public Pass {
         glm::mat4(jitter * shearedProjectionMatrix(camera, double(size.x) / size.y, offset));
     const glm::dmat4 toWorld = glm::inverse(viewMatrix(camera));
     view.cameraPosition = glm::vec3(toWorld * glm::dvec4(offset, 0.0, 1.0));
+    // Jittered, the N samples integrate the pixel box themselves: each looks a texture up at its
+    // own footprint, a pixel's over √N in each direction, so the sum converges to the box over
+    // the texture itself rather than the box over its already box-like mip level.
+    if (jitter_) view.textureLodBias = -0.5f * std::log2(float(std::max(n_, 1)));
 
     renderPinhole(ctx, view, ctx.resource("sample").id(), ctx.resource("depth").id(), ambient_);
   }

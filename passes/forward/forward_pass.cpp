@@ -1,5 +1,5 @@
 // forward: the pinhole render of the scene, shaded (Blinn-Phong, lights, ambient, emissive),
-// multisampled where asked and resolved to one sample a pixel.
+// multisampled and supersampled where asked, resolved to one sample a pixel.
 #include <string>
 
 #include "graph/registry.h"
@@ -12,7 +12,8 @@ class ForwardPass : public Pass {
  public:
   explicit ForwardPass(const ParamValues& params)
       : ambient_(static_cast<float>(params.getFloat("ambient"))),
-        samples_(params.getInt("samples")) {}
+        samples_(params.getInt("samples")),
+        supersample_(params.getInt("supersample")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {
@@ -21,35 +22,58 @@ class ForwardPass : public Pass {
   }
 
   void execute(PassContext& ctx) override {
-    const glm::ivec2 size = ctx.outputSize();
-    const ViewUniforms view = viewUniformsFor(ctx.camera(), size);
-    if (samples_ == 1) {
-      renderPinhole(ctx, view, ctx.resource("color").id(), ctx.resource("depth").id(), ambient_);
+    const glm::ivec2 out = ctx.outputSize();
+    if (samples_ == 1 && supersample_ == 1) {
+      renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
+                    ctx.resource("depth").id(), ambient_);
       return;
     }
-    prepareMultisampled(size);
-    renderPinhole(ctx, view, msColor_.id(), msDepth_.id(), ambient_);
-    // The resolve: colour averaged over the samples, depth of one sample (depth does not blend).
-    const RenderTarget from({msColor_.id()}, msDepth_.id(), size.x, size.y);
-    const RenderTarget to({ctx.resource("color").id()}, ctx.resource("depth").id(), size.x, size.y);
-    glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    ctx.report(kScratchBytesReport, double(size.x) * size.y * samples_ * (8 + 4));
+    const glm::ivec2 big = out * supersample_;
+    prepare(big);
+    const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
+    // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
+    // halved: a linear blit to half size averages each 2×2 block, a box filter.
+    const bool ms = samples_ > 1, ss = supersample_ > 1;
+    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), ms ? msColor_.id() : bigColor_.id(),
+                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big);
+    if (ms)
+      blit(msColor_.id(), msDepth_.id(), big, ss ? bigColor_.id() : color,
+           ss ? bigDepth_.id() : depth, big);
+    if (ss) blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out);
+    ctx.report(kScratchBytesReport, double(scratchBytes_));
   }
 
  private:
-  void prepareMultisampled(glm::ivec2 size) {
-    if (size == msSize_) return;
-    GLint most = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &most);
-    if (samples_ > most)
-      throw InputError("field 'samples': " + std::to_string(samples_) +
-                       " samples a pixel, but this GL allows at most " + std::to_string(most));
-    msColor_ = createMultisampled(GL_RGBA16F, size);
-    msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, size);
-    msSize_ = size;
+  // Colour filtered linearly, depth taken from one sample (depth does not blend).
+  static void blit(GLuint fromColor, GLuint fromDepth, glm::ivec2 from, GLuint toColor,
+                   GLuint toDepth, glm::ivec2 to) {
+    const RenderTarget source({fromColor}, fromDepth, from.x, from.y);
+    const RenderTarget target({toColor}, toDepth, to.x, to.y);
+    glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
+                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
+                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  }
+
+  void prepare(glm::ivec2 big) {
+    if (big == preparedSize_) return;
+    scratchBytes_ = 0;
+    if (samples_ > 1) {
+      GLint most = 0;
+      glGetIntegerv(GL_MAX_SAMPLES, &most);
+      if (samples_ > most)
+        throw InputError("field 'samples': " + std::to_string(samples_) +
+                         " samples a pixel, but this GL allows at most " + std::to_string(most));
+      msColor_ = createMultisampled(GL_RGBA16F, big);
+      msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, big);
+      scratchBytes_ += size_t(big.x) * big.y * samples_ * (8 + 4);
+    }
+    if (supersample_ > 1) {
+      bigColor_ = createTexture2D(GL_RGBA16F, big.x, big.y);
+      bigDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, big.x, big.y);
+      scratchBytes_ += size_t(big.x) * big.y * (8 + 4);
+    }
+    preparedSize_ = big;
   }
   GlTexture createMultisampled(GLenum format, glm::ivec2 size) const {
     GLuint id = 0;
@@ -60,8 +84,10 @@ class ForwardPass : public Pass {
 
   float ambient_;
   int samples_;
-  glm::ivec2 msSize_{0, 0};
-  GlTexture msColor_, msDepth_;
+  int supersample_;
+  glm::ivec2 preparedSize_{0, 0};
+  size_t scratchBytes_ = 0;
+  GlTexture msColor_, msDepth_, bigColor_, bigDepth_;
 };
 
 PassType makeForwardPassType() {
@@ -81,7 +107,15 @@ PassType makeForwardPassType() {
                       .min = 1.0,
                       .max = 16.0,
                       .doc = "multisamples a pixel (anti-aliasing), resolved by their mean; "
-                             "llvmpipe allows 4"}},
+                             "llvmpipe allows 4"},
+                     {.name = "supersample",
+                      .type = ParamType::Int,
+                      .defaultValue = 1,
+                      .min = 1.0,
+                      .max = 2.0,
+                      .doc = "2: rendered at twice the size (textures too looked up at half a "
+                             "pixel's footprint) and box-filtered down; with samples 4, 16 "
+                             "samples a pixel"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 

@@ -7,10 +7,11 @@
 namespace dof {
 
 // Clears `color` to the background (and `depth` to the far plane), draws the environment at
-// infinity and then the scene with shaders/forward/shade.frag. `color` and `depth` are GL textures.
+// infinity and then the scene with shaders/forward/shade.frag. `color` and `depth` are GL textures
+// of `size` (the pass' output size where it is 0).
 inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
-                          float ambient) {
-  const glm::ivec2 size = ctx.outputSize();
+                          float ambient, glm::ivec2 size = {0, 0}) {
+  if (size.x == 0) size = ctx.outputSize();
   GpuScene& scene = ctx.scene();
   const RenderTarget target({color}, depth, size.x, size.y);
   const glm::vec3 bg = scene.background().color * view.exposure;

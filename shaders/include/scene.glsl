@@ -5,6 +5,7 @@ uniform mat4 u_view;
 uniform mat4 u_projection;
 uniform vec3 u_cameraPosition;
 uniform float u_exposure;  // 2^exposure_ev
+uniform float u_textureLodBias;  // negative under many jittered samples a pixel (accumulation)
 uniform vec3 u_backgroundColor;
 
 uniform vec4 u_baseColor;
@@ -29,15 +30,10 @@ const int kMaxLights = 8;
 uniform SceneLight u_lights[kMaxLights];
 uniform int u_lightCount;
 
-vec3 srgbToLinear(vec3 c) {
-  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
-}
-
 vec4 baseColorAt(vec2 uv) {
   vec4 c = u_baseColor;
   if (u_hasBaseTexture) {
-    vec4 t = texture(u_baseTexture, uv);
-    c *= vec4(srgbToLinear(t.rgb), t.a);
+    c *= texture(u_baseTexture, uv, u_textureLodBias);  // an sRGB texture: decoded, then filtered
   }
   return c;
 }
@@ -55,7 +51,7 @@ vec3 shadingNormal(vec3 normal, vec4 tangent, vec2 uv, bool frontFacing) {
   if (u_hasNormalTexture && dot(tangent.xyz, tangent.xyz) > 0.0) {
     vec3 t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
     vec3 b = cross(n, t) * (tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 m = texture(u_normalTexture, uv).xyz * 2.0 - 1.0;
+    vec3 m = texture(u_normalTexture, uv, u_textureLodBias).xyz * 2.0 - 1.0;
     n = normalize(mat3(t, b, n) * m);
   }
   return n;
@@ -65,7 +61,7 @@ vec3 shadingNormal(vec3 normal, vec4 tangent, vec2 uv, bool frontFacing) {
 // unlit materials give their base colour. Linear radiance, exposure applied.
 vec3 shadeSurface(vec3 worldPosition, vec3 n, vec4 base, vec2 uv, float ambient) {
   vec3 emissive = u_emissive;
-  if (u_hasEmissiveTexture) emissive *= srgbToLinear(texture(u_emissiveTexture, uv).rgb);
+  if (u_hasEmissiveTexture) emissive *= texture(u_emissiveTexture, uv, u_textureLodBias).rgb;
   if (u_unlit) return base.rgb * u_exposure;
   vec3 v = normalize(u_cameraPosition - worldPosition);
   vec3 radiance = ambient * base.rgb + emissive;

@@ -239,6 +239,31 @@ TEST(AccumulationPass, APointIsTheApertureConvolvedWithThePixelBox) {
   }
 }
 
+TEST(AccumulationPass, ATextureIsBoxFilteredOverThePixelNotOverItsMipLevelToo) {
+  // A quad filling the 32 px view 2 m away (50 mm: ±0.72 m), its texture 64 texels across in
+  // stripes of 2 white, 2 black: 2 texels a pixel, stripes aligned with pixels. The pixel box
+  // over the bilinear texture gives (0.375 + 1 + 0.375) / 2 = 0.875 on a white column (and
+  // 0.125 on a black one); looking each jittered sample up at the whole pixel's mip level (1)
+  // would blur that once more, to 0.75; filtering the sRGB-encoded texels and decoding after
+  // (not light, but its encoding, averaged) gives 0.78 and 0.03.
+  Scene scene = quadScene({{{-0.72f, -0.72f}, {0.72f, 0.72f}, -2.0f, {1, 1, 1}}});
+  ImageRGBA8 stripes{64, 64, std::vector<uint8_t>(64 * 64 * 4, 255)};
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      if (x % 4 >= 2)
+        for (int c = 0; c < 3; ++c) stripes.pixels[(size_t(y) * 64 + x) * 4 + c] = 0;
+  scene.images.push_back(stripes);
+  scene.materials[0].baseColorTexture = 0;
+  const float uv[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // rows top-down in the image
+  for (int i = 0; i < 4; ++i) scene.vertices[i].uv = {uv[i][0], uv[i][1]};
+  PassHarness acc("accumulation", {{"samples", 256}, {"progress", false}}, {32, 32}, scene);
+  acc.camera() = originCamera(50, 1e6, 2);
+  acc.run();
+  const ImageF got = acc.texture("color");
+  for (int x = 2; x < 30; ++x)
+    EXPECT_NEAR(got.at(x, 16)[0], x % 2 == 0 ? 0.875f : 0.125f, 0.02f) << "x " << x;
+}
+
 TEST(ApertureSamples, LensAndJitterAreUncorrelatedAndEachCentred) {
   for (int blades : {0, 6}) {
     const auto s = apertureSamples(1024, blades, 0.0);

@@ -56,9 +56,9 @@ TEST(ForwardPass, ALitQuadGivesAmbientPlusLambert) {
 TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
   // A white quad's edges at ±0.3 m, 2 m away: 6.67 px either side of the centre (a pixel is
   // 2·2·0.36/32 = 0.045 m), so column 22 is two thirds covered and the quad is 13.33 px wide.
-  auto render = [](int samples) {
-    PassHarness forward("forward", {{"samples", samples}}, {32, 32}, quadAt2m(glm::vec3(1.0f)),
-                        Background{.color = {0, 0, 0}});
+  auto render = [](int samples, int supersample = 1) {
+    PassHarness forward("forward", {{"samples", samples}, {"supersample", supersample}}, {32, 32},
+                        quadAt2m(glm::vec3(1.0f)), Background{.color = {0, 0, 0}});
     forward.camera() = originCamera(50, 2, 2);
     forward.run();
     return forward.texture("color");
@@ -79,6 +79,13 @@ TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
   // 177.8 px²; four samples miss at most an eighth of each of the 4 × 14 edge pixels.
   EXPECT_NEAR(area, (0.6 / 0.045) * (0.6 / 0.045), 4 * 14 / 8.0);
   EXPECT_EQ(four.width, 32);
+  // Supersampled 2×2 as well: 16 samples, the edge pixel within a sixteenth of its two thirds.
+  const ImageF sixteen = render(4, 2);
+  EXPECT_EQ(sixteen.width, 32);
+  const float fine = sixteen.at(22, 16)[0];
+  EXPECT_FLOAT_EQ(fine * 16.0f, std::round(fine * 16.0f));
+  EXPECT_NEAR(fine, 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_FLOAT_EQ(sixteen.at(16, 16)[0], 1.0f);
 }
 
 }  // namespace
