@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -222,8 +223,14 @@ Result measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
   for (auto& [pass, ms] : passes) r.passMs[pass] = median(ms);
   r.memoryBytes = renderer.executor().memory().allocatedBytes;
   r.metrics = compareImages(renderer.output(), reference);
-  for (const auto& report : renderer.executor().reports())
-    if (report.key == "max_coc_px") r.largestCoc = std::max(r.largestCoc, report.value);
+  // In output pixels: a pass at scale 2 reports its CoC in supersampled ones.
+  const CompiledGraph& graph = renderer.graph();
+  for (const auto& report : renderer.executor().reports()) {
+    const int pass = graph.findPass(report.pass);
+    if (report.key != "max_coc_px" || pass < 0) continue;
+    const double scale = double(graph.passes[pass].size.x) / graph.size.x;
+    r.largestCoc = std::max(r.largestCoc, report.value / scale);
+  }
   return r;
 }
 
@@ -256,6 +263,13 @@ ImageF cachedRender(const RenderRequest& request, const std::string& cacheDir,
   return image;
 }
 
+// A name as a file name: what is not a letter, digit, '.', '-' or '_' becomes '_' ("cubes f/2").
+std::string fileSafe(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+  return name;
+}
+
 // A scene's largest CoC: the camera's, so the same for every configuration that reports one.
 double sceneLargestCoc(const std::vector<Result>& results, const std::string& scene) {
   double largest = 0;
@@ -282,7 +296,7 @@ void writeSweepPlots(const BenchFile& b, const std::vector<Result>& results, con
     }
   }
   for (const auto& [sweep, curves] : sweeps) {
-    const std::string plot = "sweep_" + sweep + ".png";
+    const std::string plot = "sweep_" + fileSafe(sweep) + ".png";
     writeImage(dir + "/" + plot, plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")",
                                             "largest CoC, px (log)", "median frame ms (log)",
                                             curves, 900, 600, true));
@@ -341,7 +355,7 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
       }
       it->points.push_back({r.medianMs, r.metrics.psnr, r.label});
     }
-    const std::string plot = "plot_" + scene.name + ".png";
+    const std::string plot = "plot_" + fileSafe(scene.name) + ".png";
     writeImage(dir + "/" + plot, plotCurves(b.name + " / " + scene.name + " (" + gl.renderer + ")",
                                             "median frame time, ms (log)", "PSNR dB", curves));
     md << "\n![time against PSNR](" << plot << ")\n\n";
