@@ -86,6 +86,20 @@ inline GlFramebuffer createFramebuffer() {
   return GlFramebuffer(id);
 }
 
+// The core profile draws only with a vertex array bound, even one without attributes.
+inline GlVertexArray createVertexArray() {
+  GLuint id = 0;
+  glCreateVertexArrays(1, &id);
+  return GlVertexArray(id);
+}
+
+// Sums what is drawn into the target: dst + src (sprites, accumulated splats).
+inline void enableAdditiveBlending() {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquation(GL_FUNC_ADD);
+}
+
 // A framebuffer of the given colour textures (and depth texture, or 0) bound with a
 // width × height viewport for the object's lifetime. With no attachments at all it is an
 // empty framebuffer of that size (for passes that only write images and buffers).
@@ -122,13 +136,10 @@ class RenderTarget {
 // the viewport, its vertices made in the vertex shader (shaders/include/fullscreen.vert). Inline so
 // plugins use it without linking the core.
 inline void drawFullscreenTriangle() {
-  // The core profile draws only with a VAO bound, even one without attributes.
-  GLuint vao = 0;
-  glCreateVertexArrays(1, &vao);
-  glBindVertexArray(vao);
+  const GlVertexArray vao = createVertexArray();
+  glBindVertexArray(vao.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
-  glDeleteVertexArrays(1, &vao);
 }
 
 }  // namespace dof

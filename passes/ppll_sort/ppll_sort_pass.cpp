@@ -57,8 +57,7 @@ class PpllSortPass : public Pass {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
-    reportSplatList(ctx);
-    const uint32_t unlisted = readSplatStats(ctx.resource("splats").buffer.id()).resolvedInPlace;
+    const uint32_t unlisted = reportSplatList(ctx).resolvedInPlace;
     ctx.report("pixels_resolved_in_place", unlisted);
     ctx.report("pixels_listed", double(size.x) * size.y - unlisted);
   }

@@ -1,7 +1,8 @@
 #pragma once
 // The splat list that ppll_sort and image_splats write and splat draws
-// (shaders/include/splat_list.glsl): a DrawArraysIndirectCommand, then 16 bytes a splat:
-// pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC.
+// (shaders/include/splat_list.glsl): a 32-byte header laid out as a DrawArraysIndirectCommand
+// {6, count, 0, 0} (splat reads the count back and draws six vertices a splat), then 16 bytes a
+// splat: pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC.
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -33,7 +34,7 @@ inline ParamDecl maxCocParam() {
 
 inline SlotDecl splatListSlot() {
   return SlotDecl::bufferOut("splats", BufferSize::dynamic(),
-                             "splat list: an indirect draw command, then 16 B a blurred node");
+                             "splat list: a header with the count, then 16 B a blurred node");
 }
 inline SlotDecl sharpSlot() {
   return SlotDecl::textureOut("sharp", Format::RGBA32F,
@@ -44,7 +45,7 @@ inline SlotDecl sharpSlot() {
 inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) {
   ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
   const GLuint buffer = ctx.resource("splats").buffer.id();
-  const uint32_t header[8] = {6, 0, 0, 0, 0, 0, 0, 0};  // six vertices a quad, no instances yet
+  const uint32_t header[8] = {6, 0, 0, 0, 0, 0, 0, 0};  // six vertices a quad, no splats yet
   glNamedBufferSubData(buffer, 0, sizeof(header), header);
   glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
                       static_cast<GLuint>(capacity));
@@ -69,8 +70,9 @@ inline SplatListStats readSplatStats(GLuint buffer) {
   return s;
 }
 
-// Waits for the producer and reports how many splats it wrote and their largest CoC.
-inline void reportSplatList(PassContext& ctx) {
+// Waits for the producer, reports how many splats it wrote and their largest CoC, and returns
+// the header read.
+inline SplatListStats reportSplatList(PassContext& ctx) {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                   GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -78,6 +80,7 @@ inline void reportSplatList(PassContext& ctx) {
   ctx.report("splats", s.count);
   ctx.report("max_coc_px", s.maxCoc);
   ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
+  return s;
 }
 
 inline void dispatchPerPixel(glm::ivec2 size) {

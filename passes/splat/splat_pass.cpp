@@ -78,16 +78,12 @@ class SplatPass : public Pass {
                        float(size.y));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    glBlendEquation(GL_FUNC_ADD);
+    enableAdditiveBlending();
     glUseProgram(program);
-    GLuint vao = 0;
-    glCreateVertexArrays(1, &vao);
-    glBindVertexArray(vao);
+    const GlVertexArray vao = createVertexArray();
+    glBindVertexArray(vao.id());
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * count));
     glBindVertexArray(0);
-    glDeleteVertexArrays(1, &vao);
     glDisable(GL_BLEND);
   }
 

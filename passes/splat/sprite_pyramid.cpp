@@ -12,17 +12,10 @@ constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
 constexpr int kSourceKinds = 3;
 constexpr int kSumRows = 2;  // far, near
 constexpr int kKindNear = 2;
-constexpr size_t kCellBytes = 32;  // shaders/splat/gather_sources.comp
+constexpr size_t kCellBytes = 32;  // cellOffset in shaders/splat/pyramid.glsl
 
 int uniform(GLuint program, const char* name) {
   return glGetUniformLocation(program, name);
-}
-
-// The core profile draws only with a vertex array bound, even one without attributes.
-GlVertexArray emptyVertexArray() {
-  GLuint id = 0;
-  glCreateVertexArrays(1, &id);
-  return GlVertexArray(id);
 }
 
 }  // namespace
@@ -70,6 +63,7 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1iv(program, uniform(program, "u_levelX"), kMaxLevels, levelX_.data());
   glProgramUniform2iv(program, uniform(program, "u_levelSize"), kMaxLevels, &levelSize_[0].x);
   glProgramUniform1i(program, uniform(program, "u_rowHeight"), rowHeight_);
+  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
   glProgramUniform1i(program, uniform(program, "u_detail"), detail_);
 }
 
@@ -81,9 +75,7 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer)
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE);
-  glBlendEquation(GL_FUNC_ADD);
+  enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int level = 1; level < levels_; ++level) {
     splatLevel(ctx, level, 0, 0, nearLayer ? kKindNear : kSourceKinds);
@@ -99,7 +91,6 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount) {
   const GLuint program = ctx.program({"splat/gather_sources.comp"});
   setLayout(program);
   glProgramUniform1ui(program, uniform(program, "u_splatCount"), splatCount);
-  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
   glUseProgram(program);
@@ -124,11 +115,10 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   setLayout(program);
   glProgramUniform1i(program, uniform(program, "u_level"), level);
   glProgramUniform1i(program, uniform(program, "u_firstKind"), firstKind);
-  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
   glProgramUniform2f(program, uniform(program, "u_viewport"), float(size.x), float(size.y));
   glProgramUniform2f(program, uniform(program, "u_regionOrigin"), float(origin.x), float(origin.y));
   glUseProgram(program);
-  const GlVertexArray vao = emptyVertexArray();
+  const GlVertexArray vao = createVertexArray();
   glBindVertexArray(vao.id());
   const glm::ivec2 cells = levelSize_[level];
   glDrawArrays(GL_TRIANGLES, 0, 6 * cells.x * cells.y * kinds);
@@ -143,9 +133,7 @@ void SpritePyramid::addInto(PassContext& ctx, GLuint target, int row) const {
   glProgramUniform1i(program, uniform(program, "u_row"), row);
   glUseProgram(program);
   glBindTextureUnit(0, sums_.id());
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE);
-  glBlendEquation(GL_FUNC_ADD);
+  enableAdditiveBlending();
   drawFullscreenTriangle();
   glDisable(GL_BLEND);
 }

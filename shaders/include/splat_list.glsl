@@ -1,5 +1,5 @@
-// The splat list: what the splat pass draws, one instanced quad a splat. Written by
-// ppll_sort and image_splats. Its head is a DrawArraysIndirectCommand {6, count, 0, 0}, then
+// The splat list: what the splat pass draws, one quad a splat. Written by ppll_sort and
+// image_splats. Its head is laid out as a DrawArraysIndirectCommand {6, count, 0, 0}, then
 // the largest |CoC| of the list (float bits: for positive floats uint order is float order) and
 // the pixels ppll_sort found resolved in place, with no list.
 // An entry: pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC in

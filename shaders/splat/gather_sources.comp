@@ -9,10 +9,8 @@
 
 layout(local_size_x = 64) in;
 
-// Eight floats a cell, cells in atlas order (row by row of the source atlas).
-layout(std430, binding = 2) buffer Cells { float cells[]; };
+layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
 uniform uint u_splatCount;
-uniform int u_atlasWidth;
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
@@ -29,7 +27,7 @@ void main() {
   float w = colorWeight.a;
   if (w <= 0.0) return;
   vec2 center = vec2(pixel) + 0.5;
-  uint at = uint(texel.y * u_atlasWidth + texel.x) * 8u;
+  uint at = cellOffset(texel);
   atomicAdd(cells[at + 0u], colorWeight.r * w);
   atomicAdd(cells[at + 1u], colorWeight.g * w);
   atomicAdd(cells[at + 2u], colorWeight.b * w);

@@ -10,6 +10,7 @@ uniform int u_pyramidLevels;  // levels in use, level 0 included: 1 splats every
 uniform int u_levelX[kMaxLevels];
 uniform ivec2 u_levelSize[kMaxLevels];
 uniform int u_rowHeight;
+uniform int u_atlasWidth;
 uniform int u_detail;
 
 // Source kinds: behind the focus plane; in front but hidden (far sum, point-reflected); the
@@ -26,3 +27,7 @@ int pyramidLevel(float absCoc) {
 int drawLevel(int mergeLevel) { return max(mergeLevel - u_detail, 0); }
 
 ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_rowHeight); }
+
+// Where a cell of the merged sources starts: eight floats a cell (weight-summed colour and
+// weight, position and |CoC|), cells row by row of the source atlas.
+uint cellOffset(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x) * 8u; }
