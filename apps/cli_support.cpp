@@ -77,10 +77,25 @@ int listPasses(const std::vector<std::string>& pluginPaths) {
 void addLensOptions(CLI::App& cmd, LensOptions& options) {
   cmd.add_option("--graph", options.graphPath, "take the camera block of this graph file");
   cmd.add_option("--set", options.overrides, "camera.FIELD=VALUE")->take_all();
-  cmd.add_option("--depth", options.depths, "planar depths in metres to give the CoC of")
+  cmd.add_option("--depth", options.depths,
+                 "planar depths in metres to give the CoC of (negative in front of the focus)")
       ->take_all();
   cmd.add_option("--width", options.width, "image width in pixels")->capture_default_str();
 }
+
+namespace {
+const char* cocModelName(CocModel model) {
+  switch (model) {
+    case CocModel::Thesis:
+      return "thesis";
+    case CocModel::Linear:
+      return "linear";
+    case CocModel::Physical:
+      break;
+  }
+  return "physical";
+}
+}  // namespace
 
 int printLens(const LensOptions& options) {
   GraphFile file;
@@ -110,14 +125,23 @@ int printLens(const LensOptions& options) {
             << "horizontal fov      " << lens.horizontalFovRad() * 180.0 / 3.14159265358979
             << " deg\n"
             << "focus distance      " << metres(lens.zf) << "\n"
-            << "coc model           "
-            << (camera.cocModel == CocModel::Thesis ? "thesis" : "physical") << "\n"
-            << "hyperfocal distance " << metres(lens.hyperfocal()) << "\n"
-            << "near limit          " << metres(lens.nearLimit()) << "\n"
-            << "far limit           " << metres(lens.farLimit()) << "\n"
-            << "coc at infinity     " << lens.cocPixelsAtInfinity() << " px\n";
+            << "coc model           " << cocModelName(camera.cocModel) << "\n";
+  if (camera.cocModel == CocModel::Linear) {
+    const LinearCoc& l = camera.linearCoc;
+    std::cout << "near blur full at   " << metres(l.nearEndM) << " and nearer\n"
+              << "near blur starts at " << metres(l.nearStartM) << "\n"
+              << "far blur starts at  " << metres(l.farStartM) << "\n"
+              << "far blur full at    " << metres(l.farEndM) << " and farther\n"
+              << "largest coc         " << lens.linearMaxCocPixels() << " px (" << l.maxCocPercent
+              << " % of the width)\n";
+  } else {
+    std::cout << "hyperfocal distance " << metres(lens.hyperfocal()) << "\n"
+              << "near limit          " << metres(lens.nearLimit()) << "\n"
+              << "far limit           " << metres(lens.farLimit()) << "\n"
+              << "coc at infinity     " << lens.cocPixelsAtInfinity() << " px\n";
+  }
   for (double z : options.depths)
-    std::cout << "coc at " << metres(z) << "  " << lens.cocPixels(z) << " px\n";
+    std::cout << "coc at " << metres(z) << "  " << lens.signedCocPixels(z) << " px\n";
   return 0;
 }
 

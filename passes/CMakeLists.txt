@@ -3,7 +3,11 @@
 add_library(dofgraph_passes OBJECT
   accumulation/accumulation_pass.cpp
   accumulation/aperture_samples.cpp
+  coc/coc_pass.cpp
   depth/depth_pass.cpp
+  field_composite/field_composite_pass.cpp
+  gather/gather_pass.cpp
+  gather/gather_taps.cpp
   forward/forward_pass.cpp
   image_splats/image_splats_pass.cpp
   normalize/normalize_pass.cpp

@@ -35,9 +35,12 @@ add_executable(dofgraph_tests
   title_test.cpp
   # One suite a pass type, named after it (passes/<type>/, shaders/<type>/).
   passes/accumulation_test.cpp
+  passes/coc_test.cpp
   passes/depth_test.cpp
   passes/exposure_test.cpp
+  passes/field_composite_test.cpp
   passes/forward_test.cpp
+  passes/gather_test.cpp
   passes/image_splats_test.cpp
   passes/normalize_test.cpp
   passes/occlusion_test.cpp

@@ -155,6 +155,29 @@ TEST_F(Cli, ValidateDotPassesLens) {
   EXPECT_EQ(l.code, 0) << l.output;
   EXPECT_NE(l.output.find("hyperfocal distance 34.7722 m"), std::string::npos) << l.output;
   EXPECT_NE(l.output.find("coc at 10 m  3.47222 px"), std::string::npos) << l.output;
+
+  // The linear model prints its distances and its largest CoC; the CoC in front is negative.
+  const CommandResult linear = dofgraph(
+      "lens --set camera.coc_model=linear --set camera.near_blur_end_m=1 --set "
+      "camera.near_blur_start_m=3 --set camera.far_blur_start_m=6 --set camera.far_blur_end_m=10 "
+      "--width 1000 --depth 2 7");
+  EXPECT_EQ(linear.code, 0) << linear.output;
+  EXPECT_NE(linear.output.find("coc model           linear"), std::string::npos) << linear.output;
+  EXPECT_NE(linear.output.find("largest coc         25 px (2.5 % of the width)"), std::string::npos)
+      << linear.output;
+  EXPECT_NE(linear.output.find("coc at 2 m  -12.5 px"), std::string::npos) << linear.output;
+  EXPECT_NE(linear.output.find("coc at 7 m  6.25 px"), std::string::npos) << linear.output;
+  EXPECT_EQ(linear.output.find("hyperfocal"), std::string::npos) << linear.output;
+
+  // The accumulation buffer has no lens for it: one message naming the pass and the field.
+  const CommandResult accumulated =
+      dofgraph("render " + graphFile("accumulation.json") +
+               " --size 16x16 --set camera.coc_model=linear --out " + dir_ + "/linear.png");
+  EXPECT_EQ(accumulated.code, 2) << accumulated.output;
+  EXPECT_NE(accumulated.output.find("pass 'accumulation': camera.coc_model: \"linear\""),
+            std::string::npos)
+      << accumulated.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/linear.png"));
 }
 
 }  // namespace

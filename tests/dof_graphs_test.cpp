@@ -1,4 +1,5 @@
-// The DOF graphs end to end: PPLL against single-layer scatter on the partial-occlusion scene.
+// The DOF graphs end to end: PPLL against single-layer scatter on the partial-occlusion scene,
+// PPLL and gather against the accumulation reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,7 +88,7 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
 // 192²; the floors sit about 1 dB under what it measures.
 struct Floor {
   const char* scene;
-  double ppllFloorDb;
+  double floorDb;
 };
 
 class PpllAgainstReference : public ::testing::TestWithParam<Floor> {};
@@ -106,7 +107,7 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
   const double single = compareImages(renderAt("scatter_single_layer.json", scene), reference).psnr;
   std::cout << scene << ": ppll " << ppll << " dB, single layer " << single << " dB, pinhole "
             << pinhole << " dB\n";
-  EXPECT_GT(ppll, GetParam().ppllFloorDb);
+  EXPECT_GT(ppll, GetParam().floorDb);
   EXPECT_GT(ppll, pinhole + 3.0);
   EXPECT_GE(ppll, single - 0.01);
 }
@@ -123,6 +124,27 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
       compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
   EXPECT_GT(ppll, single + 0.8);  // measured 28.83 against 27.65 dB (anti-aliased reference)
 }
+
+// gather_dof against the same reference; floors about 1 dB under what it measures at 192²
+// (cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB). Everything in front of the focus
+// (foreground) is where the near field's own coverage matters most.
+class GatherAgainstReference : public ::testing::TestWithParam<Floor> {};
+
+TEST_P(GatherAgainstReference, StaysAboveItsPsnrFloor) {
+  const std::string scene = std::string("builtin:") + GetParam().scene;
+  const ImageF reference = renderAt("accumulation.json", scene,
+                                    {"accumulation.samples=256", "accumulation.progress=false"});
+  const double gather = compareImages(renderAt("gather_dof.json", scene), reference).psnr;
+  const double pinhole = compareImages(renderAt("pinhole.json", scene), reference).psnr;
+  std::cout << scene << ": gather " << gather << " dB, pinhole " << pinhole << " dB\n";
+  EXPECT_GT(gather, GetParam().floorDb);
+  EXPECT_GT(gather, pinhole + 6.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherAgainstReference,
+                         ::testing::Values(Floor{"cubes", 29.3}, Floor{"plant", 31.4},
+                                           Floor{"fence", 27.8}, Floor{"foreground", 29.0}),
+                         [](const auto& test) { return std::string(test.param.scene); });
 
 }  // namespace
 }  // namespace dof::test

@@ -103,5 +103,74 @@ TEST(Lens, CameraBlockValidation) {
   EXPECT_NEAR(c.focalLengthMm, (36.0 / 2.0) / (2.0 * std::tan(0.25)), 1e-9);
 }
 
+// Linear model: near blur full at 1 m, starts at 3 m; far starts at 6 m, full at 10 m; the
+// largest CoC 2.5 % of 1000 px = 25 px. Values from the ramps by hand.
+TEST(Lens, LinearModelRampsBetweenItsDistances) {
+  Scene none;
+  const Camera c = resolveCamera(
+      nlohmann::json::parse(R"({"coc_model": "linear", "near_blur_end_m": 1, "near_blur_start_m": 3,
+                                "far_blur_start_m": 6, "far_blur_end_m": 10,
+                                "max_coc_percent": 2.5})"),
+      none, {1000, 1000}, {});
+  const Lens lens = Lens::of(c, 1000);
+  EXPECT_DOUBLE_EQ(lens.linearMaxCocPixels(), 25.0);
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(0.5), -25.0);  // nearer than the near end: full
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(1.0), -25.0);
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(2.5), -6.25);  // (3 − 2.5) / (3 − 1) · 25
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(3.0), 0.0);
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(5.0), 0.0);   // the focus field
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(7.0), 6.25);  // (7 − 6) / (10 − 6) · 25
+  EXPECT_DOUBLE_EQ(lens.cocPixels(9.0), 18.75);
+  EXPECT_DOUBLE_EQ(lens.cocPixels(kInfinity), 25.0);
+  EXPECT_DOUBLE_EQ(lens.cocPixelsAtInfinity(), 25.0);
+  EXPECT_DOUBLE_EQ(lens.nearLimit(), 3.0);
+  EXPECT_DOUBLE_EQ(lens.farLimit(), 6.0);
+  // The thin lens' aperture plays no part.
+  Camera wide = c;
+  wide.fNumber = 0.5;
+  EXPECT_DOUBLE_EQ(Lens::of(wide, 1000).signedCocPixels(7.0), 6.25);
+}
+
+TEST(Lens, LinearModelDefaultsFollowTheFocusAndStepsWhereEndsMeet) {
+  Scene none;
+  const Camera c =
+      resolveCamera(nlohmann::json::parse(R"({"coc_model": "linear", "focus_distance_m": 4})"),
+                    none, {100, 100}, {});
+  const Lens lens = Lens::of(c, 100);  // full at 2 m and 8 m, 2.5 px
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(3.0), -1.25);
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(4.0), 0.0);
+  EXPECT_DOUBLE_EQ(lens.signedCocPixels(6.0), 1.25);
+  const Camera step =
+      resolveCamera(nlohmann::json::parse(R"({"coc_model": "linear", "near_blur_end_m": 2,
+                                "near_blur_start_m": 2, "far_blur_start_m": 5,
+                                "far_blur_end_m": 5})"),
+                    none, {100, 100}, {});
+  const Lens s = Lens::of(step, 100);
+  EXPECT_DOUBLE_EQ(s.signedCocPixels(1.999), -2.5);
+  EXPECT_DOUBLE_EQ(s.signedCocPixels(2.0), 0.0);
+  EXPECT_DOUBLE_EQ(s.signedCocPixels(5.0), 0.0);
+  EXPECT_DOUBLE_EQ(s.signedCocPixels(5.001), 2.5);
+}
+
+TEST(Lens, LinearModelValidation) {
+  Scene none;
+  auto error = [&](const char* json) {
+    return test::inputErrorOf([&] {
+      resolveCamera(nlohmann::json::parse(json), none, {64, 64}, {"g.json", "", ""});
+    });
+  };
+  EXPECT_NE(error(R"({"coc_model": "linear", "near_blur_end_m": 4, "near_blur_start_m": 3})")
+                .find("field 'camera.near_blur_end_m': must not exceed near_blur_start_m (3)"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"coc_model": "linear", "far_blur_start_m": 6, "far_blur_end_m": 5})")
+                .find("field 'camera.far_blur_end_m': must not be under far_blur_start_m (6)"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"max_coc_percent": 150})").find("field 'camera.max_coc_percent'"),
+            std::string::npos);
+  EXPECT_NE(
+      error(R"({"coc_model": "gaussian"})").find("expected \"physical\", \"thesis\" or \"linear\""),
+      std::string::npos);
+}
+
 }  // namespace
 }  // namespace dof

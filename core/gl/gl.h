@@ -53,6 +53,9 @@ inline void program(GLuint id) {
 inline void query(GLuint id) {
   glDeleteQueries(1, &id);
 }
+inline void sampler(GLuint id) {
+  glDeleteSamplers(1, &id);
+}
 }  // namespace gldelete
 
 using GlTexture = GlHandle<gldelete::texture>;
@@ -61,6 +64,7 @@ using GlFramebuffer = GlHandle<gldelete::framebuffer>;
 using GlVertexArray = GlHandle<gldelete::vertexArray>;
 using GlProgram = GlHandle<gldelete::program>;
 using GlQuery = GlHandle<gldelete::query>;
+using GlSampler = GlHandle<gldelete::sampler>;
 
 inline GlTexture createTexture2D(GLenum internalFormat, int width, int height, int levels = 1) {
   GLuint id = 0;
@@ -73,6 +77,17 @@ inline GlTexture createTexture2D(GLenum internalFormat, int width, int height, i
   return GlTexture(id);
 }
 
+// Bilinear, clamped to the edge: reads a texture of another size without changing its own
+// filtering (graph textures are shared between passes).
+inline GlSampler createBilinearSampler() {
+  GLuint id = 0;
+  glCreateSamplers(1, &id);
+  glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return GlSampler(id);
+}
 inline GlBuffer createBuffer(size_t bytes, const void* data = nullptr) {
   GLuint id = 0;
   glCreateBuffers(1, &id);

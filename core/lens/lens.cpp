@@ -14,6 +14,7 @@ Lens Lens::of(const Camera& camera, int widthPx) {
   lens.S = camera.sensorWidthMm * 1e-3;
   lens.W = widthPx;
   lens.model = camera.cocModel;
+  lens.linear = camera.linearCoc;
   return lens;
 }
 
@@ -22,27 +23,49 @@ double Lens::cocDenominator() const {
   return std::max(d, f * 1e-3);
 }
 
-double Lens::cocPixels(double z) const {
+namespace {
+// 0 at `from`, 1 at `to`, clamped, for a z past `from` (toward `to`); 1 where the two meet.
+double ramp(double z, double from, double to) {
+  if (from == to) return 1.0;
+  return std::clamp((z - from) / (to - from), 0.0, 1.0);
+}
+}  // namespace
+
+double Lens::signedCocPixels(double z) const {
   z = std::max(z, 1e-9);
+  if (model == CocModel::Linear) {
+    if (z < linear.nearStartM)
+      return -linearMaxCocPixels() * ramp(z, linear.nearStartM, linear.nearEndM);
+    if (z <= linear.farStartM) return 0.0;
+    return linearMaxCocPixels() * ramp(z, linear.farStartM, linear.farEndM);
+  }
   if (std::isinf(z)) return cocPixelsAtInfinity();
-  return A * f * std::abs(z - zf) / (z * cocDenominator()) * pixelsPerMetre();
+  return A * f * (z - zf) / (z * cocDenominator()) * pixelsPerMetre();
+}
+
+double Lens::cocPixels(double z) const {
+  return std::abs(signedCocPixels(z));
 }
 
 double Lens::cocPixelsAtInfinity() const {
+  if (model == CocModel::Linear) return linearMaxCocPixels();
   return A * f / cocDenominator() * pixelsPerMetre();
 }
 
 double Lens::hyperfocal() const {
+  if (model == CocModel::Linear) return std::numeric_limits<double>::quiet_NaN();
   const double c = S / W;  // one pixel on the sensor
   return f * f / ((f / A) * c) + f;
 }
 
 double Lens::nearLimit() const {
+  if (model == CocModel::Linear) return linear.nearStartM;
   const double h = hyperfocal();
   return zf * (h - f) / (h + zf - 2.0 * f);
 }
 
 double Lens::farLimit() const {
+  if (model == CocModel::Linear) return linear.farStartM;
   const double h = hyperfocal();
   if (zf >= h) return kInfinity;
   return zf * (h - f) / (h - zf);

@@ -10,7 +10,19 @@ namespace dof {
 
 enum class CocModel {
   Physical,  // CoC = A·f·|Z−Zf| / (Z·Zf): the sensor where the focus plane images
-  Thesis     // CoC = A·f·|Z−Zf| / (Z·(Zf−f)): the thesis' eq. (2), larger by Zf/(Zf−f)
+  Thesis,    // CoC = A·f·|Z−Zf| / (Z·(Zf−f)): the thesis' eq. (2), larger by Zf/(Zf−f)
+  Linear     // the artist's model engines expose: ramps between blur start and end distances
+};
+
+// The linear model's parameters (camera.near_blur_end_m ... camera.max_coc_percent): full near
+// blur nearer than nearEnd, none from nearStart to farStart, full far blur beyond farEnd,
+// linear in depth between. No lens: the accumulation buffer cannot render it.
+struct LinearCoc {
+  double nearEndM = 0.0;
+  double nearStartM = 0.0;
+  double farStartM = 0.0;
+  double farEndM = 0.0;
+  double maxCocPercent = 2.5;  // the largest CoC diameter, in % of the image width (Unreal's unit)
 };
 
 struct Camera {
@@ -26,6 +38,7 @@ struct Camera {
   int apertureBlades = 0;  // 0 = circle
   double apertureRotationDeg = 0.0;
   CocModel cocModel = CocModel::Physical;
+  LinearCoc linearCoc;
   double exposureEv = 0.0;  // linear radiance is scaled by 2^exposure before output
 };
 
@@ -37,20 +50,27 @@ struct Lens {
   double S = 0.036;  // sensor width
   double W = 1.0;    // image width, pixels
   CocModel model = CocModel::Physical;
+  LinearCoc linear;
 
   static Lens of(const Camera& camera, int widthPx);
 
   double pixelsPerMetre() const { return W / S; }
   // Diameter in pixels of the circle of confusion of a point at planar depth z (metres).
   double cocPixels(double z) const;
-  // The limit of cocPixels as z → ∞: finite, A·f/Zf·W/S (A·f/(Zf−f)·W/S for the thesis).
+  // The same, negative in front of the focus (shaders/include/lens.glsl's signedCoc).
+  double signedCocPixels(double z) const;
+  // The limit of cocPixels as z → ∞: finite, A·f/Zf·W/S (A·f/(Zf−f)·W/S for the thesis; the
+  // largest CoC for the linear model).
   double cocPixelsAtInfinity() const;
   // Hyperfocal distance and depth-of-field limits for an acceptable CoC of one pixel
-  // (eq. 3–5); farLimit is +∞ when the focus is at or beyond the hyperfocal distance.
+  // (eq. 3–5); farLimit is +∞ when the focus is at or beyond the hyperfocal distance. For the
+  // linear model the limits are where its blur starts, and there is no hyperfocal distance.
   double hyperfocal() const;
   double nearLimit() const;
   double farLimit() const;
   double horizontalFovRad() const;
+  // The linear model's largest CoC diameter, pixels.
+  double linearMaxCocPixels() const { return linear.maxCocPercent * 0.01 * W; }
   // The divisor of the CoC: Zf, or Zf − f for the thesis, kept above f/1000 so focus at the
   // lens gives a large finite CoC instead of a division by zero.
   double cocDenominator() const;

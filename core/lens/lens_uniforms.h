@@ -11,10 +11,17 @@ constexpr float kSkyDepth = 1e30f;
 
 inline void setLensUniforms(GLuint program, const Lens& lens, double maxCocPx) {
   auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-  // CoC(z) = A·f/denominator · W/S · |z − Zf| / z
+  const bool linear = lens.model == CocModel::Linear;
+  // CoC(z) = A·f/denominator · W/S · |z − Zf| / z, or the linear model's largest CoC
   glProgramUniform1f(
       program, loc("u_lensCocScale"),
-      static_cast<float>(lens.A * lens.f / lens.cocDenominator() * lens.pixelsPerMetre()));
+      static_cast<float>(linear ? lens.linearMaxCocPixels()
+                                : lens.A * lens.f / lens.cocDenominator() * lens.pixelsPerMetre()));
+  glProgramUniform1i(program, loc("u_lensLinear"), linear ? 1 : 0);
+  glProgramUniform4f(program, loc("u_lensLinearRange"), static_cast<float>(lens.linear.nearEndM),
+                     static_cast<float>(lens.linear.nearStartM),
+                     static_cast<float>(lens.linear.farStartM),
+                     static_cast<float>(lens.linear.farEndM));
   glProgramUniform1f(program, loc("u_lensFocus"), static_cast<float>(lens.zf));
   glProgramUniform1f(program, loc("u_lensNearLimit"), static_cast<float>(lens.nearLimit()));
   glProgramUniform1f(program, loc("u_lensMaxCoc"), static_cast<float>(maxCocPx));

@@ -8,10 +8,24 @@
 namespace dof {
 namespace {
 
-const std::vector<std::string> kCameraFields = {
-    "position",         "target", "up",  "focal_length_mm", "sensor_width_mm",       "f_number",
-    "focus_distance_m", "near",   "far", "aperture_blades", "aperture_rotation_deg", "coc_model",
-    "exposure_ev"};
+const std::vector<std::string> kCameraFields = {"position",
+                                                "target",
+                                                "up",
+                                                "focal_length_mm",
+                                                "sensor_width_mm",
+                                                "f_number",
+                                                "focus_distance_m",
+                                                "near",
+                                                "far",
+                                                "aperture_blades",
+                                                "aperture_rotation_deg",
+                                                "coc_model",
+                                                "exposure_ev",
+                                                "near_blur_end_m",
+                                                "near_blur_start_m",
+                                                "far_blur_start_m",
+                                                "far_blur_end_m",
+                                                "max_coc_percent"};
 
 class BlockReader {
  public:
@@ -56,6 +70,28 @@ class BlockReader {
   std::string name_;
   Where where_;
 };
+
+// Defaults follow the focus: sharp only at it, full blur at half and at twice its distance.
+LinearCoc resolveLinearCoc(const BlockReader& r, double focusM) {
+  LinearCoc l;
+  l.nearStartM = r.number("near_blur_start_m", focusM, 0.0, false);
+  l.nearEndM = r.number("near_blur_end_m", std::min(0.5 * focusM, l.nearStartM), 0.0, false);
+  l.farStartM = r.number("far_blur_start_m", std::max(focusM, l.nearStartM), 0.0, false);
+  l.farEndM = r.number("far_blur_end_m", std::max(2.0 * focusM, l.farStartM), 0.0, false);
+  l.maxCocPercent = r.number("max_coc_percent", l.maxCocPercent, 0.0, false);
+  if (l.nearEndM > l.nearStartM)
+    fail(r.at("near_blur_end_m"),
+         "must not exceed near_blur_start_m (" + formatNumber(l.nearStartM) + ")");
+  if (l.farStartM < l.nearStartM)
+    fail(r.at("far_blur_start_m"),
+         "must not be under near_blur_start_m (" + formatNumber(l.nearStartM) + ")");
+  if (l.farEndM < l.farStartM)
+    fail(r.at("far_blur_end_m"),
+         "must not be under far_blur_start_m (" + formatNumber(l.farStartM) + ")");
+  if (l.maxCocPercent > 100.0)
+    fail(r.at("max_coc_percent"), "must be at most 100, got " + formatNumber(l.maxCocPercent));
+  return l;
+}
 
 }  // namespace
 
@@ -124,10 +160,13 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
       c.cocModel = CocModel::Physical;
     } else if (v == "thesis") {
       c.cocModel = CocModel::Thesis;
+    } else if (v == "linear") {
+      c.cocModel = CocModel::Linear;
     } else {
-      fail(r.at("coc_model"), "expected \"physical\" or \"thesis\", got " + v.dump());
+      fail(r.at("coc_model"), "expected \"physical\", \"thesis\" or \"linear\", got " + v.dump());
     }
   }
+  c.linearCoc = resolveLinearCoc(r, c.focusDistanceM);
   return c;
 }
 

@@ -38,6 +38,10 @@ class AccumulationPass : public Pass {
   // A Complete run adds every sample; a progressive one adds `progressive_samples` a run,
   // starting over on ProgressiveStart. Either way the texture holds the mean of those so far.
   void execute(PassContext& ctx) override {
+    if (ctx.camera().cocModel == CocModel::Linear)
+      throw InputError(
+          "camera.coc_model: \"linear\" is an artist's blur with no lens to sample; "
+          "the accumulation buffer renders \"physical\" or \"thesis\"");
     if (ctx.runKind() != RunKind::ProgressiveContinue || done_ == 0) start(ctx);
     const int until = ctx.runKind() == RunKind::Complete ? n_ : std::min(n_, done_ + perRun_);
     const GLuint accumulate =
