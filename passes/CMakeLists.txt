@@ -7,7 +7,6 @@ add_library(dofgraph_passes OBJECT
   depth/depth_pass.cpp
   field_composite/field_composite_pass.cpp
   gather/gather_pass.cpp
-  gather/gather_taps.cpp
   forward/forward_pass.cpp
   image_splats/image_splats_pass.cpp
   normalize/normalize_pass.cpp
@@ -17,6 +16,9 @@ add_library(dofgraph_passes OBJECT
   psf/psf.cpp
   psf/psf_pass.cpp
   resolve/resolve_pass.cpp
+  sayg/sayg_pass.cpp
+  shared/aperture_taps.cpp
+  shared/coc_tiles.cpp
   splat/splat_pass.cpp
   splat/sprite_pyramid.cpp
 )

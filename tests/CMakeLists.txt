@@ -48,6 +48,7 @@ add_executable(dofgraph_tests
   passes/ppll_sort_test.cpp
   passes/psf_test.cpp
   passes/resolve_test.cpp
+  passes/sayg_test.cpp
   passes/splat_test.cpp
 )
 target_compile_options(dofgraph_tests PRIVATE ${DOFGRAPH_WARNINGS})

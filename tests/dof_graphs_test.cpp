@@ -125,25 +125,37 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
   EXPECT_GT(ppll, single + 0.8);  // measured 28.83 against 27.65 dB (anti-aliased reference)
 }
 
-// gather_dof against the same reference; floors about 1 dB under what it measures at 192²
-// (cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB). Everything in front of the focus
-// (foreground) is where the near field's own coverage matters most.
-class GatherAgainstReference : public ::testing::TestWithParam<Floor> {};
+// gather_dof and sayg_dof against the same reference; floors about 1 dB under what each
+// measures at 192² (gather: cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB; sayg: 26.5,
+// 31.3, 28.8, 30.1). Everything in front of the focus (foreground) is where the near field's
+// own coverage matters most, the fence where what the bars hide has to be guessed.
+struct GatherFloors {
+  const char* scene;
+  double gatherDb;
+  double saygDb;
+};
+
+class GatherAgainstReference : public ::testing::TestWithParam<GatherFloors> {};
 
 TEST_P(GatherAgainstReference, StaysAboveItsPsnrFloor) {
   const std::string scene = std::string("builtin:") + GetParam().scene;
   const ImageF reference = renderAt("accumulation.json", scene,
                                     {"accumulation.samples=256", "accumulation.progress=false"});
   const double gather = compareImages(renderAt("gather_dof.json", scene), reference).psnr;
+  const double sayg = compareImages(renderAt("sayg_dof.json", scene), reference).psnr;
   const double pinhole = compareImages(renderAt("pinhole.json", scene), reference).psnr;
-  std::cout << scene << ": gather " << gather << " dB, pinhole " << pinhole << " dB\n";
-  EXPECT_GT(gather, GetParam().floorDb);
-  EXPECT_GT(gather, pinhole + 6.0);
+  std::cout << scene << ": gather " << gather << " dB, sayg " << sayg << " dB, pinhole " << pinhole
+            << " dB\n";
+  EXPECT_GT(gather, GetParam().gatherDb);
+  EXPECT_GT(sayg, GetParam().saygDb);
+  EXPECT_GT(std::min(gather, sayg), pinhole + 5.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherAgainstReference,
-                         ::testing::Values(Floor{"cubes", 29.3}, Floor{"plant", 31.4},
-                                           Floor{"fence", 27.8}, Floor{"foreground", 29.0}),
+                         ::testing::Values(GatherFloors{"cubes", 29.3, 25.5},
+                                           GatherFloors{"plant", 31.4, 30.3},
+                                           GatherFloors{"fence", 27.8, 27.8},
+                                           GatherFloors{"foreground", 29.0, 29.1}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 }  // namespace

@@ -19,7 +19,7 @@ layout(binding = 2) uniform sampler2D u_focus;
 layout(binding = 3) uniform sampler2D u_radius;     // Σ share·radius: far, near
 layout(binding = 4) uniform sampler2D u_nearReach;  // per tile, output pixels
 layout(std430, binding = 0) readonly buffer Taps {
-  vec4 taps[];  // offset on the unit shape (x, y), its gauge
+  vec4 taps[];  // offset on the unit shape (x, y), its gauge, the gauge of −offset
 };
 uniform int u_tapCount;
 uniform float u_ringSpacing;  // share of the radius between rings

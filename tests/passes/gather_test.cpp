@@ -4,40 +4,18 @@
 // tap pattern's shape and equal areas.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
-
-#include "gather/gather_taps.h"
+#include "coc_frames.h"
 #include "pass_harness.h"
+#include "shared/aperture_taps.h"
 
 namespace dof::test {
 namespace {
 
 constexpr int kW = 128, kH = 48, kRow = 24;
 
-// The share of a disc of radius r whose centre lies `d` inside a half-plane's edge (d < 0:
-// outside): the disc convolved with the edge, worked by hand.
-double discOverEdge(double d, double r) {
-  if (d >= r) return 1.0;
-  if (d <= -r) return 0.0;
-  const double a = std::abs(d);
-  const double cap =
-      (r * r * std::acos(a / r) - a * std::sqrt(r * r - a * a)) / (std::numbers::pi * r * r);
-  return d >= 0 ? 1.0 - cap : cap;
-}
-
-struct Frame {
-  ImageF color{kW, kH, std::vector<float>(size_t(kW) * kH * 4, 1.0f)};
-  ImageF coc{kW, kH, std::vector<float>(size_t(kW) * kH * 4, 0.0f)};
-
-  // Columns [x0, x1) of every row take this colour and CoC.
-  void columns(int x0, int x1, glm::vec3 c, float cocPx) {
-    for (int y = 0; y < kH; ++y)
-      for (int x = x0; x < x1; ++x) {
-        for (int i = 0; i < 3; ++i) color.at(x, y)[i] = c[i];
-        coc.at(x, y)[0] = cocPx;
-      }
-  }
+// A kW × kH frame.
+struct Frame : CocFrame {
+  Frame() : CocFrame{kW, kH} {}
 };
 
 struct Gathered {
@@ -154,6 +132,7 @@ TEST(GatherTaps, RingsFillTheShapeWithEqualAreas) {
     for (const GatherTap& t : taps) {
       mean += glm::dvec2(t.offset) / double(taps.size());
       EXPECT_NEAR(shapeNorm(t.offset, blades, rotation), t.gauge, 1e-5) << blades;
+      EXPECT_NEAR(shapeNorm(-t.offset, blades, rotation), t.mirrorGauge, 1e-5) << blades;
       outermost = std::max(outermost, double(t.gauge));
     }
     EXPECT_NEAR(mean.x, 0.0, 1e-3);  // centred: no drift of the blur

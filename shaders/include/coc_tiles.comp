@@ -1,5 +1,5 @@
 #version 450 core
-// gather, step 2: the largest far and near CoC radius of each 16-px tile of the output.
+// The largest far and near CoC radius of each 16-px tile (passes/shared/coc_tiles.h).
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(binding = 0) uniform sampler2D u_coc;
 layout(binding = 0, rg32f) uniform writeonly image2D u_tiles;

@@ -1,4 +1,4 @@
-#include "gather/gather_taps.h"
+#include "shared/aperture_taps.h"
 
 #include <cmath>
 #include <numbers>
@@ -19,17 +19,32 @@ double polygonRim(double theta, int blades, double firstVertex) {
 std::vector<GatherTap> gatherTaps(int rings, int blades, double rotationDeg) {
   const double firstVertex =
       (blades >= 3 ? std::numbers::pi / blades : 0.0) + rotationDeg * std::numbers::pi / 180.0;
-  std::vector<GatherTap> taps{{glm::vec2(0.0f), 0.0f}};
+  std::vector<GatherTap> taps{{glm::vec2(0.0f), 0.0f, 0.0f}};
   for (int ring = 1; ring <= rings; ++ring) {
     const int count = 8 * ring;
     const double rho = ring * ringSpacing(rings);
     for (int k = 0; k < count; ++k) {
       const double theta = 2.0 * std::numbers::pi * (k + 0.5 * (ring % 2)) / count;
       const double r = rho * polygonRim(theta, blades, firstVertex);
-      taps.push_back({glm::vec2(r * std::cos(theta), r * std::sin(theta)), float(rho)});
+      const double mirror = r / polygonRim(theta + std::numbers::pi, blades, firstVertex);
+      taps.push_back(
+          {glm::vec2(r * std::cos(theta), r * std::sin(theta)), float(rho), float(mirror)});
     }
   }
   return taps;
+}
+
+void ApertureTapBuffer::update(const Camera& camera) {
+  if (buffer_.id() && blades_ == camera.apertureBlades &&
+      rotationDeg_ == camera.apertureRotationDeg)
+    return;
+  blades_ = camera.apertureBlades;
+  rotationDeg_ = camera.apertureRotationDeg;
+  std::vector<glm::vec4> packed;
+  for (const GatherTap& t : gatherTaps(rings_, blades_, rotationDeg_))
+    packed.emplace_back(t.offset, t.gauge, t.mirrorGauge);
+  count_ = int(packed.size());
+  buffer_ = createBuffer(packed.size() * sizeof(glm::vec4), packed.data());
 }
 
 }  // namespace dof

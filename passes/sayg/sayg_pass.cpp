@@ -1,0 +1,107 @@
+// sayg: scatter as you gather (the introduction's method; Jimenez 2014, Call of Duty: Advanced
+// Warfare). One layer, no split into fields: each pixel gathers its neighbours within the
+// tile-dilated reach of any blur, and keeps a tap only where that tap's own CoC reaches back
+// (its bokeh's shape, its density 1 / (π r²)). Taps nearer than the pixel build the near
+// field's alpha explicitly and go over the rest; taps at or behind it count only within the
+// pixel's own CoC, so a sharp pixel keeps its colour. Taps follow the aperture's shape and read
+// the mip level as coarse as the rings are apart: a cost that does not grow with the blur.
+#include <algorithm>
+#include <cmath>
+
+#include "graph/registry.h"
+#include "shared/aperture_taps.h"
+#include "shared/coc_tiles.h"
+
+namespace dof {
+namespace {
+
+int uniform(GLuint program, const char* name) {
+  return glGetUniformLocation(program, name);
+}
+
+class SaygPass : public Pass {
+ public:
+  explicit SaygPass(const ParamValues& p) : taps_(p.getInt("rings")) {}
+
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::textureIn("color", Format::Any, "the sharp image (a pinhole render)"),
+            SlotDecl::textureIn("coc", Format::R32F, "signed CoC, from coc"),
+            SlotDecl::textureOut("color_out", Format::RGBA32F, "the depth-of-field image, linear")};
+  }
+
+  void execute(PassContext& ctx) override {
+    const glm::ivec2 size = ctx.outputSize();
+    taps_.update(ctx.camera());
+    ctx.report("taps", taps_.count());
+    prepareSources(size);
+    copySources(ctx, size);
+    CocTiles::report(ctx, tiles_.classify(ctx, ctx.resource("coc").id(), size, 0.5f));
+    tiles_.dilate(ctx, {1.0f, 1.0f});
+    ctx.report(kScratchBytesReport, double(sourceBytes_ + tiles_.bytes()));
+    gather(ctx, size);
+  }
+
+ private:
+  void prepareSources(glm::ivec2 size) {
+    if (size == size_ && color_.id()) return;
+    size_ = size;
+    const int levels = 1 + int(std::floor(std::log2(double(std::max(size.x, size.y)))));
+    color_ = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
+    coc_ = createTexture2D(GL_R16F, size.x, size.y, levels);
+    sourceBytes_ = size_t(size.x) * size.y * (8 + 2) * 4 / 3;  // a mip chain adds a third
+  }
+
+  // The sharp image and its CoC with mip levels, for taps as coarse as the rings are apart.
+  void copySources(PassContext& ctx, glm::ivec2 size) {
+    {
+      const RenderTarget target({color_.id(), coc_.id()}, 0, size.x, size.y);
+      const GLuint program = ctx.program({"include/fullscreen.vert", "sayg/copy_sources.frag"});
+      glUseProgram(program);
+      glBindTextureUnit(0, ctx.resource("color").id());
+      glBindTextureUnit(1, ctx.resource("coc").id());
+      drawFullscreenTriangle();
+    }
+    glGenerateTextureMipmap(color_.id());
+    glGenerateTextureMipmap(coc_.id());
+  }
+
+  void gather(PassContext& ctx, glm::ivec2 size) {
+    const RenderTarget target({ctx.resource("color_out").id()}, 0, size.x, size.y);
+    const GLuint program = ctx.program({"include/fullscreen.vert", "sayg/scatter_as_gather.frag"});
+    glProgramUniform1i(program, uniform(program, "u_tapCount"), taps_.count());
+    glProgramUniform1f(program, uniform(program, "u_ringSpacing"), ringSpacing(taps_.rings()));
+    glProgramUniform1i(program, uniform(program, "u_tilePx"), CocTiles::kTilePx);
+    glUseProgram(program);
+    glBindTextureUnit(0, color_.id());
+    glBindTextureUnit(1, coc_.id());
+    glBindTextureUnit(2, tiles_.reach());
+    glBindTextureUnit(3, ctx.resource("color").id());
+    glBindTextureUnit(4, ctx.resource("coc").id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, taps_.id());
+    drawFullscreenTriangle();
+  }
+
+  ApertureTapBuffer taps_;
+  CocTiles tiles_;
+  glm::ivec2 size_{0};
+  GlTexture color_, coc_;
+  size_t sourceBytes_ = 0;
+};
+
+PassType makeSaygPassType() {
+  return {.name = "sayg",
+          .doc =
+              "scatter as you gather: one layer, each tap kept where its own CoC reaches, "
+              "the near field's alpha built explicitly",
+          .params = {{.name = "rings",
+                      .type = ParamType::Int,
+                      .defaultValue = 3,
+                      .min = 1.0,
+                      .max = 8.0,
+                      .doc = "rings of taps: 1 + 4·rings·(rings + 1) taps (3: 49, 4: 81)"}},
+          .create = [](const ParamValues& p) { return std::make_unique<SaygPass>(p); }};
+}
+
+}  // namespace
+DOFGRAPH_REGISTER_PASS(makeSaygPassType);
+}  // namespace dof
