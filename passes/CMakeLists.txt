@@ -9,6 +9,8 @@ add_library(dofgraph_passes OBJECT
   gather/gather_pass.cpp
   forward/forward_pass.cpp
   image_splats/image_splats_pass.cpp
+  layered/layer_planes.cpp
+  layered/layered_pass.cpp
   normalize/normalize_pass.cpp
   occlusion/occlusion_pass.cpp
   ppll_build/ppll_build_pass.cpp

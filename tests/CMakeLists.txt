@@ -42,6 +42,7 @@ add_executable(dofgraph_tests
   passes/forward_test.cpp
   passes/gather_test.cpp
   passes/image_splats_test.cpp
+  passes/layered_test.cpp
   passes/normalize_test.cpp
   passes/occlusion_test.cpp
   passes/ppll_build_test.cpp

@@ -2,6 +2,7 @@
 // PPLL and gather against the accumulation reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -125,37 +126,41 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
   EXPECT_GT(ppll, single + 0.8);  // measured 28.83 against 27.65 dB (anti-aliased reference)
 }
 
-// gather_dof and sayg_dof against the same reference; floors about 1 dB under what each
-// measures at 192² (gather: cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB; sayg: 26.5,
-// 31.3, 28.8, 30.1). Everything in front of the focus (foreground) is where the near field's
-// own coverage matters most, the fence where what the bars hide has to be guessed.
+// gather_dof, sayg_dof and layered_dof against the same reference; floors about 1 dB under
+// what each measures at 192² (gather: cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB;
+// sayg: 26.5, 31.3, 28.8, 30.1; layered: 30.1, 31.9, 28.2, 30.7). Everything in front of the focus
+// (foreground) is where the near field's own coverage matters most, the fence where what the bars
+// hide has to be guessed.
 struct GatherFloors {
   const char* scene;
   double gatherDb;
   double saygDb;
+  double layeredDb;
 };
 
-class GatherAgainstReference : public ::testing::TestWithParam<GatherFloors> {};
+class GatherMethodsAgainstReference : public ::testing::TestWithParam<GatherFloors> {};
 
-TEST_P(GatherAgainstReference, StaysAboveItsPsnrFloor) {
+TEST_P(GatherMethodsAgainstReference, StaysAboveItsPsnrFloor) {
   const std::string scene = std::string("builtin:") + GetParam().scene;
   const ImageF reference = renderAt("accumulation.json", scene,
                                     {"accumulation.samples=256", "accumulation.progress=false"});
   const double gather = compareImages(renderAt("gather_dof.json", scene), reference).psnr;
   const double sayg = compareImages(renderAt("sayg_dof.json", scene), reference).psnr;
+  const double layered = compareImages(renderAt("layered_dof.json", scene), reference).psnr;
   const double pinhole = compareImages(renderAt("pinhole.json", scene), reference).psnr;
-  std::cout << scene << ": gather " << gather << " dB, sayg " << sayg << " dB, pinhole " << pinhole
-            << " dB\n";
+  std::cout << scene << ": gather " << gather << " dB, sayg " << sayg << " dB, layered " << layered
+            << " dB, pinhole " << pinhole << " dB\n";
   EXPECT_GT(gather, GetParam().gatherDb);
   EXPECT_GT(sayg, GetParam().saygDb);
-  EXPECT_GT(std::min(gather, sayg), pinhole + 5.0);
+  EXPECT_GT(layered, GetParam().layeredDb);
+  EXPECT_GT(std::min({gather, sayg, layered}), pinhole + 5.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherAgainstReference,
-                         ::testing::Values(GatherFloors{"cubes", 29.3, 25.5},
-                                           GatherFloors{"plant", 31.4, 30.3},
-                                           GatherFloors{"fence", 27.8, 27.8},
-                                           GatherFloors{"foreground", 29.0, 29.1}),
+INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherMethodsAgainstReference,
+                         ::testing::Values(GatherFloors{"cubes", 29.3, 25.5, 29.1},
+                                           GatherFloors{"plant", 31.4, 30.3, 30.9},
+                                           GatherFloors{"fence", 27.8, 27.8, 27.2},
+                                           GatherFloors{"foreground", 29.0, 29.1, 29.7}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 }  // namespace

@@ -77,6 +77,11 @@ inline GlTexture createTexture2D(GLenum internalFormat, int width, int height, i
   return GlTexture(id);
 }
 
+// A uniform's location in a program (−1 where the program has none of that name).
+inline GLint uniformLocation(GLuint program, const char* name) {
+  return glGetUniformLocation(program, name);
+}
+
 // Bilinear, clamped to the edge: reads a texture of another size without changing its own
 // filtering (graph textures are shared between passes).
 inline GlSampler createBilinearSampler() {

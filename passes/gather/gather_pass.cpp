@@ -16,10 +16,6 @@
 namespace dof {
 namespace {
 
-int uniform(GLuint program, const char* name) {
-  return glGetUniformLocation(program, name);
-}
-
 // The fields with their mip levels, at field resolution.
 struct GatherFields {
   glm::ivec2 size{0};
@@ -77,7 +73,7 @@ class GatherPass : public Pass {
           {fields_.far.id(), fields_.near.id(), fields_.focus.id(), fields_.radius.id()}, 0,
           fields_.size.x, fields_.size.y);
       const GLuint program = ctx.program({"include/fullscreen.vert", "gather/split_fields.frag"});
-      glProgramUniform1i(program, uniform(program, "u_block"), block_);
+      glProgramUniform1i(program, uniformLocation(program, "u_block"), block_);
       glUseProgram(program);
       glBindTextureUnit(0, ctx.resource("color").id());
       glBindTextureUnit(1, ctx.resource("coc").id());
@@ -94,10 +90,11 @@ class GatherPass : public Pass {
         {ctx.resource("far").id(), ctx.resource("near").id(), ctx.resource("hidden").id()}, 0,
         fields_.size.x, fields_.size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "gather/gather_fields.frag"});
-    glProgramUniform1i(program, uniform(program, "u_tapCount"), taps_.count());
-    glProgramUniform1f(program, uniform(program, "u_ringSpacing"), ringSpacing(taps_.rings()));
-    glProgramUniform1i(program, uniform(program, "u_block"), block_);
-    glProgramUniform1i(program, uniform(program, "u_tilePx"), CocTiles::kTilePx);
+    glProgramUniform1i(program, uniformLocation(program, "u_tapCount"), taps_.count());
+    glProgramUniform1f(program, uniformLocation(program, "u_ringSpacing"),
+                       ringSpacing(taps_.rings()));
+    glProgramUniform1i(program, uniformLocation(program, "u_block"), block_);
+    glProgramUniform1i(program, uniformLocation(program, "u_tilePx"), CocTiles::kTilePx);
     glUseProgram(program);
     glBindTextureUnit(0, fields_.far.id());
     glBindTextureUnit(1, fields_.near.id());
@@ -125,12 +122,7 @@ PassType makeGatherPassType() {
                       .choices = {"full", "half"},
                       .doc = "the fields' resolution: full, or half each way (a quarter of "
                              "the taps' cost)"},
-                     {.name = "rings",
-                      .type = ParamType::Int,
-                      .defaultValue = 3,
-                      .min = 1.0,
-                      .max = 8.0,
-                      .doc = "rings of taps: 1 + 4·rings·(rings + 1) taps (3: 49, 4: 81)"}},
+                     ringsParam()},
           .create = [](const ParamValues& p) { return std::make_unique<GatherPass>(p); }};
 }
 

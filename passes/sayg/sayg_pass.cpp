@@ -11,23 +11,16 @@
 #include "graph/registry.h"
 #include "shared/aperture_taps.h"
 #include "shared/coc_tiles.h"
+#include "shared/image_method_slots.h"
 
 namespace dof {
 namespace {
-
-int uniform(GLuint program, const char* name) {
-  return glGetUniformLocation(program, name);
-}
 
 class SaygPass : public Pass {
  public:
   explicit SaygPass(const ParamValues& p) : taps_(p.getInt("rings")) {}
 
-  std::vector<SlotDecl> slots() const override {
-    return {SlotDecl::textureIn("color", Format::Any, "the sharp image (a pinhole render)"),
-            SlotDecl::textureIn("coc", Format::R32F, "signed CoC, from coc"),
-            SlotDecl::textureOut("color_out", Format::RGBA32F, "the depth-of-field image, linear")};
-  }
+  std::vector<SlotDecl> slots() const override { return imageMethodSlots(); }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
@@ -68,9 +61,10 @@ class SaygPass : public Pass {
   void gather(PassContext& ctx, glm::ivec2 size) {
     const RenderTarget target({ctx.resource("color_out").id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "sayg/scatter_as_gather.frag"});
-    glProgramUniform1i(program, uniform(program, "u_tapCount"), taps_.count());
-    glProgramUniform1f(program, uniform(program, "u_ringSpacing"), ringSpacing(taps_.rings()));
-    glProgramUniform1i(program, uniform(program, "u_tilePx"), CocTiles::kTilePx);
+    glProgramUniform1i(program, uniformLocation(program, "u_tapCount"), taps_.count());
+    glProgramUniform1f(program, uniformLocation(program, "u_ringSpacing"),
+                       ringSpacing(taps_.rings()));
+    glProgramUniform1i(program, uniformLocation(program, "u_tilePx"), CocTiles::kTilePx);
     glUseProgram(program);
     glBindTextureUnit(0, color_.id());
     glBindTextureUnit(1, coc_.id());
@@ -93,12 +87,7 @@ PassType makeSaygPassType() {
           .doc =
               "scatter as you gather: one layer, each tap kept where its own CoC reaches, "
               "the near field's alpha built explicitly",
-          .params = {{.name = "rings",
-                      .type = ParamType::Int,
-                      .defaultValue = 3,
-                      .min = 1.0,
-                      .max = 8.0,
-                      .doc = "rings of taps: 1 + 4·rings·(rings + 1) taps (3: 49, 4: 81)"}},
+          .params = {ringsParam()},
           .create = [](const ParamValues& p) { return std::make_unique<SaygPass>(p); }};
 }
 

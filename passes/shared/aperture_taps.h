@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/gl.h"
+#include "graph/params.h"
 #include "lens/lens.h"
 
 namespace dof {
@@ -24,6 +25,16 @@ std::vector<GatherTap> gatherTaps(int rings, int blades, double rotationDeg);
 // The spacing between rings, as a share of the gather's radius: 1 / (rings + ½).
 inline float ringSpacing(int rings) {
   return 1.0f / (static_cast<float>(rings) + 0.5f);
+}
+
+// The "rings" parameter of a pass that gathers on these taps.
+inline ParamDecl ringsParam() {
+  return {.name = "rings",
+          .type = ParamType::Int,
+          .defaultValue = 3,
+          .min = 1.0,
+          .max = 8.0,
+          .doc = "rings of taps: 1 + 4·rings·(rings + 1) taps (3: 49, 4: 81)"};
 }
 
 // The taps as a shader storage buffer of vec4 (offset, gauge, mirror gauge), rebuilt when the

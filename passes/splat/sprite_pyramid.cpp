@@ -14,10 +14,6 @@ constexpr int kSumRows = 2;  // far, near
 constexpr int kKindNear = 2;
 constexpr size_t kCellBytes = 32;  // cellOffset in shaders/splat/pyramid.glsl
 
-int uniform(GLuint program, const char* name) {
-  return glGetUniformLocation(program, name);
-}
-
 }  // namespace
 
 int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
@@ -58,13 +54,15 @@ size_t SpritePyramid::bytes() const {
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
-  glProgramUniform1f(program, uniform(program, "u_spriteLimitPx"), limit_ > 0 ? limit_ : 1e30f);
-  glProgramUniform1i(program, uniform(program, "u_pyramidLevels"), levels_);
-  glProgramUniform1iv(program, uniform(program, "u_levelX"), kMaxLevels, levelX_.data());
-  glProgramUniform2iv(program, uniform(program, "u_levelSize"), kMaxLevels, &levelSize_[0].x);
-  glProgramUniform1i(program, uniform(program, "u_rowHeight"), rowHeight_);
-  glProgramUniform1i(program, uniform(program, "u_atlasWidth"), atlas_.x);
-  glProgramUniform1i(program, uniform(program, "u_detail"), detail_);
+  glProgramUniform1f(program, uniformLocation(program, "u_spriteLimitPx"),
+                     limit_ > 0 ? limit_ : 1e30f);
+  glProgramUniform1i(program, uniformLocation(program, "u_pyramidLevels"), levels_);
+  glProgramUniform1iv(program, uniformLocation(program, "u_levelX"), kMaxLevels, levelX_.data());
+  glProgramUniform2iv(program, uniformLocation(program, "u_levelSize"), kMaxLevels,
+                      &levelSize_[0].x);
+  glProgramUniform1i(program, uniformLocation(program, "u_rowHeight"), rowHeight_);
+  glProgramUniform1i(program, uniformLocation(program, "u_atlasWidth"), atlas_.x);
+  glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
 }
 
 void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer) {
@@ -90,7 +88,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount) {
   glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
   const GLuint program = ctx.program({"splat/gather_sources.comp"});
   setLayout(program);
-  glProgramUniform1ui(program, uniform(program, "u_splatCount"), splatCount);
+  glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
   glUseProgram(program);
@@ -113,10 +111,11 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   const GLuint program = ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
                                      row == 1 ? "#define LAYER_NEAR" : "#define LAYER_FAR");
   setLayout(program);
-  glProgramUniform1i(program, uniform(program, "u_level"), level);
-  glProgramUniform1i(program, uniform(program, "u_firstKind"), firstKind);
-  glProgramUniform2f(program, uniform(program, "u_viewport"), float(size.x), float(size.y));
-  glProgramUniform2f(program, uniform(program, "u_regionOrigin"), float(origin.x), float(origin.y));
+  glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
+  glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
+  glProgramUniform2f(program, uniformLocation(program, "u_viewport"), float(size.x), float(size.y));
+  glProgramUniform2f(program, uniformLocation(program, "u_regionOrigin"), float(origin.x),
+                     float(origin.y));
   glUseProgram(program);
   const GlVertexArray vao = createVertexArray();
   glBindVertexArray(vao.id());
@@ -130,7 +129,7 @@ void SpritePyramid::addInto(PassContext& ctx, GLuint target, int row) const {
   const RenderTarget framebuffer({target}, 0, image_.x, image_.y);
   const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"});
   setLayout(program);
-  glProgramUniform1i(program, uniform(program, "u_row"), row);
+  glProgramUniform1i(program, uniformLocation(program, "u_row"), row);
   glUseProgram(program);
   glBindTextureUnit(0, sums_.id());
   enableAdditiveBlending();
