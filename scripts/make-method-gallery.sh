@@ -47,10 +47,10 @@ case_() {
     psnr=$($exe compare "$scratch/$name-reference.pfm" "$scratch/$name-$g.pfm" |
       sed -n 's/^psnr=\([0-9.inf]*\).*/\1/p')
     printf ' ![%s](gallery/methods/%s-%s.png) |' "$g" "$name" "$g" >>"$page"
-    notes+="- ${g%_dof}: $psnr dB: \`dofgraph render graphs/$g.json $* --size $size\`"$'\n'
+    notes+="- ${g%_dof}: $psnr dB: \`dofgraph render graphs/$g.json $* --size $size --out $out/$name-$g.png\`"$'\n'
   done
-  printf '\n\n%s\nReference: `dofgraph render graphs/accumulation.json %s --set accumulation.samples=%s --size %s`\n\n' \
-    "$notes" "$*" "$samples" "$size" >>"$page"
+  printf '\n\n%s\nReference: `dofgraph render graphs/accumulation.json %s --set accumulation.samples=%s --size %s --out %s`\n\n' \
+    "$notes" "$*" "$samples" "$size" "$out/$name-reference.png" >>"$page"
 }
 
 graphs="gather_dof sayg_dof layered_dof"
