@@ -81,6 +81,11 @@ void addLensOptions(CLI::App& cmd, LensOptions& options) {
                  "planar depths in metres to give the CoC of (negative in front of the focus)")
       ->take_all();
   cmd.add_option("--width", options.width, "image width in pixels")->capture_default_str();
+  cmd.add_option("--height", options.height, "image height in pixels (default: the width)");
+  cmd.add_option("--scene", options.scenePath,
+                 "FILE.gltf|FILE.glb|builtin:NAME: the camera, focal length and focus a render of "
+                 "it would use");
+  cmd.add_option("--camera-index", options.cameraIndex, "which glTF camera to use");
 }
 
 namespace {
@@ -110,18 +115,36 @@ int printLens(const LensOptions& options) {
     applyOverride(file, o);
   }
   if (options.width < 1) throw InputError("--width must be at least 1");
-  Scene none;
-  const Camera camera =
-      resolveCamera(file.camera, none, {options.width, options.width}, file.where());
+  const int height = options.height ? options.height : options.width;
+  if (height < 1) throw InputError("--height must be at least 1");
+  // --scene, else the graph's own, else none: the lens alone.
+  const std::string sceneSpec =
+      options.scenePath.empty() ? file.scene.value_or("") : options.scenePath;
+  const Scene scene = sceneSpec.empty() ? Scene{} : loadScene(sceneSpec, {options.cameraIndex});
+  const Camera camera = resolveCamera(file.camera, scene, {options.width, height}, file.where());
   const Lens lens = Lens::of(camera, options.width);
   auto metres = [](double v) {
     return std::isinf(v) ? std::string("infinity") : formatNumber(v) + " m";
   };
+  auto point = [](glm::dvec3 v) {
+    return formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z);
+  };
+  if (!scene.name.empty())
+    std::cout << "scene               " << scene.name
+              << (scene.camera ? " (its camera " + std::to_string(options.cameraIndex) + ")"
+                               : std::string(" (framed: it has no camera)"))
+              << "\n"
+              << "position            " << point(camera.position) << "\n"
+              << "target              " << point(camera.target) << "\n";
   std::cout << std::setprecision(6) << "focal length        " << camera.focalLengthMm << " mm\n"
             << "f-number            " << camera.fNumber << "\n"
             << "aperture diameter   " << lens.A * 1e3 << " mm\n"
             << "sensor width        " << camera.sensorWidthMm << " mm (" << options.width
             << " px)\n"
+            << "vertical fov        "
+            << 2.0 * std::atan(std::tan(lens.horizontalFovRad() / 2.0) * height / options.width) *
+                   180.0 / 3.14159265358979
+            << " deg (" << height << " px)\n"
             << "horizontal fov      " << lens.horizontalFovRad() * 180.0 / 3.14159265358979
             << " deg\n"
             << "focus distance      " << metres(lens.zf) << "\n"

@@ -18,6 +18,9 @@ struct LensOptions {
   std::vector<std::string> overrides;
   std::vector<double> depths;
   int width = 512;
+  int height = 0;         // 0: as wide
+  std::string scenePath;  // optional: the camera a render of this scene would use
+  int cameraIndex = 0;
 };
 void addLensOptions(CLI::App& cmd, LensOptions& options);
 // dofgraph lens: field of view, aperture, hyperfocal distance, DOF limits, CoC per depth.

@@ -66,6 +66,7 @@ int render(const RenderRequest& request, const std::string& out, bool timings, b
   checkOutputPath(out);
   auto context = createHeadlessContext(verbose);
   Renderer renderer(request, *context);
+  if (verbose) std::cout << describeScene(renderer.scene());
   renderer.render(timings);
   const ImageF image = renderer.output();
   writeImage(out, image);
@@ -114,7 +115,8 @@ int main(int argc, char** argv) {
   render->add_option("--out", out, "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
       ->required();
   render->add_flag("--timings", timings, "per-pass times, memory and pass statistics");
-  render->add_flag("--verbose", verbose, "print GL_RENDERER, GL_VERSION and GL debug messages");
+  render->add_flag("--verbose", verbose,
+                   "print what the scene holds, GL_RENDERER, GL_VERSION and GL debug messages");
 
   auto* viewCmd = app.add_subcommand(
       "view", "show a graph file live in a window, following edits to it and its shaders");

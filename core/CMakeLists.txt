@@ -12,6 +12,9 @@ add_library(dofgraph_core STATIC
   scene/scene.cpp
   scene/scene_builtin.cpp
   scene/scene_gltf.cpp
+  scene/gltf_materials.cpp
+  scene/environment_light.cpp
+  scene/autofocus.cpp
   scene/view_settings.cpp
   graph/executor.cpp
   graph/graph.cpp

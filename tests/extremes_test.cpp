@@ -10,6 +10,7 @@
 #include "graph/renderer.h"
 #include "image/image_io.h"
 #include "image/metrics.h"
+#include "input_error.h"
 #include "lens/lens_uniforms.h"
 #include "pass_harness.h"
 #include "render_helpers.h"
@@ -270,20 +271,32 @@ TEST(Extremes, DegenerateScenesGiveAnEmptyPictureOrAClearError) {
           ASSERT_NEAR(image.at(x, y)[2], 0.3f, 5e-4f) << g.file;
         }
     }
-  // Zero-area and NaN/Inf triangles: dropped or harmless; the good triangle still draws.
-  std::vector<float> positions = {-1,       -1, -3, 1, -1, -3, 0, 1, -3,  // good
-                                  0,        0,  -2, 0, 0,  -2, 0, 0, -2,  // zero area
-                                  NAN,      0,  -2, 1, 0,  -2, 0, 1, -2,  // NaN
-                                  INFINITY, 0,  -2, 1, 0,  -2, 0, 1, -2};
-  std::ofstream(dir + "/tri.bin", std::ios::binary)
-      .write(reinterpret_cast<const char*>(positions.data()),
-             std::streamsize(positions.size() * 4));
-  std::ofstream(dir + "/tri.gltf") << R"({"asset": {"version": "2.0"},
-    "buffers": [{"uri": "tri.bin", "byteLength": 144}],
-    "bufferViews": [{"buffer": 0, "byteLength": 144}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 12, "type": "VEC3"}],
+  // A zero-area triangle is harmless: the good one still draws. A NaN or infinite position is
+  // the file's error, named by accessor and vertex (a NaN corner would poison the bounds).
+  auto writeTriangles = [&](const std::string& name, const std::vector<float>& positions) {
+    std::ofstream(dir + "/" + name + ".bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(positions.data()),
+               std::streamsize(positions.size() * 4));
+    const std::string bytes = std::to_string(positions.size() * 4);
+    std::ofstream(dir + "/" + name + ".gltf")
+        << R"({"asset": {"version": "2.0"}, "buffers": [{"uri": ")" << name
+        << R"(.bin", "byteLength": )" << bytes
+        << R"(}], "bufferViews": [{"buffer": 0, "byteLength": )" << bytes
+        << R"(}], "accessors": [{"bufferView": 0, "componentType": 5126, "count": )"
+        << positions.size() / 3 << R"(, "type": "VEC3"}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
     "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
+    return dir + "/" + name + ".gltf";
+  };
+  writeTriangles("tri", {-1, -1, -3, 1, -1, -3, 0, 1, -3,  // good
+                         0, 0, -2, 0, 0, -2, 0, 0, -2});   // zero area
+  const std::string nanFile =
+      writeTriangles("nan", {-1, -1, -3, 1, -1, -3, 0, 1, -3, NAN, 0, -2, 1, 0, -2, 0, 1, -2});
+  const std::string error = inputErrorOf([&] { loadScene(nanFile); });
+  EXPECT_NE(error.find("nan.gltf: accessor 0 (POSITION of mesh 0 primitive 0): vertex 3 is not "
+                       "finite"),
+            std::string::npos)
+      << error;
   const Scene s = loadScene(dir + "/tri.gltf");
   EXPECT_EQ(s.triangleCount(), 2u);  // the good one and the zero-area one
   for (const auto& g : dofGraphs()) {

@@ -26,7 +26,7 @@ TEST(GltfLoading, PottedPlantMaskedLeavesAndTextures) {
   EXPECT_EQ(s.triangleCount(), 69806u);
   bool masked = false;
   for (const auto& m : s.materials)
-    if (m.alphaMode == AlphaMode::Mask) masked = masked || m.baseColorTexture >= 0;
+    if (m.alphaMode == AlphaMode::Mask) masked = masked || m.baseColorTexture.present();
   EXPECT_TRUE(masked);
   for (const auto& img : s.images) EXPECT_GT(img.width, 0);
   EXPECT_FALSE(s.camera.has_value());
@@ -42,7 +42,7 @@ TEST(GltfLoading, BevyLightsAndEmissiveStrength) {
   EXPECT_EQ(s.triangleCount(), 10610u);
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_EQ(s.lights[0].type, Light::Type::Directional);
-  EXPECT_NEAR(s.lights[0].color.r, 6830.0f / (683.0f * 3.14159265f), 1e-3f);
+  EXPECT_NEAR(s.lights[0].color.r, 6830.0f / 683.0f, 1e-3f);  // lux over 683 lm/W: W/m²
   float strongest = 0.0f;
   for (const auto& m : s.materials)
     strongest = std::max(strongest, m.emissive.r + m.emissive.g + m.emissive.b);
@@ -158,6 +158,102 @@ TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
   const std::string error =
       inputErrorOf([&] { loadGltfSceneFromMemory(external, "external.gltf"); });
   EXPECT_NE(error.find("external.gltf: cannot load glTF"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace dof::test
+
+namespace dof::test {
+namespace {
+
+std::string corpusFile(const std::string& name) {
+  return readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/" + name);
+}
+
+std::string memoryLoadError(const std::string& name) {
+  return inputErrorOf([&] { loadGltfSceneFromMemory(corpusFile(name), name); });
+}
+
+TEST(GltfLoading, AnImageThatCannotBeReadIsAnErrorNotAWhiteTexture) {
+  // In memory the external file is refused; on disk it is absent: both name the image and URI.
+  EXPECT_NE(memoryLoadError("missing_image.gltf")
+                .find("missing_image.gltf: image 0 (uri \"missing.png\") could not be read"),
+            std::string::npos)
+      << memoryLoadError("missing_image.gltf");
+  const std::string dir = scratchDir("gltf-missing-image");
+  std::ofstream(dir + "/model.gltf") << corpusFile("missing_image.gltf");
+  const std::string onDisk = loadError(dir + "/model.gltf");
+  EXPECT_NE(onDisk.find("model.gltf: image 0 (uri \"missing.png\") could not be read"),
+            std::string::npos)
+      << onDisk;
+  const std::string undecodable = memoryLoadError("undecodable_image.gltf");
+  EXPECT_NE(undecodable.find("undecodable_image.gltf: cannot load glTF"), std::string::npos)
+      << undecodable;
+  EXPECT_NE(undecodable.find("image[0]"), std::string::npos) << undecodable;
+}
+
+TEST(GltfLoading, AnAccessorCountPastItsBufferViewIsCaughtBeforeAnyAllocation) {
+  // 10^9 VEC3 floats claimed in a 36-byte view: 12 GB, were they allocated first.
+  const std::string error = memoryLoadError("huge_accessor_count.gltf");
+  EXPECT_NE(error.find("huge_accessor_count.gltf: accessor 0 (POSITION of mesh 0 primitive 0): "
+                       "count 1000000000 × stride 12 bytes from byte 0 passes the end of "
+                       "bufferView 0 (36 bytes)"),
+            std::string::npos)
+      << error;
+}
+
+TEST(GltfLoading, AnIndexOutOfRangeAndANonFinitePositionAreNamed) {
+  EXPECT_NE(memoryLoadError("index_out_of_range.gltf")
+                .find("accessor 1 (indices of mesh 0 primitive 0): index 7 is past the vertex "
+                      "count (3)"),
+            std::string::npos)
+      << memoryLoadError("index_out_of_range.gltf");
+  EXPECT_NE(memoryLoadError("nonfinite_position.gltf")
+                .find("accessor 0 (POSITION of mesh 0 primitive 0): vertex 2 is not finite (inf)"),
+            std::string::npos)
+      << memoryLoadError("nonfinite_position.gltf");
+}
+
+TEST(GltfLoading, BlendTransmissionAndTextureTransformAreRead) {
+  const Scene s =
+      loadGltfSceneFromMemory(corpusFile("blend_transmission_transform.gltf"), "glass.gltf");
+  ASSERT_EQ(s.materials.size(), 2u);  // the file's and the default
+  const Material& m = s.materials[0];
+  EXPECT_EQ(m.alphaMode, AlphaMode::Blend);
+  EXPECT_FLOAT_EQ(m.baseColor.a, 0.3f);
+  EXPECT_FLOAT_EQ(m.transmission, 0.8f);
+  EXPECT_TRUE(m.translucent());
+  EXPECT_FLOAT_EQ(m.metallic, 1.0f);  // glTF's defaults where the file is silent
+  EXPECT_FLOAT_EQ(m.roughness, 1.0f);
+  // offset (0.5, 0), rotation 0.3, scale 2: uv (1, 0) → T·R·S → (0.5 + 2cos0.3, −2sin0.3).
+  const glm::vec3 uv = m.baseColorTexture.uvTransform * glm::vec3(1, 0, 1);
+  EXPECT_NEAR(uv.x, 0.5f + 2.0f * std::cos(0.3f), 1e-5f);
+  EXPECT_NEAR(uv.y, -2.0f * std::sin(0.3f), 1e-5f);
+  EXPECT_EQ(s.summary.approximatedExtensions,
+            std::vector<std::string>{"KHR_materials_transmission"});
+  const std::string summary = describeScene(s);
+  EXPECT_NE(summary.find("materials 2 (opaque 1, mask 0, blend 1, transmissive 1)"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("meshes 1, triangles 1, vertices 3"), std::string::npos) << summary;
+}
+
+TEST(GltfLoading, TheFramingBoxLeavesOutAGroundPlaneKilometresWide) {
+  // A cube of 2 m (1000 vertices on a grid) on a 2 km ground quad: the bounds reach 1 km out,
+  // the framing box stays within the cube.
+  Scene s;
+  auto add = [&](glm::vec3 p) { s.vertices.push_back({p, {0, 1, 0}, {0, 0}, {1, 0, 0, 1}}); };
+  for (int i = 0; i < 1000; ++i)
+    add({float(i % 10) * 0.2f - 1.0f, float(i / 10 % 10) * 0.2f, float(i / 100) * 0.2f - 1.0f});
+  for (glm::vec2 c : {glm::vec2(-1000, -1000), glm::vec2(1000, -1000), glm::vec2(1000, 1000),
+                      glm::vec2(-1000, 1000)})
+    add({c.x, 0.0f, c.y});
+  s.computeBounds();
+  EXPECT_FLOAT_EQ(s.boundsMin.x, -1000.0f);
+  EXPECT_GT(s.framingMin.x, -1.2f);
+  EXPECT_LT(s.framingMax.x, 1.2f);
+  EXPECT_LT(s.framingMin.x, -0.85f);  // widened back toward the cube's own extent
+  EXPECT_GT(s.framingMax.y, 1.6f);
 }
 
 }  // namespace

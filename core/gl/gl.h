@@ -2,6 +2,7 @@
 // OpenGL through libepoxy, and owning handles for the objects the project creates.
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <initializer_list>
 #include <utility>
 
@@ -65,6 +66,13 @@ using GlVertexArray = GlHandle<gldelete::vertexArray>;
 using GlProgram = GlHandle<gldelete::program>;
 using GlQuery = GlHandle<gldelete::query>;
 using GlSampler = GlHandle<gldelete::sampler>;
+
+// Levels of a full mip chain down to 1×1.
+inline int mipLevelCount(int width, int height) {
+  int levels = 1;
+  while ((std::max(width, height) >> levels) > 0) ++levels;
+  return levels;
+}
 
 inline GlTexture createTexture2D(GLenum internalFormat, int width, int height, int levels = 1) {
   GLuint id = 0;

@@ -24,7 +24,7 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
                : std::make_shared<const Scene>(loadScene(sceneSpec_, {request.cameraIndex}));
   camera_ = resolveCamera(graph_.file.camera, *scene_, request.size, graph_.file.where());
   const Background background = resolveBackground(graph_.file.background, graph_.file.where());
-  gpuScene_ = std::make_unique<GpuScene>(*scene_, background);
+  gpuScene_ = std::make_unique<GpuScene>(*scene_, background, shaders_);
   executor_ = std::make_unique<GraphExecutor>(graph_, *gpuScene_, shaders_, context.info());
 }
 

@@ -18,16 +18,17 @@ class GltfReader {
 
   [[noreturn]] void bad(const std::string& what) const { throw InputError(path_ + ": " + what); }
 
-  // Reads `count` elements of `components` floats, converting normalized integers.
-  std::vector<float> readFloats(int accessorIndex, int components) const {
+  // Reads `count` elements of `components` floats, converting normalized integers. `use` names
+  // what the accessor is for in messages ("POSITION of mesh 2").
+  std::vector<float> readFloats(int accessorIndex, int components, const std::string& use) const {
     const auto& acc = accessor(accessorIndex);
     if (componentsOf(acc.type) != components)
-      bad("accessor " + std::to_string(accessorIndex) + " has " +
-          std::to_string(componentsOf(acc.type)) + " components, expected " +
-          std::to_string(components));
-    std::vector<float> out(acc.count * static_cast<size_t>(components));
+      bad(named(accessorIndex, use) + " has " + std::to_string(componentsOf(acc.type)) +
+          " components, expected " + std::to_string(components));
     const size_t elemSize = componentBytes(acc, accessorIndex);
-    forEachElement(acc, elemSize * components, [&](size_t i, const unsigned char* p) {
+    const Elements elements = checkedElements(acc, accessorIndex, use, elemSize * components);
+    std::vector<float> out(acc.count * static_cast<size_t>(components));
+    elements.forEach([&](size_t i, const unsigned char* p) {
       for (int c = 0; c < components; ++c)
         out[i * components + c] =
             readComponent(p + c * elemSize, acc.componentType, acc.normalized);
@@ -35,12 +36,13 @@ class GltfReader {
     return out;
   }
 
-  std::vector<uint32_t> readIndices(int accessorIndex) const {
+  std::vector<uint32_t> readIndices(int accessorIndex, const std::string& use) const {
     const auto& acc = accessor(accessorIndex);
-    if (acc.type != TINYGLTF_TYPE_SCALAR) bad("index accessor is not scalar");
+    if (acc.type != TINYGLTF_TYPE_SCALAR) bad(named(accessorIndex, use) + " is not scalar");
     const size_t elemSize = componentBytes(acc, accessorIndex);
+    const Elements elements = checkedElements(acc, accessorIndex, use, elemSize);
     std::vector<uint32_t> out(acc.count);
-    forEachElement(acc, elemSize, [&](size_t i, const unsigned char* p) {
+    elements.forEach([&](size_t i, const unsigned char* p) {
       switch (acc.componentType) {
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
           out[i] = *p;
@@ -55,7 +57,7 @@ class GltfReader {
           std::memcpy(&out[i], p, 4);
           break;
         default:
-          bad("index accessor has a non-integer component type");
+          bad(named(accessorIndex, use) + " has a non-integer component type");
       }
     });
     return out;
@@ -122,24 +124,50 @@ class GltfReader {
     }
   }
 
-  // Visits each element's bytes after checking that the whole range lies inside the buffer:
-  // a truncated or lying file is an error, never a read past the end.
-  template <typename F>
-  void forEachElement(const tinygltf::Accessor& acc, size_t elemBytes, F&& visit) const {
+  struct Elements {
+    const unsigned char* first;
+    size_t stride;
+    size_t count;
+    template <typename F>
+    void forEach(F&& visit) const {
+      for (size_t i = 0; i < count; ++i) visit(i, first + i * stride);
+    }
+  };
+
+  static std::string named(int accessorIndex, const std::string& use) {
+    return "accessor " + std::to_string(accessorIndex) + " (" + use + ")";
+  }
+
+  // The accessor's elements, after checking that the whole range lies inside its buffer view
+  // and buffer, before anything is allocated for them: a count that lies (10^9 elements in a
+  // 36-byte view) is the file's error, found in microseconds, not after gigabytes are zeroed.
+  Elements checkedElements(const tinygltf::Accessor& acc, int accessorIndex, const std::string& use,
+                           size_t elemBytes) const {
     if (acc.bufferView < 0 || static_cast<size_t>(acc.bufferView) >= model_.bufferViews.size())
-      bad("accessor refers to a missing bufferView (sparse accessors are not supported)");
+      bad(named(accessorIndex, use) +
+          " refers to a missing bufferView (sparse accessors are not supported)");
     const auto& view = model_.bufferViews[acc.bufferView];
     if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model_.buffers.size())
-      bad("bufferView refers to a missing buffer");
+      bad("bufferView " + std::to_string(acc.bufferView) + " refers to a missing buffer");
     const auto& data = model_.buffers[view.buffer].data;
     const size_t stride = view.byteStride ? view.byteStride : elemBytes;
     const size_t start = view.byteOffset + acc.byteOffset;
-    if (acc.count == 0) return;
-    const size_t end = start + stride * (acc.count - 1) + elemBytes;
-    if (end > data.size() || end > view.byteOffset + view.byteLength || elemBytes == 0)
-      bad("accessor reads past the end of its buffer (" + std::to_string(end) + " > " +
-          std::to_string(data.size()) + " bytes): the .bin file is missing or truncated");
-    for (size_t i = 0; i < acc.count; ++i) visit(i, data.data() + start + i * stride);
+    if (acc.count == 0) return {nullptr, stride, 0};
+    const size_t viewEnd = view.byteOffset + view.byteLength;
+    // In long double so that count × stride cannot wrap for any count a file can state.
+    const long double end = static_cast<long double>(start) +
+                            static_cast<long double>(stride) * (acc.count - 1) +
+                            static_cast<long double>(elemBytes);
+    if (end > viewEnd)
+      bad(named(accessorIndex, use) + ": count " + std::to_string(acc.count) + " × stride " +
+          std::to_string(stride) + " bytes from byte " + std::to_string(start) +
+          " passes the end of bufferView " + std::to_string(acc.bufferView) + " (" +
+          std::to_string(viewEnd) + " bytes)");
+    if (end > data.size())
+      bad(named(accessorIndex, use) + " reads past the end of its buffer (" +
+          std::to_string(static_cast<size_t>(end)) + " > " + std::to_string(data.size()) +
+          " bytes): the .bin file is missing or truncated");
+    return {data.data() + start, stride, acc.count};
   }
 
   const tinygltf::Model& model_;

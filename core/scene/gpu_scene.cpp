@@ -1,5 +1,6 @@
 #include "scene/gpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -9,9 +10,11 @@ namespace dof {
 namespace {
 
 constexpr int kMaxLights = 8;
+constexpr int kBrdfTableSize = 32;
+constexpr int kTextureUnits[5] = {0, 1, 2, 6, 7};  // base, normal, emissive, metal-rough, occlusion
 
 GlTexture uploadRGBA8(int w, int h, const uint8_t* pixels, bool mipmaps, bool srgb = false) {
-  const int levels = mipmaps ? 1 + static_cast<int>(std::floor(std::log2(std::max(w, h)))) : 1;
+  const int levels = mipmaps ? mipLevelCount(w, h) : 1;
   GlTexture t = createTexture2D(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h, levels);
   glTextureSubImage2D(t.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   if (mipmaps) glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -22,7 +25,7 @@ GlTexture uploadRGBA8(int w, int h, const uint8_t* pixels, bool mipmaps, bool sr
 
 }  // namespace
 
-GpuScene::GpuScene(const Scene& scene, const Background& background)
+GpuScene::GpuScene(const Scene& scene, const Background& background, ShaderLibrary& shaders)
     : scene_(scene), background_(background) {
   GLuint vao = 0;
   glCreateVertexArrays(1, &vao);
@@ -46,10 +49,16 @@ GpuScene::GpuScene(const Scene& scene, const Background& background)
     if (image >= 0 && static_cast<size_t>(image) < uses.size()) uses[image] = true;
   };
   for (const Material& m : scene.materials) {
-    mark(asSrgb, m.baseColorTexture);
-    mark(asSrgb, m.emissiveTexture);
-    mark(asLinear, m.normalTexture);
+    mark(asSrgb, m.baseColorTexture.image);
+    mark(asSrgb, m.emissiveTexture.image);
+    mark(asLinear, m.normalTexture.image);
+    mark(asLinear, m.metallicRoughnessTexture.image);
+    mark(asLinear, m.occlusionTexture.image);
   }
+  for (const DrawRange& d : scene.draws)
+    if (scene.materials[d.material].translucent())
+      for (uint32_t t = 0; t < d.indexCount; t += 3)
+        translucentTriangles_.push_back({d.firstIndex + t, d.material});
   linearTextures_.resize(scene.images.size());
   srgbTextures_.resize(scene.images.size());
   for (size_t i = 0; i < scene.images.size(); ++i) {
@@ -65,7 +74,8 @@ GpuScene::GpuScene(const Scene& scene, const Background& background)
   flatNormal_ = uploadRGBA8(1, 1, flat, false);
   if (!background.environmentPath.empty()) {
     const ImageF env = readImage(background.environmentPath);
-    environment_ = createTexture2D(GL_RGBA32F, env.width, env.height);
+    environment_ =
+        createTexture2D(GL_RGBA32F, env.width, env.height, mipLevelCount(env.width, env.height));
     // ImageF is top-down; flip so v = 1 is the top of the sky in GL's bottom-up convention.
     std::vector<float> flipped(env.rgba.size());
     const size_t row = static_cast<size_t>(env.width) * 4;
@@ -73,10 +83,17 @@ GpuScene::GpuScene(const Scene& scene, const Background& background)
       std::copy_n(&env.rgba[static_cast<size_t>(env.height - 1 - y) * row], row, &flipped[y * row]);
     glTextureSubImage2D(environment_.id(), 0, 0, 0, env.width, env.height, GL_RGBA, GL_FLOAT,
                         flipped.data());
-    glTextureParameteri(environment_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(environment_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glGenerateTextureMipmap(environment_.id());
     glTextureParameteri(environment_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    environmentLight_ =
+        environmentLightFor(background.environmentPath, env, environment_.id(), shaders);
   }
+  static const std::vector<glm::vec2> table = splitSumBrdfTable(kBrdfTableSize);
+  brdfTable_ = createTexture2D(GL_RG32F, kBrdfTableSize, kBrdfTableSize);
+  glTextureSubImage2D(brdfTable_.id(), 0, 0, 0, kBrdfTableSize, kBrdfTableSize, GL_RG, GL_FLOAT,
+                      table.data());
+  glTextureParameteri(brdfTable_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(brdfTable_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 }
 
 void GpuScene::setViewUniforms(GLuint program, const ViewUniforms& view) const {
@@ -90,13 +107,23 @@ void GpuScene::setViewUniforms(GLuint program, const ViewUniforms& view) const {
   glProgramUniform3fv(program, loc("u_backgroundColor"), 1, glm::value_ptr(background_.color));
   const int count = std::min<int>(kMaxLights, static_cast<int>(scene_.lights.size()));
   glProgramUniform1i(program, loc("u_lightCount"), count);
+  glProgramUniform1i(program, loc("u_hasEnvironmentLight"), environmentLight_.specularLevels > 0);
+  glProgramUniform3fv(program, loc("u_irradianceSh"), 9,
+                      glm::value_ptr(environmentLight_.irradiance[0]));
+  glProgramUniform1f(program, loc("u_specularLevels"), float(environmentLight_.specularLevels));
   for (int i = 0; i < count; ++i) {
     const Light& l = scene_.lights[i];
     const std::string at = "u_lights[" + std::to_string(i) + "].";
-    glProgramUniform1i(program, loc((at + "type").c_str()), l.type == Light::Type::Point ? 1 : 0);
+    glProgramUniform1i(program, loc((at + "type").c_str()), static_cast<int>(l.type));
     glProgramUniform3fv(program, loc((at + "color").c_str()), 1, glm::value_ptr(l.color));
     glProgramUniform3fv(program, loc((at + "position").c_str()), 1, glm::value_ptr(l.position));
     glProgramUniform3fv(program, loc((at + "direction").c_str()), 1, glm::value_ptr(l.direction));
+    glProgramUniform1f(program, loc((at + "range").c_str()), l.range);
+    // The cone's smooth edge, as KHR_lights_punctual writes it.
+    const float cosOuter = std::cos(l.outerConeRad);
+    const float scale = 1.0f / std::max(1e-3f, std::cos(l.innerConeRad) - cosOuter);
+    glProgramUniform1f(program, loc((at + "spotScale").c_str()), scale);
+    glProgramUniform1f(program, loc((at + "spotOffset").c_str()), -cosOuter * scale);
   }
 }
 
@@ -104,44 +131,113 @@ const GpuScene::MaterialLocations& GpuScene::locations(GLuint program) const {
   auto it = locations_.find(program);
   if (it != locations_.end()) return it->second;
   auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-  return locations_[program] = {
-             loc("u_baseColor"),        loc("u_emissive"),          loc("u_unlit"),
-             loc("u_alphaMode"),        loc("u_alphaCutoff"),       loc("u_hasBaseTexture"),
-             loc("u_hasNormalTexture"), loc("u_hasEmissiveTexture")};
+  return locations_[program] = {loc("u_baseColor"),           loc("u_metallic"),
+                                loc("u_roughness"),           loc("u_normalScale"),
+                                loc("u_occlusionStrength"),   loc("u_emissive"),
+                                loc("u_transmission"),        loc("u_unlit"),
+                                loc("u_alphaMode"),           loc("u_alphaCutoff"),
+                                loc("u_hasBaseTexture"),      loc("u_hasNormalTexture"),
+                                loc("u_hasEmissiveTexture"),  loc("u_hasMetallicRoughnessTexture"),
+                                loc("u_hasOcclusionTexture"), loc("u_uvTransforms")};
 }
 
-GLuint GpuScene::textureOr(int image, bool srgb, GLuint fallback) const {
+GLuint GpuScene::textureOr(const TextureRef& texture, bool srgb, GLuint fallback) const {
   const std::vector<GlTexture>& textures = srgb ? srgbTextures_ : linearTextures_;
+  const int image = texture.image;
   if (image < 0 || static_cast<size_t>(image) >= textures.size() || !textures[image].id())
     return fallback;
   return textures[image].id();
 }
 
-void GpuScene::draw(GLuint program) const {
+void GpuScene::setMaterial(GLuint program, const Material& m) const {
+  const MaterialLocations& l = locations(program);
+  glProgramUniform4fv(program, l.baseColor, 1, glm::value_ptr(m.baseColor));
+  glProgramUniform1f(program, l.metallic, m.metallic);
+  glProgramUniform1f(program, l.roughness, m.roughness);
+  glProgramUniform1f(program, l.normalScale, m.normalScale);
+  glProgramUniform1f(program, l.occlusionStrength, m.occlusionStrength);
+  glProgramUniform3fv(program, l.emissive, 1, glm::value_ptr(m.emissive));
+  glProgramUniform1f(program, l.transmission, m.transmission);
+  glProgramUniform1i(program, l.unlit, m.unlit);
+  glProgramUniform1i(program, l.alphaMode, static_cast<int>(m.alphaMode));
+  glProgramUniform1f(program, l.alphaCutoff, m.alphaCutoff);
+  glProgramUniform1i(program, l.hasBase, m.baseColorTexture.present());
+  glProgramUniform1i(program, l.hasNormal, m.normalTexture.present());
+  glProgramUniform1i(program, l.hasEmissive, m.emissiveTexture.present());
+  glProgramUniform1i(program, l.hasMetallicRoughness, m.metallicRoughnessTexture.present());
+  glProgramUniform1i(program, l.hasOcclusion, m.occlusionTexture.present());
+  const TextureRef* refs[5] = {&m.baseColorTexture, &m.normalTexture, &m.emissiveTexture,
+                               &m.metallicRoughnessTexture, &m.occlusionTexture};
+  glm::mat3 transforms[5];
+  for (int i = 0; i < 5; ++i) transforms[i] = refs[i]->uvTransform;
+  glProgramUniformMatrix3fv(program, l.uvTransforms, 5, GL_FALSE, glm::value_ptr(transforms[0]));
+  const GLuint units[5] = {textureOr(m.baseColorTexture, true, white_.id()),
+                           textureOr(m.normalTexture, false, flatNormal_.id()),
+                           textureOr(m.emissiveTexture, true, white_.id()),
+                           textureOr(m.metallicRoughnessTexture, false, white_.id()),
+                           textureOr(m.occlusionTexture, false, white_.id())};
+  for (int i = 0; i < 5; ++i) glBindTextureUnit(kTextureUnits[i], units[i]);
+}
+
+void GpuScene::drawRange(uint32_t firstIndex, uint32_t indexCount, bool doubleSided) const {
+  if (doubleSided)
+    glDisable(GL_CULL_FACE);
+  else
+    glEnable(GL_CULL_FACE);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(static_cast<uintptr_t>(firstIndex) * 4));
+}
+
+void GpuScene::sortTranslucent(glm::vec3 eye) const {
+  const glm::vec3 centre = (scene_.boundsMin + scene_.boundsMax) * 0.5f;
+  if (sorted_ && glm::length(eye - sortedEye_) <= 0.05f * glm::length(centre - sortedEye_)) return;
+  std::vector<std::pair<float, size_t>> order(translucentTriangles_.size());
+  for (size_t t = 0; t < order.size(); ++t) {
+    const uint32_t* tri = &scene_.indices[translucentTriangles_[t].first];
+    const glm::vec3 c = scene_.vertices[tri[0]].position + scene_.vertices[tri[1]].position +
+                        scene_.vertices[tri[2]].position;
+    const glm::vec3 d = c / 3.0f - eye;
+    order[t] = {-glm::dot(d, d), t};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<uint32_t> indices;
+  indices.reserve(order.size() * 3);
+  sortedRuns_.clear();
+  for (const auto& [key, t] : order) {
+    const auto& [first, material] = translucentTriangles_[t];
+    if (sortedRuns_.empty() || sortedRuns_.back().material != material)
+      sortedRuns_.push_back({uint32_t(indices.size()), 0, material});
+    for (int k = 0; k < 3; ++k) indices.push_back(scene_.indices[first + k]);
+    sortedRuns_.back().indexCount += 3;
+  }
+  sortedIndices_ = createBuffer(indices.size() * sizeof(uint32_t), indices.data());
+  sortedEye_ = eye;
+  sorted_ = true;
+}
+
+void GpuScene::draw(GLuint program, Surfaces which, glm::vec3 eye) const {
   if (scene_.draws.empty()) return;
   glUseProgram(program);
   glBindVertexArray(vao_.id());
-  const MaterialLocations& l = locations(program);
-  for (const DrawRange& d : scene_.draws) {
-    const Material& m = scene_.materials[d.material];
-    glProgramUniform4fv(program, l.baseColor, 1, glm::value_ptr(m.baseColor));
-    glProgramUniform3fv(program, l.emissive, 1, glm::value_ptr(m.emissive));
-    glProgramUniform1i(program, l.unlit, m.unlit);
-    glProgramUniform1i(program, l.alphaMode, static_cast<int>(m.alphaMode));
-    glProgramUniform1f(program, l.alphaCutoff, m.alphaCutoff);
-    glProgramUniform1i(program, l.hasBase, m.baseColorTexture >= 0);
-    glProgramUniform1i(program, l.hasNormal, m.normalTexture >= 0);
-    glProgramUniform1i(program, l.hasEmissive, m.emissiveTexture >= 0);
-    const GLuint units[3] = {textureOr(m.baseColorTexture, true, white_.id()),
-                             textureOr(m.normalTexture, false, flatNormal_.id()),
-                             textureOr(m.emissiveTexture, true, white_.id())};
-    glBindTextures(0, 3, units);
-    if (m.doubleSided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(d.indexCount), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(static_cast<uintptr_t>(d.firstIndex) * 4));
+  glBindTextureUnit(
+      8, environmentLight_.specular.id() ? environmentLight_.specular.id() : white_.id());
+  glBindTextureUnit(9, brdfTable_.id());
+  if (which != Surfaces::Translucent)
+    for (const DrawRange& d : scene_.draws) {
+      const Material& m = scene_.materials[d.material];
+      if (which == Surfaces::Opaque && m.translucent()) continue;
+      setMaterial(program, m);
+      drawRange(d.firstIndex, d.indexCount, m.doubleSided);
+    }
+  if (which == Surfaces::Translucent && hasTranslucent()) {
+    sortTranslucent(eye);
+    glVertexArrayElementBuffer(vao_.id(), sortedIndices_.id());
+    for (const TranslucentRun& run : sortedRuns_) {
+      const Material& m = scene_.materials[run.material];
+      setMaterial(program, m);
+      drawRange(run.firstIndex, run.indexCount, m.doubleSided);
+    }
+    glVertexArrayElementBuffer(vao_.id(), indices_.id());
   }
   glDisable(GL_CULL_FACE);
   glBindVertexArray(0);

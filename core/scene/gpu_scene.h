@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "gl/gl.h"
+#include "gl/shader.h"
+#include "scene/environment_light.h"
 #include "scene/scene.h"
 #include "scene/view_settings.h"
 
@@ -21,21 +23,31 @@ struct ViewUniforms {
   float textureLodBias = 0.0f;
 };
 
+// Which surfaces a draw covers: depth-only passes draw the opaque ones (a glass does not hide
+// what is behind it), the pinhole render draws the translucent ones after them, far to near.
+enum class Surfaces { All, Opaque, Translucent };
+
 class GpuScene {
  public:
-  GpuScene(const Scene& scene, const Background& background);
+  // `shaders` pre-filters the environment, once per file for the process.
+  GpuScene(const Scene& scene, const Background& background, ShaderLibrary& shaders);
 
   const Scene& scene() const { return scene_; }
   const Background& background() const { return background_; }
   bool hasEnvironment() const { return environment_.id() != 0; }
   GLuint environmentTexture() const { return environment_.id(); }
 
-  // Sets the view, light and background uniforms a scene program reads
+  bool hasTranslucent() const { return !translucentTriangles_.empty(); }
+
+  // Sets the view, light, environment-light and background uniforms a scene program reads
   // (shaders/include/scene.glsl).
   void setViewUniforms(GLuint program, const ViewUniforms& view) const;
-  // Draws every triangle with its material's uniforms and textures (units 0 base colour,
-  // 1 normal, 2 emissive). Back faces are culled unless the material is double-sided.
-  void draw(GLuint program) const;
+  // Draws the surfaces asked for with their materials' uniforms and textures (units 0 base
+  // colour, 1 normal, 2 emissive, 6 metallic-roughness, 7 occlusion; 8 and 9 the environment's
+  // specular chain and the BRDF table). Back faces are culled unless the material is
+  // double-sided. Translucent triangles go far to near from `eye` (sorted again only when the
+  // eye has moved by more than a twentieth of its distance to them).
+  void draw(GLuint program, Surfaces which = Surfaces::All, glm::vec3 eye = glm::vec3(0)) const;
   // Fills the bound framebuffer's background with `program` (include/fullscreen.vert and
   // include/environment.frag): the environment at infinity where there is one (depth
   // untouched), else nothing: callers clear to color.
@@ -43,11 +55,20 @@ class GpuScene {
 
  private:
   struct MaterialLocations {
-    GLint baseColor, emissive, unlit, alphaMode, alphaCutoff, hasBase, hasNormal, hasEmissive;
+    GLint baseColor, metallic, roughness, normalScale, occlusionStrength, emissive, transmission,
+        unlit, alphaMode, alphaCutoff, hasBase, hasNormal, hasEmissive, hasMetallicRoughness,
+        hasOcclusion, uvTransforms;
+  };
+  struct TranslucentRun {
+    uint32_t firstIndex, indexCount;
+    int material;
   };
   const MaterialLocations& locations(GLuint program) const;
+  void setMaterial(GLuint program, const Material& m) const;
+  void drawRange(uint32_t firstIndex, uint32_t indexCount, bool doubleSided) const;
+  void sortTranslucent(glm::vec3 eye) const;
   // The image as the colour space its use wants (sRGB: base colour, emissive), or `fallback`.
-  GLuint textureOr(int image, bool srgb, GLuint fallback) const;
+  GLuint textureOr(const TextureRef& texture, bool srgb, GLuint fallback) const;
 
   const Scene& scene_;
   Background background_;
@@ -60,6 +81,15 @@ class GpuScene {
   GlTexture white_;
   GlTexture flatNormal_;
   GlTexture environment_;
+  EnvironmentLight environmentLight_;
+  GlTexture brdfTable_;
+  // Translucent triangles (first index of each, material), and the index buffer their
+  // far-to-near order is drawn from.
+  std::vector<std::pair<uint32_t, int>> translucentTriangles_;
+  mutable GlBuffer sortedIndices_;
+  mutable std::vector<TranslucentRun> sortedRuns_;
+  mutable glm::vec3 sortedEye_{0.0f};
+  mutable bool sorted_ = false;
   mutable std::map<GLuint, MaterialLocations> locations_;
 };
 

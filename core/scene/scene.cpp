@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -22,6 +23,57 @@ void Scene::computeBounds() {
   }
   boundsMin = any ? lo : glm::vec3(0.0f);
   boundsMax = any ? hi : glm::vec3(0.0f);
+  framingMin = boundsMin;
+  framingMax = boundsMax;
+  if (vertices.size() < 20) return;
+  // Widened by the share the percentiles leave out, so a model spread evenly keeps its extent.
+  std::vector<float> axis(vertices.size());
+  for (int a = 0; a < 3; ++a) {
+    for (size_t i = 0; i < vertices.size(); ++i) axis[i] = vertices[i].position[a];
+    auto at = [&](double q) {
+      auto nth = axis.begin() + static_cast<std::ptrdiff_t>(q * double(axis.size() - 1));
+      std::nth_element(axis.begin(), nth, axis.end());
+      return *nth;
+    };
+    const float p5 = at(0.05), p95 = at(0.95), margin = (p95 - p5) * (0.05f / 0.9f);
+    framingMin[a] = std::max(boundsMin[a], p5 - margin);
+    framingMax[a] = std::min(boundsMax[a], p95 + margin);
+  }
+}
+
+std::string describeScene(const Scene& scene) {
+  int byMode[3] = {0, 0, 0}, transmissive = 0;
+  for (const Material& m : scene.materials) {
+    ++byMode[static_cast<int>(m.alphaMode)];
+    transmissive += m.transmission > 0.0f;
+  }
+  int lights[3] = {0, 0, 0};
+  for (const Light& l : scene.lights) ++lights[static_cast<int>(l.type)];
+  auto vec = [](glm::vec3 v) {
+    return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ")";
+  };
+  const SceneSummary& s = scene.summary;
+  std::string out = "scene " + scene.name + ":\n";
+  out += "  meshes " + std::to_string(s.meshes) + ", triangles " +
+         std::to_string(scene.triangleCount()) + ", vertices " +
+         std::to_string(scene.vertices.size()) + "\n";
+  out += "  materials " + std::to_string(scene.materials.size()) + " (opaque " +
+         std::to_string(byMode[0]) + ", mask " + std::to_string(byMode[1]) + ", blend " +
+         std::to_string(byMode[2]) + ", transmissive " + std::to_string(transmissive) + ")\n";
+  out += "  textures " + std::to_string(s.textures) + ", images " +
+         std::to_string(scene.images.size()) + "\n";
+  out += "  lights " + std::to_string(scene.lights.size()) + " (directional " +
+         std::to_string(lights[0]) + ", point " + std::to_string(lights[1]) + ", spot " +
+         std::to_string(lights[2]) + ")\n";
+  out += "  cameras " + std::to_string(s.cameras) + (scene.camera ? " (one used)" : "") + "\n";
+  out += "  bounds " + vec(scene.boundsMin) + " to " + vec(scene.boundsMax) + ", framed " +
+         vec(scene.framingMin) + " to " + vec(scene.framingMax) + "\n";
+  out += "  extensions ignored: " +
+         (s.ignoredExtensions.empty() ? std::string("none") : join(s.ignoredExtensions, ", ")) +
+         "\n";
+  if (!s.approximatedExtensions.empty())
+    out += "  extensions approximated: " + join(s.approximatedExtensions, ", ") + "\n";
+  return out;
 }
 
 void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,

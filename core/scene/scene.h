@@ -25,16 +25,36 @@ struct ImageRGBA8 {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// A material's texture: the image and the KHR_texture_transform of its UVs.
+struct TextureRef {
+  int image = -1;               // index into Scene::images; -1: none
+  glm::mat3 uvTransform{1.0f};  // applied to TEXCOORD_0 (column-major, homogeneous 2D)
+  bool present() const { return image >= 0; }
+};
+
+// glTF's metallic-roughness material. The defaults are a plain dielectric (the built-in scenes'
+// surfaces); the glTF loader sets glTF's own defaults (metal, rough) where a file is silent.
 struct Material {
   glm::vec4 baseColor{1.0f};
-  int baseColorTexture = -1;  // index into Scene::images
-  int normalTexture = -1;
+  TextureRef baseColorTexture;
+  float metallic = 0.0f;
+  float roughness = 0.5f;
+  TextureRef metallicRoughnessTexture;  // roughness in G, metalness in B
+  TextureRef normalTexture;
+  float normalScale = 1.0f;
+  TextureRef occlusionTexture;  // R
+  float occlusionStrength = 1.0f;
   glm::vec3 emissive{0.0f};  // emissiveFactor × KHR_materials_emissive_strength
-  int emissiveTexture = -1;
+  TextureRef emissiveTexture;
+  // KHR_materials_transmission's factor, drawn as a thin-walled surface that lets this share of
+  // the light behind it through (tinted by the base colour); 0: opaque.
+  float transmission = 0.0f;
   bool unlit = false;
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
+  // Drawn see-through: an alpha-blended or transmissive material.
+  bool translucent() const { return alphaMode == AlphaMode::Blend || transmission > 0.0f; }
 };
 
 struct DrawRange {
@@ -43,11 +63,23 @@ struct DrawRange {
   int material = 0;
 };
 
+// KHR_lights_punctual in radiometric units (the file's lux and candela over 683 lm/W).
 struct Light {
-  enum class Type { Directional, Point } type = Type::Directional;
-  glm::vec3 color{1.0f};     // linear radiance scale: irradiance for directional lights,
-  glm::vec3 position{0.0f};  // intensity at 1 m for point lights
+  enum class Type { Directional, Point, Spot } type = Type::Directional;
+  glm::vec3 color{1.0f};     // irradiance (W/m²) for directional lights, intensity (W/sr) for
+  glm::vec3 position{0.0f};  // point and spot lights
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // direction the light travels
+  float range = 0.0f;                      // 0: unlimited
+  float innerConeRad = 0.0f, outerConeRad = 0.785398f;
+};
+
+// What a loaded file held, for `render --verbose` and the viewer's help.
+struct SceneSummary {
+  int meshes = 0;
+  int cameras = 0;
+  int textures = 0;
+  std::vector<std::string> ignoredExtensions;
+  std::vector<std::string> approximatedExtensions;
 };
 
 // Default member initializers throughout, so a designated initializer names only what it sets.
@@ -70,12 +102,21 @@ struct Scene {
   std::vector<ImageRGBA8> images;
   std::vector<Light> lights;
   std::optional<SceneCamera> camera;
+  SceneSummary summary;
   glm::vec3 boundsMin{0.0f};
   glm::vec3 boundsMax{0.0f};
+  // The box that frames what matters: the 5–95 % percentiles of the vertices along each axis,
+  // so that a ground plane kilometres wide does not shrink the model to a dot.
+  glm::vec3 framingMin{0.0f};
+  glm::vec3 framingMax{0.0f};
 
   size_t triangleCount() const { return indices.size() / 3; }
   void computeBounds();
 };
+
+// Meshes, triangles, materials by alpha mode, textures, lights, cameras, the bounds and the
+// extensions ignored, a line each.
+std::string describeScene(const Scene& scene);
 
 struct SceneLoadOptions {
   int cameraIndex = 0;

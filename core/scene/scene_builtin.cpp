@@ -18,7 +18,7 @@ class SceneBuilder {
   int material(glm::vec3 color, int texture = -1) {
     Material m;
     m.baseColor = glm::vec4(color, 1.0f);
-    m.baseColorTexture = texture;
+    m.baseColorTexture.image = texture;
     scene_.materials.push_back(m);
     return static_cast<int>(scene_.materials.size()) - 1;
   }
@@ -55,11 +55,13 @@ class SceneBuilder {
     }
   }
 
+  // `color`: the radiance a white Lambertian surface facing the light reflects (its irradiance
+  // over π).
   void directionalLight(glm::vec3 direction, glm::vec3 color) {
     Light l;
     l.type = Light::Type::Directional;
     l.direction = glm::normalize(direction);
-    l.color = color;
+    l.color = color * 3.14159265f;
     scene_.lights.push_back(l);
   }
 

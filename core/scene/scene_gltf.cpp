@@ -7,21 +7,30 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <iostream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_materials.h"
 #include "scene/scene.h"
 
 namespace dof {
 namespace {
 
-// glTF light intensities are photometric (lux, candela); the forward shading is in linear
-// units where 683 lm/W and the Lambert 1/π fold into one factor.
-constexpr float kPhotometricToLinear = 1.0f / (683.0f * 3.14159265f);
+// glTF light intensities are photometric (lux, candela); the shading is radiometric.
+constexpr float kLumensPerWatt = 683.0f;
 
 const std::set<std::string> kSupportedExtensions = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_texture_transform", "KHR_materials_transmission"};
+// Read, but drawn as an approximation that a user should hear of once.
+const std::map<std::string, std::string> kApproximatedExtensions = {
+    {"KHR_materials_transmission",
+     "drawn as thin-walled transmission: the light behind passes through by the factor, tinted "
+     "by the base colour, without refraction, roughness blur or volume"}};
 
 glm::dmat4 localTransform(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
@@ -60,11 +69,15 @@ class GltfFlattener {
                 const SceneLoadOptions& options)
       : model_(model), reader_(model, path), path_(path), options_(options) {}
 
+  // Printed once the whole file has loaded: an error stands alone, never after warnings.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   Scene run() {
     scene_.name = path_;
     checkExtensions();
-    for (const auto& image : model_.images) scene_.images.push_back(convertImage(image));
-    for (const auto& m : model_.materials) scene_.materials.push_back(convertMaterial(m));
+    for (size_t i = 0; i < model_.images.size(); ++i) addImage(static_cast<int>(i));
+    for (size_t i = 0; i < model_.materials.size(); ++i)
+      scene_.materials.push_back(convertGltfMaterial(model_, int(i), reader_, warnings_));
     scene_.materials.push_back(Material{});  // the default, for primitives without one
     const int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
     if (!model_.scenes.empty()) {
@@ -76,6 +89,8 @@ class GltfFlattener {
       reader_.bad("--camera-index " + std::to_string(options_.cameraIndex) + " but the file has " +
                   std::to_string(camerasSeen_) + " camera node(s)");
     if (scene_.lights.empty()) addKeyLight();
+    scene_.summary.cameras = camerasSeen_;
+    scene_.summary.textures = static_cast<int>(model_.textures.size());
     scene_.computeBounds();
     return std::move(scene_);
   }
@@ -85,38 +100,31 @@ class GltfFlattener {
     for (const auto& ext : model_.extensionsRequired)
       if (!kSupportedExtensions.count(ext))
         reader_.bad("required extension " + ext + " is not supported (supported: " +
-                    "KHR_lights_punctual, KHR_materials_emissive_strength, KHR_materials_unlit)");
-    for (const auto& ext : model_.extensionsUsed)
-      if (!kSupportedExtensions.count(ext))
-        std::cerr << "warning: " << path_ << ": optional extension " << ext << " is ignored\n";
+                    join({kSupportedExtensions.begin(), kSupportedExtensions.end()}, ", ") + ")");
+    for (const auto& ext : model_.extensionsUsed) {
+      if (!kSupportedExtensions.count(ext)) {
+        warnings_.push_back("optional extension " + ext + " is ignored");
+        scene_.summary.ignoredExtensions.push_back(ext);
+      }
+      if (auto it = kApproximatedExtensions.find(ext); it != kApproximatedExtensions.end()) {
+        warnings_.push_back(ext + " is " + it->second);
+        scene_.summary.approximatedExtensions.push_back(ext);
+      }
+    }
   }
 
-  int textureImage(int textureIndex) const {
-    if (textureIndex < 0 || static_cast<size_t>(textureIndex) >= model_.textures.size()) return -1;
-    const int source = model_.textures[textureIndex].source;
-    if (source < 0 || static_cast<size_t>(source) >= scene_.images.size()) return -1;
-    return scene_.images[source].pixels.empty() ? -1 : source;
-  }
-
-  Material convertMaterial(const tinygltf::Material& m) const {
-    Material out;
-    const auto& pbr = m.pbrMetallicRoughness;
-    if (pbr.baseColorFactor.size() == 4)
-      out.baseColor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-    out.baseColorTexture = textureImage(pbr.baseColorTexture.index);
-    out.normalTexture = textureImage(m.normalTexture.index);
-    out.emissiveTexture = textureImage(m.emissiveTexture.index);
-    if (m.emissiveFactor.size() == 3)
-      out.emissive = glm::vec3(glm::make_vec3(m.emissiveFactor.data()));
-    if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
-      if (it->second.Has("emissiveStrength"))
-        out.emissive *= static_cast<float>(it->second.Get("emissiveStrength").GetNumberAsDouble());
-    out.unlit = m.extensions.count("KHR_materials_unlit") > 0;
-    if (m.alphaMode == "MASK") out.alphaMode = AlphaMode::Mask;
-    if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
-    out.alphaCutoff = static_cast<float>(m.alphaCutoff);
-    out.doubleSided = m.doubleSided;
-    return out;
+  // An image that cannot be read or decoded would draw as white: the file's error, never a
+  // silent substitute (tinygltf only warns, and keeps the image empty).
+  void addImage(int index) {
+    const tinygltf::Image& image = model_.images[index];
+    ImageRGBA8 converted = convertImage(image);
+    if (converted.pixels.empty())
+      reader_.bad("image " + std::to_string(index) +
+                  (image.uri.empty() || image.uri.rfind("data:", 0) == 0
+                       ? std::string(" (embedded)")
+                       : " (uri \"" + image.uri + "\")") +
+                  " could not be read or decoded: a missing file, a bad URI or not a PNG/JPEG");
+    scene_.images.push_back(std::move(converted));
   }
 
   void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
@@ -125,6 +133,7 @@ class GltfFlattener {
     const auto& node = model_.nodes[nodeIndex];
     const glm::dmat4 world = parent * localTransform(node);
     if (node.mesh >= 0) addMesh(node.mesh, world);
+    scene_.summary.meshes += node.mesh >= 0;
     if (node.camera >= 0) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end())
       addLight(it->second.Get("light").GetNumberAsInt(), world);
@@ -137,21 +146,29 @@ class GltfFlattener {
     const glm::mat4 toWorld(world);
     const glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(toWorld)));
     const bool mirrored = glm::determinant(glm::mat3(toWorld)) < 0.0f;
-    for (const auto& prim : model_.meshes[meshIndex].primitives) {
+    const auto& primitives = model_.meshes[meshIndex].primitives;
+    for (size_t p = 0; p < primitives.size(); ++p) {
+      const auto& prim = primitives[p];
+      const std::string of =
+          " of mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
       if (prim.mode != TINYGLTF_MODE_TRIANGLES) {
-        std::cerr << "warning: " << path_ << ": a primitive that is not triangles is skipped\n";
+        warnings_.push_back("primitive" + of.substr(3) + " is not triangles: skipped");
         continue;
       }
       auto pos = prim.attributes.find("POSITION");
-      if (pos == prim.attributes.end()) reader_.bad("a primitive has no POSITION");
-      const auto positions = reader_.readFloats(pos->second, 3);
+      if (pos == prim.attributes.end())
+        reader_.bad("primitive" + of.substr(3) + " has no POSITION");
+      const auto positions = reader_.readFloats(pos->second, 3, "POSITION" + of);
+      checkFinite(positions, pos->second, of);
       const size_t count = positions.size() / 3;
       auto optional = [&](const char* name, int comps) {
         auto it = prim.attributes.find(name);
-        std::vector<float> v = it == prim.attributes.end() ? std::vector<float>{}
-                                                           : reader_.readFloats(it->second, comps);
+        std::vector<float> v = it == prim.attributes.end()
+                                   ? std::vector<float>{}
+                                   : reader_.readFloats(it->second, comps, name + of);
         if (!v.empty() && v.size() != count * comps)
-          reader_.bad(std::string("attribute ") + name + " has a different count from POSITION");
+          reader_.bad(std::string("attribute ") + name + of +
+                      " has a different count from POSITION");
         return v;
       };
       const auto normals = optional("NORMAL", 3);
@@ -160,7 +177,7 @@ class GltfFlattener {
 
       std::vector<uint32_t> indices;
       if (prim.indices >= 0) {
-        indices = reader_.readIndices(prim.indices);
+        indices = reader_.readIndices(prim.indices, "indices" + of);
       } else {
         indices.resize(count);
         for (size_t i = 0; i < count; ++i) indices[i] = static_cast<uint32_t>(i);
@@ -168,7 +185,9 @@ class GltfFlattener {
       indices.resize(indices.size() / 3 * 3);
       for (uint32_t i : indices)
         if (i >= count)
-          reader_.bad("an index (" + std::to_string(i) + ") is past the vertex count");
+          reader_.bad("accessor " + std::to_string(prim.indices) + " (indices" + of + "): index " +
+                      std::to_string(i) + " is past the vertex count (" + std::to_string(count) +
+                      ")");
       if (mirrored)
         for (size_t t = 0; t < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
 
@@ -193,24 +212,8 @@ class GltfFlattener {
         }
         scene_.vertices.push_back(v);
       }
-      // A triangle with a NaN or infinite corner has no place in the picture: drop it, say so.
       const uint32_t first = static_cast<uint32_t>(scene_.indices.size());
-      size_t dropped = 0;
-      for (size_t t = 0; t < indices.size(); t += 3) {
-        bool finite = true;
-        for (int k = 0; k < 3; ++k) {
-          const glm::vec3& p = scene_.vertices[base + indices[t + k]].position;
-          finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-        }
-        if (!finite) {
-          ++dropped;
-          continue;
-        }
-        for (int k = 0; k < 3; ++k) scene_.indices.push_back(base + indices[t + k]);
-      }
-      if (dropped)
-        std::cerr << "warning: " << path_ << ": " << dropped
-                  << " triangle(s) with non-finite vertex positions dropped\n";
+      for (uint32_t i : indices) scene_.indices.push_back(base + i);
       if (tangents.empty() && !uvs.empty())
         generateTangents(scene_.vertices, {scene_.indices.begin() + first, scene_.indices.end()},
                          base);
@@ -220,6 +223,17 @@ class GltfFlattener {
       scene_.draws.push_back(
           {first, static_cast<uint32_t>(scene_.indices.size()) - first, material});
     }
+  }
+
+  // A NaN or infinite position is a broken file (an exporter's bug or a corrupted .bin), and
+  // would poison the bounds, the framing and every pixel it covers.
+  void checkFinite(const std::vector<float>& positions, int accessorIndex,
+                   const std::string& of) const {
+    for (size_t i = 0; i < positions.size(); ++i)
+      if (!std::isfinite(positions[i]))
+        reader_.bad("accessor " + std::to_string(accessorIndex) + " (POSITION" + of + "): vertex " +
+                    std::to_string(i / 3) + " is not finite (" + std::to_string(positions[i]) +
+                    ")");
   }
 
   void addCamera(int cameraIndex, const glm::dmat4& world) {
@@ -246,7 +260,7 @@ class GltfFlattener {
     Light key;
     key.type = Light::Type::Directional;
     key.direction = glm::normalize(glm::vec3(0.4f, -0.7f, -0.6f));
-    key.color = glm::vec3(1.5f);
+    key.color = glm::vec3(1.5f * 3.14159265f);  // a white surface facing it: radiance 1.5
     scene_.lights.push_back(key);
   }
 
@@ -257,16 +271,21 @@ class GltfFlattener {
     Light light;
     const glm::vec3 color =
         l.color.size() == 3 ? glm::vec3(glm::make_vec3(l.color.data())) : glm::vec3(1.0f);
-    light.color = color * static_cast<float>(l.intensity) * kPhotometricToLinear;
+    light.color = color * static_cast<float>(l.intensity) / kLumensPerWatt;
+    light.range = static_cast<float>(l.range);
     light.position = glm::vec3(world * glm::dvec4(0, 0, 0, 1));
     light.direction = glm::normalize(glm::vec3(world * glm::dvec4(0, 0, -1, 0)));
     if (l.type == "directional") {
       light.type = Light::Type::Directional;
     } else if (l.type == "point") {
       light.type = Light::Type::Point;
+    } else if (l.type == "spot") {
+      light.type = Light::Type::Spot;
+      light.innerConeRad = static_cast<float>(l.spot.innerConeAngle);
+      light.outerConeRad = static_cast<float>(l.spot.outerConeAngle);
     } else {
-      std::cerr << "warning: " << path_ << ": " << l.type << " light treated as a point light\n";
-      light.type = Light::Type::Point;
+      reader_.bad("KHR_lights_punctual light " + std::to_string(lightIndex) + " has type \"" +
+                  l.type + "\" (directional, point or spot)");
     }
     scene_.lights.push_back(light);
   }
@@ -276,6 +295,7 @@ class GltfFlattener {
   const std::string& path_;
   SceneLoadOptions options_;
   Scene scene_;
+  std::vector<std::string> warnings_;
   int camerasSeen_ = 0;
 };
 
@@ -295,6 +315,18 @@ bool refuseRead(std::vector<unsigned char>*, std::string* err, const std::string
 std::string sameName(const std::string& path, void*) {
   return path;
 }
+
+// tinygltf's warnings and the flattener's, each on its own line, once the file has loaded.
+Scene flatten(const tinygltf::Model& model, const std::string& tinygltfWarnings,
+              const std::string& name, const SceneLoadOptions& options) {
+  GltfFlattener flattener(model, name, options);
+  Scene scene = flattener.run();
+  std::istringstream lines(tinygltfWarnings);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) std::cerr << "warning: " << name << ": " << line << "\n";
+  for (const auto& w : flattener.warnings()) std::cerr << "warning: " << name << ": " << w << "\n";
+  return scene;
+}
 }  // namespace
 
 Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
@@ -305,7 +337,7 @@ Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   throwIfFailed(ok, err, path);
-  return GltfFlattener(model, path, options).run();
+  return flatten(model, warn, path, options);
 }
 
 Scene loadGltfSceneFromMemory(const std::string& bytes, const std::string& name,
@@ -327,7 +359,7 @@ Scene loadGltfSceneFromMemory(const std::string& bytes, const std::string& name,
              : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
                                           "");
   throwIfFailed(ok, err, name);
-  return GltfFlattener(model, name, options).run();
+  return flatten(model, warn, name, options);
 }
 
 }  // namespace dof

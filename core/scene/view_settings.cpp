@@ -4,9 +4,13 @@
 #include <filesystem>
 
 #include "base/text.h"
+#include "scene/autofocus.h"
 
 namespace dof {
 namespace {
+
+// From the front, a little to the right and above: the framing's direction from its target.
+const glm::dvec3 kThreeQuarterView{0.55, 0.45, 1.0};
 
 const std::vector<std::string> kCameraFields = {"position",
                                                 "target",
@@ -15,6 +19,7 @@ const std::vector<std::string> kCameraFields = {"position",
                                                 "sensor_width_mm",
                                                 "f_number",
                                                 "focus_distance_m",
+                                                "focus",
                                                 "near",
                                                 "far",
                                                 "aperture_blades",
@@ -93,6 +98,36 @@ LinearCoc resolveLinearCoc(const BlockReader& r, double focusM) {
   return l;
 }
 
+// The focus: focus_distance_m where given; else the scene's own (a built-in scene's); else what
+// the ray through `focus` (a pixel, or "auto": the centre) meets, the camera's target distance
+// where that ray sees only sky. A pixel the user names that sees only sky is their mistake.
+double resolveFocus(const BlockReader& r, const nlohmann::json& block, const Scene& scene,
+                    const Camera& c, glm::ivec2 size, double targetDistance) {
+  if (r.has("focus") && r.has("focus_distance_m"))
+    fail(r.at("focus"), "give focus or focus_distance_m, not both");
+  if (r.has("focus_distance_m")) return r.number("focus_distance_m", 0.0, 0.0, true);
+  glm::dvec2 pixel = glm::dvec2(size) * 0.5;
+  if (r.has("focus")) {
+    const auto& v = block["focus"];
+    const bool isPixel = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
+    if (!(v == "auto") && !isPixel)
+      fail(r.at("focus"), "expected \"auto\" or a pixel [x, y], got " + v.dump());
+    if (isPixel) {
+      pixel = glm::dvec2(v[0].get<double>(), v[1].get<double>()) + 0.5;
+      if (!(pixel.x > 0 && pixel.x < size.x && pixel.y > 0 && pixel.y < size.y))
+        fail(r.at("focus"), "pixel " + v.dump() + " is outside the " + std::to_string(size.x) +
+                                "x" + std::to_string(size.y) + " image");
+    }
+  } else if (scene.camera && scene.camera->focusDistanceM) {
+    return *scene.camera->focusDistanceM;
+  }
+  if (const auto depth = autofocusDepth(scene, c, size, pixel)) return *depth;
+  if (r.has("focus") && block["focus"].is_array())
+    fail(r.at("focus"), "the ray through pixel " + block["focus"].dump() +
+                            " meets nothing (sky): give focus_distance_m");
+  return targetDistance;
+}
+
 }  // namespace
 
 Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2 size,
@@ -102,8 +137,19 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
   Camera c;
   const double aspect = static_cast<double>(size.x) / size.y;
 
-  // Placement: the scene's camera, else a framing of the bounds from +z.
-  const glm::dvec3 lo(scene.boundsMin), hi(scene.boundsMax);
+  // The lens first: the framing below fits the field of view.
+  c.sensorWidthMm = r.number("sensor_width_mm", c.sensorWidthMm, 0.0, true);
+  if (!r.has("focal_length_mm") && scene.camera && scene.camera->yfovRad) {
+    // Sensor height is sensor width / aspect; f follows from the vertical field of view.
+    c.focalLengthMm = (c.sensorWidthMm / aspect) / (2.0 * std::tan(*scene.camera->yfovRad / 2.0));
+  }
+  c.focalLengthMm = r.number("focal_length_mm", c.focalLengthMm, 0.0, true);
+  c.fNumber = r.number("f_number", c.fNumber, 0.0, true);
+
+  // Placement: the scene's camera, else a three-quarter view from above of what matters (the
+  // framing box leaves out a ground plane kilometres wide), the box's sphere filling the
+  // narrower field of view.
+  const glm::dvec3 lo(scene.framingMin), hi(scene.framingMax);
   const glm::dvec3 center = (lo + hi) * 0.5;
   const double radius = std::max(glm::length(hi - lo) * 0.5, 1e-3);
   if (scene.camera) {
@@ -111,8 +157,10 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
     c.target = scene.camera->target;
     c.up = scene.camera->up;
   } else {
+    const double halfFov =
+        std::atan(c.sensorWidthMm / (2.0 * c.focalLengthMm) / std::max(1.0, aspect));
     c.target = center;
-    c.position = center + glm::dvec3(0.0, 0.35 * radius, 2.4 * radius);
+    c.position = center + glm::normalize(kThreeQuarterView) * (radius / std::sin(halfFov));
   }
   c.position = r.vec3("position", c.position);
   c.target = r.vec3("target", c.target);
@@ -122,30 +170,23 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
   if (glm::length(glm::cross(forward, c.up)) < 1e-12 * glm::length(forward))
     fail(r.at("up"), "is parallel to the view direction");
 
-  c.sensorWidthMm = r.number("sensor_width_mm", c.sensorWidthMm, 0.0, true);
-  if (!r.has("focal_length_mm") && scene.camera && scene.camera->yfovRad) {
-    // Sensor height is sensor width / aspect; f follows from the vertical field of view.
-    c.focalLengthMm = (c.sensorWidthMm / aspect) / (2.0 * std::tan(*scene.camera->yfovRad / 2.0));
-  }
-  c.focalLengthMm = r.number("focal_length_mm", c.focalLengthMm, 0.0, true);
-  c.fNumber = r.number("f_number", c.fNumber, 0.0, true);
-
-  double fallbackFocus = glm::length(forward);
-  if (scene.camera && scene.camera->focusDistanceM) fallbackFocus = *scene.camera->focusDistanceM;
-  c.focusDistanceM = r.number("focus_distance_m", fallbackFocus, 0.0, true);
-
   double nearFallback = c.nearM, farFallback = c.farM;
   if (scene.camera && scene.camera->nearM) nearFallback = *scene.camera->nearM;
   if (scene.camera && scene.camera->farM) farFallback = *scene.camera->farM;
   if (!scene.camera) {
+    // Near from what is framed, far to the whole scene (the ground plane's far edge too).
     const double distance = glm::length(c.position - center);
+    const glm::dvec3 allLo(scene.boundsMin), allHi(scene.boundsMax);
+    const double reach =
+        glm::length(c.position - (allLo + allHi) * 0.5) + glm::length(allHi - allLo) * 0.5;
     nearFallback = std::max(1e-3, (distance - radius) * 0.1);
-    farFallback = std::max(nearFallback * 10.0, (distance + radius) * 4.0);
+    farFallback = std::max(nearFallback * 10.0, reach * 1.5);
   }
   c.nearM = r.number("near", nearFallback, 0.0, true);
   c.farM = r.number("far", std::max(farFallback, c.nearM * 2.0), 0.0, true);
   if (!(c.farM > c.nearM))
     fail(r.at("far"), "must be greater than near (" + formatNumber(c.nearM) + ")");
+  c.focusDistanceM = resolveFocus(r, block, scene, c, size, glm::length(forward));
 
   const double blades = r.number("aperture_blades", c.apertureBlades, 0.0, false);
   if (blades != std::floor(blades) || blades == 1 || blades == 2 || blades > 64)

@@ -25,7 +25,7 @@ class DepthPass : public Pass {
     glDepthFunc(GL_GREATER);
     const GLuint program = ctx.program({"include/scene.vert", "depth/linear_depth.frag"});
     ctx.scene().setViewUniforms(program, viewUniformsFor(ctx.camera(), size));
-    ctx.scene().draw(program);
+    ctx.scene().draw(program, Surfaces::Opaque);  // a glass hides nothing behind it
     glDisable(GL_DEPTH_TEST);
   }
 };

@@ -25,7 +25,7 @@ struct GatherFields {
   void prepare(glm::ivec2 fieldSize) {
     if (fieldSize == size && far.id()) return;
     size = fieldSize;
-    const int levels = 1 + int(std::floor(std::log2(double(std::max(size.x, size.y)))));
+    const int levels = mipLevelCount(size.x, size.y);
     far = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
     near = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
     focus = createTexture2D(GL_RGBA16F, size.x, size.y, levels);

@@ -51,7 +51,7 @@ class LayeredPass : public Pass {
   void prepare(glm::ivec2 size) {
     if (size == size_ && layer_.id()) return;
     size_ = size;
-    const int levels = 1 + int(std::floor(std::log2(double(std::max(size.x, size.y)))));
+    const int levels = mipLevelCount(size.x, size.y);
     layer_ = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
     composite_ = createTexture2D(GL_RGBA32F, size.x, size.y);
     bytes_ = size_t(size.x) * size.y * (8 * 4 / 3 + 16);  // a mip chain adds a third

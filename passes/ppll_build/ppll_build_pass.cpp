@@ -85,6 +85,8 @@ class PpllBuildPass : public Pass {
       glProgramUniform1ui(program, glGetUniformLocation(program, "u_capacity"),
                           static_cast<GLuint>(std::min<uint64_t>(capacity, 0xFFFFFFFEu)));
       glProgramUniform1f(program, glGetUniformLocation(program, "u_resolveSharpPx"), resolveSharp_);
+      glProgramUniform1i(program, glGetUniformLocation(program, "u_listEveryPixel"),
+                         gpuScene.hasTranslucent());
     }
     glProgramUniform1f(scene, glGetUniformLocation(scene, "u_ambient"), ambient_);
     glProgramUniform1i(background, glGetUniformLocation(background, "u_hasEnvironment"),
@@ -102,7 +104,7 @@ class PpllBuildPass : public Pass {
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
     glBindTextureUnit(4, ctx.resource("linear_depth").id());
     glBindTextureUnit(5, ctx.resource("occlusion").id());
-    glBindTextureUnit(6, gpuScene.environmentTexture());
+    glBindTextureUnit(10, gpuScene.environmentTexture());
     gpuScene.draw(scene);  // no depth test: the hidden fragments are the point
     glUseProgram(background);
     drawFullscreenTriangle();

@@ -4,11 +4,16 @@
 
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
+#include "scene/gpu_scene.h"
 #include "shared/ppll_node.h"
 #include "shared/splat_list.h"
 
 namespace dof {
 namespace {
+
+// kMaxKeep of shaders/ppll_sort/sort_lists.comp: the slots a pixel may keep where translucent
+// nodes and their tint nodes come before the K opaque ones.
+constexpr int kMaxKeepSlots = 16;
 
 class PpllSortPass : public Pass {
  public:
@@ -36,11 +41,13 @@ class PpllSortPass : public Pass {
     glGetNamedBufferSubData(ctx.resource("counter").buffer.id(), 0, 4, &appended);
     const uint64_t nodeCapacity = ctx.resource("nodes").bytes / kPpllNodeBytes;
     const uint64_t stored = std::min<uint64_t>(appended, nodeCapacity);
-    const uint64_t capacity = std::min<uint64_t>(stored, uint64_t(keep_) * size.x * size.y);
+    const int slots = ctx.scene().hasTranslucent() ? std::min(4 * keep_, kMaxKeepSlots) : keep_;
+    const uint64_t capacity = std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y);
 
     const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"});
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_keepSlots"), slots);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_sharpCoc"), sharpCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_nearestFromPinhole"),
                        nearestFromPinhole_);

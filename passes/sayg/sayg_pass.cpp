@@ -38,7 +38,7 @@ class SaygPass : public Pass {
   void prepareSources(glm::ivec2 size) {
     if (size == size_ && color_.id()) return;
     size_ = size;
-    const int levels = 1 + int(std::floor(std::log2(double(std::max(size.x, size.y)))));
+    const int levels = mipLevelCount(size.x, size.y);
     color_ = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
     coc_ = createTexture2D(GL_R16F, size.x, size.y, levels);
     sourceBytes_ = size_t(size.x) * size.y * (8 + 2) * 4 / 3;  // a mip chain adds a third

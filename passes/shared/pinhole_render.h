@@ -7,8 +7,9 @@
 namespace dof {
 
 // Clears `color` to the background (and `depth` to the far plane), draws the environment at
-// infinity and then the scene with shaders/forward/shade.frag. `color` and `depth` are GL textures
-// of `size` (the pass' output size where it is 0).
+// infinity and then the scene with shaders/forward/shade.frag: the opaque surfaces, then the
+// translucent ones far to near, each letting its transmittance of what is behind through. `color`
+// and `depth` are GL textures of `size` (the pass' output size where it is 0).
 inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
                           float ambient, glm::ivec2 size = {0, 0}) {
   if (size.x == 0) size = ctx.outputSize();
@@ -27,7 +28,15 @@ inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint col
   const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"});
   scene.setViewUniforms(program, view);
   glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"), ambient);
-  scene.draw(program);
+  scene.draw(program, Surfaces::Opaque);
+  if (scene.hasTranslucent()) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_SRC1_COLOR);
+    glDepthMask(GL_FALSE);
+    scene.draw(program, Surfaces::Translucent, view.cameraPosition);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
   glDisable(GL_DEPTH_TEST);
 }
 

@@ -23,3 +23,9 @@ vec3 nodeColor(uvec4 n) {
 float nodeWeight(uvec4 n) { return unpackHalf2x16(n[PPLL_WORD_BLUE_WEIGHT]).y; }
 float nodeDepth(uvec4 n) { return uintBitsToFloat(n[PPLL_WORD_DEPTH]); }
 uint nodeNext(uvec4 n) { return n[PPLL_WORD_NEXT]; }
+
+// A translucent fragment's second node: its colour is what passes, per channel, to the nodes
+// behind; it sorts just behind the fragment's own node and is not drawn.
+const float kTintNode = -1.0;
+bool isTintNode(uvec4 n) { return nodeWeight(n) < 0.0; }
+float tintDepth(float depth) { return depth * (1.0 + 1e-6); }

@@ -10,10 +10,11 @@ in vec2 v_ndc;
 
 layout(binding = 4) uniform sampler2D u_linearDepth;
 layout(binding = 5) uniform sampler2D u_occlusion;
-layout(binding = 6) uniform sampler2D u_environment;
+layout(binding = 10) uniform sampler2D u_environment;
 layout(binding = 0, offset = 0) uniform atomic_uint u_counter;
 uniform uint u_capacity;
 uniform float u_resolveSharpPx;
+uniform bool u_listEveryPixel;  // translucent surfaces: their pixels need what is behind them
 uniform bool u_hasEnvironment;
 uniform vec3 u_backgroundColor;
 uniform float u_exposure;
@@ -23,7 +24,8 @@ void main() {
   bool sky = texelFetch(u_linearDepth, p, 0).r >= kSkyDepth;
   float weight = sky ? 1.0 : 1.0 - texelFetch(u_occlusion, p, 0).r;
   if (weight <= 0.0) discard;
-  if (sky && abs(signedCoc(kSkyDepth)) < u_resolveSharpPx) return;  // a sharp sky: no list either
+  // A sharp sky: no list either.
+  if (sky && abs(signedCoc(kSkyDepth)) < u_resolveSharpPx && !u_listEveryPixel) return;
   uint node = atomicCounterIncrement(u_counter);
 #ifndef COUNT_ONLY
   if (node < u_capacity) {

@@ -4,7 +4,10 @@
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
 // nearest node (nearest_color "pinhole"). Also writes the list
-// length (depth complexity) and counts the pixels with no list.
+// length (depth complexity) and counts the pixels with no list. A tint node (a translucent
+// fragment's, include/ppll.glsl) lets the nodes behind it through by its colour, front to back:
+// their weights by its mean (so that the weights still sum to one down a list of translucent
+// layers), their colours by the rest. Translucent nodes do not count toward K.
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
 #include "include/splat_list.glsl"
@@ -15,11 +18,14 @@ layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
 layout(binding = 3) uniform sampler2D u_pinhole;
 uniform int u_keep;  // K
+// K, or (where the scene has translucent surfaces) up to 4K: K opaque nodes and the translucent
+// ones before them, each with its tint node.
+uniform int u_keepSlots;
 uniform float u_sharpCoc;
 uniform bool u_nearestFromPinhole;
 uniform uint u_nodeCapacity;
 
-const int kMaxKeep = 8;
+const int kMaxKeep = 16;
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -32,30 +38,45 @@ void main() {
   for (uint i = imageLoad(u_heads, p).r; i != kNullNode && i < u_nodeCapacity; i = nodeNext(nodes[i])) {
     ++listLength;
     float z = nodeDepth(nodes[i]);
-    if (count == u_keep && z >= keptDepth[u_keep - 1]) continue;
+    if (count == u_keepSlots && z >= keptDepth[u_keepSlots - 1]) continue;
     // Insert: shift the farther ones back (the last falls off when the array is full).
-    int j = count < u_keep ? count : u_keep - 1;
+    int j = count < u_keepSlots ? count : u_keepSlots - 1;
     for (; j > 0 && keptDepth[j - 1] > z; --j) {
       keptNode[j] = keptNode[j - 1];
       keptDepth[j] = keptDepth[j - 1];
     }
     keptNode[j] = i;
     keptDepth[j] = z;
-    count = min(count + 1, u_keep);
+    count = min(count + 1, u_keepSlots);
   }
   vec4 sharp = vec4(0.0);
   if (listLength == 0u) {
     sharp = vec4(texelFetch(u_pinhole, p, 0).rgb, 1.0);
     atomicAdd(splatStats.y, 1u);
   }
-  for (int k = 0; k < count; ++k) {
+  bool anyTint = false;
+  for (int k = 0; k < count; ++k) anyTint = anyTint || isTintNode(nodes[keptNode[k]]);
+  vec3 passing = vec3(1.0);  // of the light behind the translucent nodes so far, per channel
+  float through = 1.0;        // and the product of their means
+  int opaque = 0;
+  for (int k = 0; k < count && opaque < u_keep; ++k) {
     uvec4 n = nodes[keptNode[k]];
+    if (isTintNode(n)) {
+      passing *= nodeColor(n);
+      through *= dot(nodeColor(n), vec3(1.0 / 3.0));
+      continue;
+    }
+    bool translucent = k + 1 < count && isTintNode(nodes[keptNode[k + 1]]);
     float coc = signedCoc(keptDepth[k]);
     vec3 color = nodeColor(n);
     // The nearest node's colour from the multisampled pinhole render: its pixel's area, not
-    // its centre, so a slightly blurred edge is not an aliased edge blurred.
-    if (k == 0 && u_nearestFromPinhole) color = texelFetch(u_pinhole, p, 0).rgb;
-    float weight = nodeWeight(n);
+    // its centre, so a slightly blurred edge is not an aliased edge blurred. Not where a
+    // translucent surface is: the pinhole render holds it composited over what is behind.
+    if (k == 0 && u_nearestFromPinhole && !anyTint) color = texelFetch(u_pinhole, p, 0).rgb;
+    if (through <= 0.0) break;
+    color *= passing / through;
+    float weight = nodeWeight(n) * through;
+    if (!translucent) ++opaque;
     if (abs(coc) < u_sharpCoc)
       sharp += vec4(color * weight, weight);
     else

@@ -253,7 +253,7 @@ TEST(AccumulationPass, ATextureIsBoxFilteredOverThePixelNotOverItsMipLevelToo) {
       if (x % 4 >= 2)
         for (int c = 0; c < 3; ++c) stripes.pixels[(size_t(y) * 64 + x) * 4 + c] = 0;
   scene.images.push_back(stripes);
-  scene.materials[0].baseColorTexture = 0;
+  scene.materials[0].baseColorTexture.image = 0;
   const float uv[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // rows top-down in the image
   for (int i = 0; i < 4; ++i) scene.vertices[i].uv = {uv[i][0], uv[i][1]};
   PassHarness acc("accumulation", {{"samples", 256}, {"progress", false}}, {32, 32}, scene);

@@ -1,6 +1,6 @@
 // forward: the pinhole render's shading against values worked by hand: an unlit quad gives its
-// base colour, a lit one ambient + Lambert (+ the small Blinn-Phong highlight), the background
-// its colour.
+// base colour, a lit one the glTF BRDF of its light, the background its colour (the rest of the
+// shading: tests/pbr_shading_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,26 +31,28 @@ TEST(ForwardPass, AnUnlitQuadGivesExactlyItsBaseColourAndTheRestTheBackground) {
   EXPECT_NEAR(c.at(0, 0)[2], 0.15f, 1e-4f);
 }
 
-TEST(ForwardPass, ALitQuadGivesAmbientPlusLambert) {
-  // Light of irradiance E = 2 from 60° off the normal: n·l = cos 60° = 0.5. Seen head on,
-  // the half vector is 30° off the normal: the highlight 0.04·cos(30°)^48·n·l·E = 4.2e-5.
+TEST(ForwardPass, ALitQuadGivesTheGltfBrdfOfItsLight) {
+  // Light of irradiance E = 2 from 60° off the normal, seen head on (v = n): n·l = 0.5, the half
+  // vector 30° off the normal (n·h = v·h = cos 30°). The material's defaults: a dielectric
+  // (F0 0.04) of roughness 0.5, α = 0.25. By the glTF specification's appendix:
+  // D = α²/(π((n·h)²(α²−1)+1)²) = 0.225730, V = 0.5/(n·l·√(n·v²(1−α²)+α²) + n·v·√(n·l²(1−α²)+α²))
+  // = 0.478533, F = 0.04 + 0.96(1 − v·h)⁵ = 0.0400415; radiance
+  // ((1 − F)·base/π + F·D·V)·E·n·l. No ambient: the uniform sky is 0.
   const glm::vec3 base(0.6f, 0.4f, 0.2f);
   Scene scene = quadAt2m(base);
   scene.materials[0].unlit = false;
   const glm::vec3 toLight(std::sin(M_PI / 3), 0.0f, std::cos(M_PI / 3));
   scene.lights = {
       Light{.type = Light::Type::Directional, .color = glm::vec3(2.0f), .direction = -toLight}};
-  const double nl = 0.5, E = 2.0, highlight = 0.04 * std::pow(std::cos(M_PI / 6), 48.0) * nl * E;
-  for (const double ambient : {0.0, 0.25}) {
-    PassHarness forward("forward", {{"ambient", ambient}}, {32, 32}, scene);
-    forward.camera() = originCamera(50, 2, 2);
-    forward.run();
-    const ImageF color = forward.texture("color");
-    const float* c = color.at(16, 16);
-    for (int ch = 0; ch < 3; ++ch)
-      EXPECT_NEAR(c[ch], base[ch] * (ambient + nl * E) + highlight, 1e-3)
-          << "ambient " << ambient << ", channel " << ch;
-  }
+  const double nl = 0.5, E = 2.0, F = 0.0400415, D = 0.225730, V = 0.478533;
+  PassHarness forward("forward", {{"ambient", 0.0}}, {32, 32}, scene);
+  forward.camera() = originCamera(50, 2, 2);
+  forward.run();
+  const ImageF color = forward.texture("color");
+  const float* c = color.at(16, 16);
+  for (int ch = 0; ch < 3; ++ch)
+    EXPECT_NEAR(c[ch], ((1.0 - F) * base[ch] / M_PI + F * D * V) * E * nl, 1e-3)
+        << "channel " << ch;
 }
 
 TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {

@@ -24,7 +24,7 @@ PassHarness::PassHarness(const std::string& type, const nlohmann::json& params, 
   if (!t) throw std::runtime_error("no pass type " + type);
   pass_ = t->create(checkParams(t->params, params, {"test", type, ""}));
   slots_ = pass_->slots();
-  gpuScene_ = std::make_unique<GpuScene>(scene_, background);
+  gpuScene_ = std::make_unique<GpuScene>(scene_, background, shaders_);
   for (const auto& s : slots_) {
     if (s.dir != SlotDir::Output) continue;
     if (s.kind == ResourceKind::Texture2D) {
