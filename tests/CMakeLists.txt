@@ -32,8 +32,10 @@ add_executable(dofgraph_tests
   pinhole_render_test.cpp
   plugin_test.cpp
   resource_view_test.cpp
+  scene_camera_test.cpp
   shader_library_test.cpp
   title_test.cpp
+  transparency_test.cpp
   # One suite a pass type, named after it (passes/<type>/, shaders/<type>/).
   passes/accumulation_test.cpp
   passes/coc_test.cpp

@@ -70,6 +70,38 @@ TEST_F(Cli, BadScenes) {
                     "broken.gltf: cannot load glTF");
   expectRenderFails(graphFile("pinhole.json") + " --scene builtin:nope",
                     "builtin:nope: no such built-in scene");
+  // A base-colour image that is not there: exit 2 and the image named, not a white model.
+  const std::string corpus = sourceDir() + "/tests/fuzz/corpus/gltf/";
+  expectRenderFails(graphFile("pinhole.json") + " --scene " +
+                        write("textured.gltf", readTextFile(corpus + "missing_image.gltf")),
+                    "textured.gltf: image 0 (uri \"missing.png\") could not be read or decoded");
+  expectRenderFails(graphFile("pinhole.json") + " --scene " +
+                        write("huge.gltf", readTextFile(corpus + "huge_accessor_count.gltf")),
+                    "huge.gltf: accessor 0 (POSITION of mesh 0 primitive 0): count 1000000000");
+}
+
+TEST_F(Cli, WhatWasLoadedAndTheCameraARenderWouldUse) {
+  const std::string corpus = sourceDir() + "/tests/fuzz/corpus/gltf/";
+  const CommandResult r =
+      dofgraph("render " + graphFile("pinhole.json") + " --scene " + corpus +
+               "blend_transmission_transform.gltf --size 16x16 --verbose --out " + dir_ + "/g.png");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* line :
+       {"meshes 1, triangles 1, vertices 3",
+        "materials 2 (opaque 1, mask 0, blend 1, transmissive 1)", "textures 1, images 1",
+        "lights 1 (directional 1, point 0, spot 0; a key light: the file has none)", "cameras 0",
+        "extensions approximated: KHR_materials_transmission",
+        "warning: " /* the approximation, said once */})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  const CommandResult lens =
+      dofgraph("lens --scene " + corpus + "camera_5cm_from_model.gltf --width 128");
+  ASSERT_EQ(lens.code, 0) << lens.output;
+  EXPECT_NE(lens.output.find("(its camera 0)"), std::string::npos) << lens.output;
+  EXPECT_NE(lens.output.find("focal length        88.7968 mm"), std::string::npos) << lens.output;
+  EXPECT_NE(lens.output.find("focus distance      0.05 m"), std::string::npos) << lens.output;
+  const CommandResult set = dofgraph("lens --scene " + corpus +
+                                     "camera_5cm_from_model.gltf --set camera.focal_length_mm=35");
+  EXPECT_NE(set.output.find("focal length        35 mm"), std::string::npos) << set.output;
 }
 
 TEST_F(Cli, BadCommandLine) {

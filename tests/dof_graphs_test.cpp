@@ -86,7 +86,8 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
 }
 
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
-// 192²; the floors sit about 1 dB under what it measures.
+// 192²; the floors sit about 1 dB under what it measures (glass: 29.47 dB, its panes through
+// tint nodes).
 struct Floor {
   const char* scene;
   double floorDb;
@@ -114,7 +115,8 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
-                         ::testing::Values(Floor{"cubes", 29.0}, Floor{"plant", 27.8}),
+                         ::testing::Values(Floor{"cubes", 29.0}, Floor{"plant", 27.8},
+                                           Floor{"glass", 28.4}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
@@ -128,7 +130,8 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
 
 // gather_dof, sayg_dof and layered_dof against the same reference; floors about 1 dB under
 // what each measures at 192² (gather: cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB;
-// sayg: 26.5, 31.3, 28.8, 30.1; layered: 30.1, 31.9, 28.2, 30.7). Everything in front of the focus
+// sayg: 26.5, 31.3, 28.8, 30.1; layered: 30.1, 31.9, 28.2, 30.7; glass 30.0, 30.0, 29.9: the panes'
+// light over the opaque depth behind them). Everything in front of the focus
 // (foreground) is where the near field's own coverage matters most, the fence where what the bars
 // hide has to be guessed.
 struct GatherFloors {
@@ -160,7 +163,8 @@ INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherMethodsAgainstReference,
                          ::testing::Values(GatherFloors{"cubes", 29.3, 25.5, 29.1},
                                            GatherFloors{"plant", 31.4, 30.3, 30.9},
                                            GatherFloors{"fence", 27.8, 27.8, 27.2},
-                                           GatherFloors{"foreground", 29.0, 29.1, 29.7}),
+                                           GatherFloors{"foreground", 29.0, 29.1, 29.7},
+                                           GatherFloors{"glass", 29.0, 29.0, 28.9}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 }  // namespace

@@ -76,7 +76,9 @@ void Viewer::drawFrame() {
   const float scale = std::max(1.0f, std::floor(float(fb.x) / 400.0f));
   if (help_) {
     std::vector<std::string> lines;
-    std::istringstream help(controlsHelp("\t"));
+    // The keys, then what the scene holds (meshes, materials, lights...).
+    std::istringstream help(controlsHelp("\t") +
+                            (renderer_ ? describeScene(renderer_->scene()) : std::string()));
     for (std::string line; std::getline(help, line);) lines.push_back(line);
     overlay_.draw(lines, {255, 255, 255, 255}, Overlay::Corner::TopLeft, fb, scale);
   }

@@ -89,7 +89,9 @@ void Viewer::perform(Action action) {
       return saveShown();
     case Action::ToggleHelp:
       help_ = !help_;
-      if (help_) std::cout << controlsHelp() << std::flush;
+      if (help_)
+        std::cout << controlsHelp() << (renderer_ ? describeScene(renderer_->scene()) : "")
+                  << std::flush;
       return;
     case Action::Reset:
       edits_ = {};

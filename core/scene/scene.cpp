@@ -64,7 +64,8 @@ std::string describeScene(const Scene& scene) {
          std::to_string(scene.images.size()) + "\n";
   out += "  lights " + std::to_string(scene.lights.size()) + " (directional " +
          std::to_string(lights[0]) + ", point " + std::to_string(lights[1]) + ", spot " +
-         std::to_string(lights[2]) + ")\n";
+         std::to_string(lights[2]) +
+         (s.keyLightAdded ? "; a key light: the file has none)\n" : ")\n");
   out += "  cameras " + std::to_string(s.cameras) + (scene.camera ? " (one used)" : "") + "\n";
   out += "  bounds " + vec(scene.boundsMin) + " to " + vec(scene.boundsMax) + ", framed " +
          vec(scene.framingMin) + " to " + vec(scene.framingMax) + "\n";

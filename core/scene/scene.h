@@ -78,6 +78,7 @@ struct SceneSummary {
   int meshes = 0;
   int cameras = 0;
   int textures = 0;
+  bool keyLightAdded = false;  // the file has no light: one was added (scene_gltf.cpp)
   std::vector<std::string> ignoredExtensions;
   std::vector<std::string> approximatedExtensions;
 };

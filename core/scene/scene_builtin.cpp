@@ -1,5 +1,6 @@
 // Procedural scenes that need no file: the thesis' cubes, partial-occlusion tests (a plant, a
-// fence), bokeh points and a foreground wholly in front of the focus, each with its own camera.
+// fence), bokeh points, a foreground wholly in front of the focus and glass on both sides of it,
+// each with its own camera.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -223,6 +224,39 @@ Scene foreground() {
   return scene;
 }
 
+// Glass on both sides of the focus: three boxes in focus at 1.2 m before a checker wall at 4 m,
+// a pale blue alpha-blended pane (alpha 0.4) at 0.5 m over the left of the view, blurred and
+// see-through, and an amber transmissive pane (KHR_materials_transmission 0.85) at 2.2 m behind
+// the boxes on the right, blurred with the wall it shows (CoCs of 15, 5 and 7 px at f/1.4, 256²).
+Scene glass() {
+  Scene scene;
+  scene.name = "builtin:glass";
+  scene.images.push_back(checkerImage(512, 20));
+  SceneBuilder b(scene);
+  b.quad({0.0f, 0.0f, -4.0f}, {1.8f, 0.0f, 0.0f}, {0.0f, 1.8f, 0.0f}, {0, 0, 1},
+         b.material(glm::vec3(1.0f), 0));
+  for (int i = 0; i < 3; ++i)
+    b.box({-0.2f + 0.2f * i, -0.08f + 0.07f * i, -1.2f}, glm::vec3(0.1f),
+          b.material(hueToRgb(0.1f + 0.3f * i)), 0.6f * i);
+  const int front = b.material({0.6f, 0.8f, 1.0f});
+  scene.materials[front].baseColor.a = 0.4f;
+  scene.materials[front].alphaMode = AlphaMode::Blend;
+  scene.materials[front].doubleSided = true;
+  b.quad({-0.09f, 0.0f, -0.5f}, {0.1f, 0.0f, 0.0f}, {0.0f, 0.15f, 0.0f}, {0, 0, 1}, front);
+  const int rear = b.material({1.0f, 0.7f, 0.3f});
+  scene.materials[rear].transmission = 0.85f;
+  scene.materials[rear].roughness = 0.1f;
+  scene.materials[rear].doubleSided = true;
+  b.quad({0.4f, 0.15f, -2.2f}, {0.35f, 0.0f, 0.0f}, {0.0f, 0.35f, 0.0f}, {0, 0, 1}, rear);
+  b.directionalLight({-0.3f, -0.5f, -1.0f}, glm::vec3(1.5f));
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 1.2};
+  scene.computeBounds();
+  return scene;
+}
+
 // Small bright emissive cubes scattered from 3 to 12 m on black: isolated points whose
 // bokeh shows the aperture's shape (the thesis' Fig. 4.2, cubes shrunk and spread out).
 Scene bokeh() {
@@ -262,8 +296,8 @@ Scene empty() {
 
 const std::map<std::string, std::function<Scene()>>& builtins() {
   static const std::map<std::string, std::function<Scene()>> table = {
-      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty},
-      {"fence", fence}, {"foreground", foreground}, {"plant", plant}};
+      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty}, {"fence", fence},
+      {"glass", glass}, {"foreground", foreground}, {"plant", plant}};
   return table;
 }
 

@@ -262,6 +262,7 @@ class GltfFlattener {
     key.direction = glm::normalize(glm::vec3(0.4f, -0.7f, -0.6f));
     key.color = glm::vec3(1.5f * 3.14159265f);  // a white surface facing it: radiance 1.5
     scene_.lights.push_back(key);
+    scene_.summary.keyLightAdded = true;
   }
 
   void addLight(int lightIndex, const glm::dmat4& world) {

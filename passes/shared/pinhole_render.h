@@ -36,6 +36,7 @@ inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint col
     scene.draw(program, Surfaces::Translucent, view.cameraPosition);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ZERO);  // GL's default: passes that blend set their own, or assume it
   }
   glDisable(GL_DEPTH_TEST);
 }
