@@ -143,9 +143,10 @@ RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchCon
   return r;
 }
 
-// Raised when the accumulation pass' C++ renders a reference differently (2: textures looked
-// up at each jittered sample's own footprint), so cached references from before are not used.
-constexpr int kReferenceRevision = 2;
+// Raised when the C++ renders a reference differently (2: textures looked up at each jittered
+// sample's own footprint; 3: glTF PBR lights and translucent surfaces sorted object by object),
+// so cached references from before are not used.
+constexpr int kReferenceRevision = 3;
 
 // The reference is keyed by everything that makes it: graph text, scene, size, overrides, the
 // host's shaders and the reference revision.

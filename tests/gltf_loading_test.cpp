@@ -190,6 +190,9 @@ TEST(GltfLoading, AnImageThatCannotBeReadIsAnErrorNotAWhiteTexture) {
   EXPECT_NE(undecodable.find("undecodable_image.gltf: cannot load glTF"), std::string::npos)
       << undecodable;
   EXPECT_NE(undecodable.find("image[0]"), std::string::npos) << undecodable;
+  const std::string badUri = memoryLoadError("bad_buffer_uri.gltf");
+  EXPECT_NE(badUri.find("bad_buffer_uri.gltf: cannot load glTF: "), std::string::npos) << badUri;
+  EXPECT_NE(badUri.find("uri"), std::string::npos) << badUri;
 }
 
 TEST(GltfLoading, AnAccessorCountPastItsBufferViewIsCaughtBeforeAnyAllocation) {

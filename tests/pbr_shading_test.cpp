@@ -206,3 +206,34 @@ TEST(PbrShading, TheBrdfTableConservesEnergyAndLosesItWithRoughness) {
 
 }  // namespace
 }  // namespace dof::test
+
+namespace dof::test {
+namespace {
+
+TEST(PbrShading, ASpotLightsConeAndRangeFalloff) {
+  // A spot at the camera pointing down −z, intensity 4 W/sr, cone 5° to 10°, range 2.5 m, onto a
+  // rough white-ish dielectric 2 m away, head on (l = v = n): n·h = v·h = 1, F = 0.04, D = 1/π,
+  // V = 1/4; E = 4/2² · (1 − (2/2.5)⁴) = 0.5904; radiance ((1 − F)·base/π + F·D·V)·E. Outside
+  // the cone (the image's edge is 19° off the axis): nothing.
+  const float base = 0.8f;
+  Scene scene = litQuad(surface(glm::vec3(base), 0.0f, 1.0f));
+  for (Vertex& v : scene.vertices) v.position *= glm::vec3(4.0f, 4.0f, 1.0f);
+  scene.lights = {Light{.type = Light::Type::Spot,
+                        .color = glm::vec3(4.0f),
+                        .position = glm::vec3(0.0f),
+                        .direction = glm::vec3(0, 0, -1),
+                        .range = 2.5f,
+                        .innerConeRad = float(5.0 * M_PI / 180.0),
+                        .outerConeRad = float(10.0 * M_PI / 180.0)}};
+  PassHarness forward("forward", {{"ambient", 0.0}}, {32, 32}, scene);
+  forward.camera() = originCamera(50, 2, 2);
+  forward.run();
+  const ImageF color = forward.texture("color");
+  const double e = 1.0 * (1.0 - std::pow(2.0 / 2.5, 4.0));
+  const double expected = ((1.0 - 0.04) * base / M_PI + 0.04 / M_PI * 0.25) * e;
+  EXPECT_NEAR(color.at(16, 16)[0], expected, 2e-3);
+  EXPECT_NEAR(color.at(1, 16)[0], 0.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace dof::test

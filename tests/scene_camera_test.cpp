@@ -10,6 +10,7 @@
 #include "base/text.h"
 #include "graph/graph_file.h"
 #include "input_error.h"
+#include "scene/autofocus.h"
 #include "scene/view_settings.h"
 #include "test_paths.h"
 #include "test_scenes.h"
@@ -112,6 +113,27 @@ TEST(SceneCamera, AFramedSceneIsSeenFromAThreeQuarterViewAboveWithoutItsGroundPl
   EXPECT_GT(c.farM, 1500.0);  // the ground plane's far corner is still drawn
   // Focused on what the centre ray meets: the cube, not kilometres away.
   EXPECT_LT(c.focusDistanceM, glm::length(c.position - c.target) + 1.0);
+}
+
+}  // namespace
+}  // namespace dof::test
+
+namespace dof::test {
+namespace {
+
+TEST(SceneCamera, ASampleModelsOwnCameraFramesItAsAuthoredAndInFocus) {
+  if (!haveAssets()) GTEST_SKIP() << "no ../shared/assets beside the project: skipped";
+  const Scene s = loadScene(assetDir() + "/TransmissionTest/TransmissionTest.gltf");
+  ASSERT_TRUE(s.camera.has_value());
+  // The graphs' own camera block (f/1): the file's vertical field of view at 1:1 …
+  const Camera c = resolve(R"({"f_number": 1.0, "aperture_blades": 0})", s, {128, 128});
+  EXPECT_NEAR(2.0 * std::atan(18.0 / c.focalLengthMm), *s.camera->yfovRad, 1e-9);
+  // … and the focus on what the centre ray meets, so the centre is sharp on the first render.
+  const auto centre = autofocusDepth(s, c, {128, 128}, {64, 64});
+  ASSERT_TRUE(centre.has_value());
+  EXPECT_DOUBLE_EQ(c.focusDistanceM, *centre);
+  EXPECT_LT(std::abs(Lens::of(c, 128).signedCocPixels(*centre)), 1e-6);
+  EXPECT_GT(c.focusDistanceM, 1.5);  // not 1 m: the spheres stand 1.77 m away
 }
 
 }  // namespace

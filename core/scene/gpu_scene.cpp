@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "image/image_io.h"
@@ -55,10 +56,18 @@ GpuScene::GpuScene(const Scene& scene, const Background& background, ShaderLibra
     mark(asLinear, m.metallicRoughnessTexture.image);
     mark(asLinear, m.occlusionTexture.image);
   }
-  for (const DrawRange& d : scene.draws)
-    if (scene.materials[d.material].translucent())
-      for (uint32_t t = 0; t < d.indexCount; t += 3)
-        translucentTriangles_.push_back({d.firstIndex + t, d.material});
+  drawCentres_.resize(scene.draws.size());
+  for (size_t i = 0; i < scene.draws.size(); ++i) {
+    const DrawRange& d = scene.draws[i];
+    if (!scene.materials[d.material].translucent() || d.indexCount == 0) continue;
+    glm::dvec3 sum(0.0);
+    for (uint32_t t = 0; t < d.indexCount; t += 3) {
+      translucentTriangles_.push_back({d.firstIndex + t, uint32_t(i)});
+      for (int k = 0; k < 3; ++k)
+        sum += glm::dvec3(scene.vertices[scene.indices[d.firstIndex + t + k]].position);
+    }
+    drawCentres_[i] = glm::vec3(sum / double(d.indexCount));
+  }
   linearTextures_.resize(scene.images.size());
   srgbTextures_.resize(scene.images.size());
   for (size_t i = 0; i < scene.images.size(); ++i) {
@@ -191,23 +200,36 @@ void GpuScene::drawRange(uint32_t firstIndex, uint32_t indexCount, bool doubleSi
 void GpuScene::sortTranslucent(glm::vec3 eye) const {
   const glm::vec3 centre = (scene_.boundsMin + scene_.boundsMax) * 0.5f;
   if (sorted_ && glm::length(eye - sortedEye_) <= 0.05f * glm::length(centre - sortedEye_)) return;
-  std::vector<std::pair<float, size_t>> order(translucentTriangles_.size());
+  struct Key {
+    float draw, triangle;  // negated squared distances: the farthest first
+    size_t t;
+    bool operator<(const Key& o) const {
+      return draw != o.draw           ? draw < o.draw
+             : triangle != o.triangle ? triangle < o.triangle
+                                      : t < o.t;
+    }
+  };
+  auto far = [&](glm::vec3 p) { return -glm::dot(p - eye, p - eye); };
+  std::vector<Key> order(translucentTriangles_.size());
   for (size_t t = 0; t < order.size(); ++t) {
-    const uint32_t* tri = &scene_.indices[translucentTriangles_[t].first];
-    const glm::vec3 c = scene_.vertices[tri[0]].position + scene_.vertices[tri[1]].position +
-                        scene_.vertices[tri[2]].position;
-    const glm::vec3 d = c / 3.0f - eye;
-    order[t] = {-glm::dot(d, d), t};
+    const TranslucentTriangle& tri = translucentTriangles_[t];
+    const uint32_t* corner = &scene_.indices[tri.firstIndex];
+    const glm::vec3 c = (scene_.vertices[corner[0]].position + scene_.vertices[corner[1]].position +
+                         scene_.vertices[corner[2]].position) /
+                        3.0f;
+    order[t] = {far(drawCentres_[tri.draw]), far(c), t};
   }
   std::sort(order.begin(), order.end());
   std::vector<uint32_t> indices;
   indices.reserve(order.size() * 3);
   sortedRuns_.clear();
-  for (const auto& [key, t] : order) {
-    const auto& [first, material] = translucentTriangles_[t];
-    if (sortedRuns_.empty() || sortedRuns_.back().material != material)
-      sortedRuns_.push_back({uint32_t(indices.size()), 0, material});
-    for (int k = 0; k < 3; ++k) indices.push_back(scene_.indices[first + k]);
+  uint32_t runDraw = UINT32_MAX;
+  for (const Key& key : order) {
+    const TranslucentTriangle& tri = translucentTriangles_[key.t];
+    if (tri.draw != runDraw)
+      sortedRuns_.push_back({uint32_t(indices.size()), 0, scene_.draws[tri.draw].material});
+    runDraw = tri.draw;
+    for (int k = 0; k < 3; ++k) indices.push_back(scene_.indices[tri.firstIndex + k]);
     sortedRuns_.back().indexCount += 3;
   }
   sortedIndices_ = createBuffer(indices.size() * sizeof(uint32_t), indices.data());

@@ -45,8 +45,9 @@ class GpuScene {
   // Draws the surfaces asked for with their materials' uniforms and textures (units 0 base
   // colour, 1 normal, 2 emissive, 6 metallic-roughness, 7 occlusion; 8 and 9 the environment's
   // specular chain and the BRDF table). Back faces are culled unless the material is
-  // double-sided. Translucent triangles go far to near from `eye` (sorted again only when the
-  // eye has moved by more than a twentieth of its distance to them).
+  // double-sided. Translucent triangles go far to near from `eye`: object by object (by the
+  // centre of each draw range, as engines sort), then triangle by triangle within one, sorted
+  // again only when the eye has moved by more than a twentieth of its distance to them.
   void draw(GLuint program, Surfaces which = Surfaces::All, glm::vec3 eye = glm::vec3(0)) const;
   // Fills the bound framebuffer's background with `program` (include/fullscreen.vert and
   // include/environment.frag): the environment at infinity where there is one (depth
@@ -83,9 +84,14 @@ class GpuScene {
   GlTexture environment_;
   EnvironmentLight environmentLight_;
   GlTexture brdfTable_;
-  // Translucent triangles (first index of each, material), and the index buffer their
-  // far-to-near order is drawn from.
-  std::vector<std::pair<uint32_t, int>> translucentTriangles_;
+  // Translucent triangles (first index of each, its draw range), the centre of each draw range,
+  // and the index buffer their far-to-near order is drawn from.
+  struct TranslucentTriangle {
+    uint32_t firstIndex;
+    uint32_t draw;
+  };
+  std::vector<TranslucentTriangle> translucentTriangles_;
+  std::vector<glm::vec3> drawCentres_;
   mutable GlBuffer sortedIndices_;
   mutable std::vector<TranslucentRun> sortedRuns_;
   mutable glm::vec3 sortedEye_{0.0f};

@@ -1,4 +1,5 @@
-// forward: the pinhole render of the scene, shaded (Blinn-Phong, lights, ambient, emissive),
+// forward: the pinhole render of the scene, shaded (glTF PBR: lights and environment, emissive;
+// translucent surfaces far to near over the opaque ones),
 // multisampled and supersampled where asked, resolved to one sample a pixel.
 #include <string>
 
@@ -93,14 +94,15 @@ class ForwardPass : public Pass {
 PassType makeForwardPassType() {
   return {.name = "forward",
           .doc =
-              "pinhole render of the scene: Blinn-Phong with its lights, ambient, base colour, "
-              "emissive",
+              "pinhole render of the scene: glTF PBR with its lights and the environment (or a "
+              "uniform sky of `ambient`), emissive, translucent surfaces composited far to near",
           .params = {{.name = "ambient",
                       .type = ParamType::Float,
                       .defaultValue = 0.08,
                       .min = 0.0,
                       .max = 10.0,
-                      .doc = "ambient light, as a fraction of the base colour"},
+                      .doc = "radiance of a uniform white sky lighting the scene where the "
+                             "background has no environment map (which lights it otherwise)"},
                      {.name = "samples",
                       .type = ParamType::Int,
                       .defaultValue = 1,
