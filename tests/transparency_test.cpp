@@ -38,7 +38,8 @@ TEST(Transparency, BlendedQuadsCompositeFarToNearWhateverTheirOrderInTheFile) {
   PassHarness forward("forward", nlohmann::json::object(), {32, 32}, scene);
   forward.camera() = originCamera(50, 2, 2);
   forward.run();
-  const float* c = centrePixel(forward.texture("color"));
+  const ImageF color = forward.texture("color");
+  const float* c = centrePixel(color);
   EXPECT_NEAR(c[0], 0.5f, 1e-3f);
   EXPECT_NEAR(c[1], 0.25f, 1e-3f);
   EXPECT_NEAR(c[2], 0.25f, 1e-3f);
@@ -59,7 +60,8 @@ TEST(Transparency, ATransmissivePaneLetsItsTintedShareThrough) {
   const std::vector<glm::vec2> table = splitSumBrdfTable(32);
   const glm::vec2 ab = table[31 * 32 + 31];  // the texel nearest (1, 1)
   const float pass = 1.0f - (0.04f * ab.x + ab.y);
-  const float* c = centrePixel(forward.texture("color"));
+  const ImageF color = forward.texture("color");
+  const float* c = centrePixel(color);
   EXPECT_NEAR(c[0], 0.2f * pass, 2e-3f);
   EXPECT_NEAR(c[1], 0.6f * 0.5f * pass, 2e-3f);
   EXPECT_NEAR(c[2], 1.0f * pass, 2e-3f);
@@ -72,7 +74,8 @@ TEST(Transparency, TheDepthIsOfWhatTheGlassDoesNotHide) {
   PassHarness depth("depth", nlohmann::json::object(), {32, 32}, scene);
   depth.camera() = originCamera(50, 2, 2);
   depth.run();
-  EXPECT_NEAR(centrePixel(depth.texture("linear_depth"))[0], 3.0f, 1e-4f);
+  const ImageF linearDepth = depth.texture("linear_depth");
+  EXPECT_NEAR(centrePixel(linearDepth)[0], 3.0f, 1e-4f);
 }
 
 // builtin:glass at 192², f/1 (the graphs' own), against 256 lens samples.
