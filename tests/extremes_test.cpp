@@ -99,6 +99,18 @@ TEST(Extremes, FocusAtTheLensNearPlaneAndFarAwayStaysFinite) {
   EXPECT_TRUE(std::isfinite(lens.nearLimit()));
 }
 
+TEST(Extremes, AJitteredReferenceShadesEveryPixelFinite) {
+  // The Fresnel term's cos(v, h) rounds past one now and then, seen from jittered lens
+  // positions: pow of the negative 1 − cos was NaN in 3 pixels of this render before it was
+  // clamped (at 192², 64 samples; 16 at 512²), and every PSNR against the reference was off.
+  Renderer reference(inspectableRequest("accumulation.json", "builtin:fence", {192, 192},
+                                        {"accumulation.samples=64", "accumulation.progress=false",
+                                         "camera.f_number=1.4"}),
+                     gl());
+  reference.render();
+  expectAllFinite(reference, "accumulation.json on builtin:fence");
+}
+
 TEST(Extremes, HugeBlurKeepsTheMeanBrightness) {
   // The plant's checker wall fills the frame 4 m away; focused at 1 m with f/N the wall's CoC
   // is 3.33/N px at 64 px wide (0.0025/N · 0.75 · 64/0.036): 128, 255 and 600 px.

@@ -14,11 +14,16 @@ class ForwardPass : public Pass {
   explicit ForwardPass(const ParamValues& params)
       : ambient_(static_cast<float>(params.getFloat("ambient"))),
         samples_(params.getInt("samples")),
-        supersample_(params.getInt("supersample")) {}
+        supersample_(params.getInt("supersample")),
+        blurredAlphaCocPx_(static_cast<float>(params.getFloat("blurred_alpha_coc_px"))) {}
 
   std::vector<SlotDecl> slots() const override {
     return {
-        SlotDecl::textureOut("color", Format::RGBA16F, "linear HDR radiance of the pinhole render"),
+        SlotDecl::textureOut("color", Format::RGBA16F,
+                             blurredAlphaCocPx_ > 0
+                                 ? "linear HDR radiance of the pinhole render; alpha: the share "
+                                   "of the pixel whose surface is blurred"
+                                 : "linear HDR radiance of the pinhole render"),
         SlotDecl::textureOut("depth", Format::Depth32F, "reversed-Z depth buffer")};
   }
 
@@ -26,7 +31,7 @@ class ForwardPass : public Pass {
     const glm::ivec2 out = ctx.outputSize();
     if (samples_ == 1 && supersample_ == 1) {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
-                    ctx.resource("depth").id(), ambient_);
+                    ctx.resource("depth").id(), ambient_, out, blurredAlphaCocPx_);
       return;
     }
     const glm::ivec2 big = out * supersample_;
@@ -36,7 +41,7 @@ class ForwardPass : public Pass {
     // halved: a linear blit to half size averages each 2×2 block, a box filter.
     const bool ms = samples_ > 1, ss = supersample_ > 1;
     renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), ms ? msColor_.id() : bigColor_.id(),
-                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big);
+                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big, blurredAlphaCocPx_);
     if (ms)
       blit(msColor_.id(), msDepth_.id(), big, ss ? bigColor_.id() : color,
            ss ? bigDepth_.id() : depth, big);
@@ -86,6 +91,7 @@ class ForwardPass : public Pass {
   float ambient_;
   int samples_;
   int supersample_;
+  float blurredAlphaCocPx_;
   glm::ivec2 preparedSize_{0, 0};
   size_t scratchBytes_ = 0;
   GlTexture msColor_, msDepth_, bigColor_, bigDepth_;
@@ -117,7 +123,15 @@ PassType makeForwardPassType() {
                       .max = 2.0,
                       .doc = "2: rendered at twice the size (textures too looked up at half a "
                              "pixel's footprint) and box-filtered down; with samples 4, 16 "
-                             "samples a pixel"}},
+                             "samples a pixel"},
+                     {.name = "blurred_alpha_coc_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 0.0,
+                      .min = 0.0,
+                      .max = 1024.0,
+                      .doc = "> 0: alpha is the share of each pixel's samples whose surface (or "
+                             "sky) has a CoC of at least this many pixels, so ppll_sort can part "
+                             "a pixel's in-focus area from its blurred one; 0: alpha 1"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 

@@ -1,6 +1,6 @@
-// normalize: C / alpha (eq. 7); a pixel no splat reached shows the background. The near field
-// (splats in front of the focus plane, splat's near_accum) is composited over that with its
-// coverage.
+// normalize: C / alpha (eq. 7); a pixel no splat reached shows the background. The in-focus
+// layer (splat's focus_accum) is composited over that, then the near field (splats in front of
+// the focus plane, near_accum), each with its own coverage: near to far, as they lie.
 #include <glm/gtc/type_ptr.hpp>
 
 #include "graph/registry.h"
@@ -16,6 +16,8 @@ class NormalizePass : public Pass {
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
+            SlotDecl::textureIn("focus_accum", Format::Any,
+                                "the in-focus layer's Σ colour × weight, Σ weight (its coverage)"),
             SlotDecl::textureIn("near_accum", Format::Any,
                                 "the near field's Σ colour × weight, Σ weight (its coverage)"),
             SlotDecl::textureOut("color", Format::RGBA32F, "the depth-of-field image, linear")};
@@ -33,6 +35,7 @@ class NormalizePass : public Pass {
     glUseProgram(program);
     glBindTextureUnit(0, ctx.resource("accum").id());
     glBindTextureUnit(1, ctx.resource("near_accum").id());
+    glBindTextureUnit(2, ctx.resource("focus_accum").id());
     drawFullscreenTriangle();
   }
 

@@ -2,6 +2,7 @@
 // One pinhole render of the scene, shaded as `forward` shades it: what the forward pass makes
 // once and the accumulation pass once per lens sample.
 #include "graph/pass.h"
+#include "lens/lens_uniforms.h"
 #include "scene/gpu_scene.h"
 
 namespace dof {
@@ -9,25 +10,36 @@ namespace dof {
 // Clears `color` to the background (and `depth` to the far plane), draws the environment at
 // infinity and then the scene with shaders/forward/shade.frag: the opaque surfaces, then the
 // translucent ones far to near, each letting its transmittance of what is behind through. `color`
-// and `depth` are GL textures of `size` (the pass' output size where it is 0).
+// and `depth` are GL textures of `size` (the pass' output size where it is 0). With
+// `blurredAlphaCocPx` > 0, alpha is 1 where the opaque surface seen (or the background) has a CoC
+// of at least that many pixels and 0 where it is in focus, so a multisampled render resolves
+// to the share of each pixel that is blurred; otherwise alpha is 1.
 inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
-                          float ambient, glm::ivec2 size = {0, 0}) {
+                          float ambient, glm::ivec2 size = {0, 0}, float blurredAlphaCocPx = 0) {
   if (size.x == 0) size = ctx.outputSize();
   GpuScene& scene = ctx.scene();
   const RenderTarget target({color}, depth, size.x, size.y);
   const glm::vec3 bg = scene.background().color * view.exposure;
-  const float clearColor[4] = {bg.r, bg.g, bg.b, 1.0f};
+  const bool skyInFocus =
+      blurredAlphaCocPx > 0 && ctx.lens().cocPixelsAtInfinity() < blurredAlphaCocPx;
+  const float clearColor[4] = {bg.r, bg.g, bg.b, skyInFocus ? 0.0f : 1.0f};
   const float clearDepth = 0.0f;  // reversed Z: 0 is the far plane
   glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clearColor);
   glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &clearDepth);
-  if (scene.hasEnvironment())
+  if (scene.hasEnvironment()) {
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // alpha: the sky's, as cleared
     scene.drawEnvironment(ctx.program({"include/fullscreen.vert", "include/environment.frag"}),
                           view);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
   const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"});
   scene.setViewUniforms(program, view);
   glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"), ambient);
+  setLensUniforms(program, ctx.lens(), 1e30);
+  glProgramUniform1f(program, glGetUniformLocation(program, "u_blurredAlphaCocPx"),
+                     blurredAlphaCocPx);
   scene.draw(program, Surfaces::Opaque);
   if (scene.hasTranslucent()) {
     glEnable(GL_BLEND);

@@ -2,7 +2,9 @@
 // target that starts from the in-focus nodes resolved in place. With near_field "layer" the
 // splats in front of the focus plane add into a target of their own: its weight is the near
 // field's coverage, and normalize composites it over the rest (a blurred foreground spreads
-// over what is behind it instead of being averaged away by it). With spread "pyramid" a CoC
+// over what is behind it instead of being averaged away by it); with in_focus "layer" too the
+// in-focus nodes resolved in place are a layer between the near field and the rest (what lies
+// behind a surface in focus does not show through it). With spread "pyramid" a CoC
 // wider than sprite_px is merged with its neighbours on a coarser level (sprite_pyramid.h), so
 // a source pixel costs no more fragments than one of CoC sprite_px and the cost stops growing
 // with the blur.
@@ -19,6 +21,7 @@ class SplatPass : public Pass {
       : format_(parseFormat(p.getString("format"))),
         autoThreshold_(p.getFloat("auto_threshold_px")),
         nearLayer_(p.getString("near_field") == "layer"),
+        focusLayer_(nearLayer_ && p.getString("in_focus") == "layer"),
         pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
                  p.getInt("detail")) {}
 
@@ -26,7 +29,13 @@ class SplatPass : public Pass {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
             SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
             SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
-            accumSlot("accum", "Σ colour × weight, Σ weight, behind and in the focus plane"),
+            accumSlot("accum", focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
+                                           : "Σ colour × weight, Σ weight, behind and in the "
+                                             "focus plane"),
+            SlotDecl::textureOut("focus_accum", Format::RGBA32F,
+                                 focusLayer_ ? "the in-focus nodes, Σ colour × weight, Σ weight "
+                                               "(the layer's coverage)"
+                                             : "zero: in_focus mixed keeps them in accum"),
             accumSlot("near_accum", nearLayer_
                                         ? "Σ colour × weight, Σ weight in front of the focus plane"
                                         : "zero: near_field mixed keeps every splat in accum")};
@@ -47,13 +56,16 @@ class SplatPass : public Pass {
       ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
     }
     {
-      const RenderTarget sharp({ctx.resource("accum").id()}, 0, size.x, size.y);
+      const RenderTarget sharp({ctx.resource(focusLayer_ ? "focus_accum" : "accum").id()}, 0,
+                               size.x, size.y);
       const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
       glUseProgram(copy);
       glBindTextureUnit(0, ctx.resource("sharp").id());
       drawFullscreenTriangle();
     }
     const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource(focusLayer_ ? "accum" : "focus_accum").id(), 0, GL_RGBA, GL_FLOAT,
+                    zero);
     glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
     // One draw a layer, each into its own target: a fragment writes one texture, and a splat
     // of the other layer is dropped in the vertex shader before it makes any.
@@ -96,6 +108,7 @@ class SplatPass : public Pass {
   Format format_;  // Any: chosen from the largest CoC
   double autoThreshold_;
   bool nearLayer_;
+  bool focusLayer_;
   SpritePyramid pyramid_;
 };
 
@@ -122,6 +135,14 @@ PassType makeSplatPassType() {
                       .doc = "layer: splats in front of the focus plane form a layer of their "
                              "own, composited over the rest with its coverage; mixed: one sum "
                              "for all, normalized together (the thesis)"},
+                     {.name = "in_focus",
+                      .type = ParamType::Enum,
+                      .defaultValue = "layer",
+                      .choices = {"layer", "mixed"},
+                      .doc = "with near_field layer, layer: the in-focus nodes form a layer of "
+                             "their own between the near field and the splats behind, so a "
+                             "blurred background does not bleed over a sharp surface before it; "
+                             "mixed: normalized with the splats behind"},
                      {.name = "spread",
                       .type = ParamType::Enum,
                       .defaultValue = "pyramid",

@@ -181,7 +181,9 @@ Shaded shadeMaterial(vec3 worldPosition, vec3 n, vec4 base, vec2 uv, float ambie
     float nl = dot(n, l);
     if (nl <= 0.0) continue;
     vec3 h = normalize(l + v);
-    float vh = max(dot(v, h), 0.0);
+    // Clamped both ways: a dot of unit vectors can round past one, and pow of a negative base
+    // is undefined (NaN on llvmpipe: one pixel in a thousand of a jittered render).
+    float vh = clamp(dot(v, h), 0.0, 1.0);
     vec3 f = f0 + (1.0 - f0) * pow(1.0 - vh, 5.0);
     vec3 specular = f * ggxDistribution(max(dot(n, h), 0.0), a2) * smithVisibility(nl, nv, a2);
     radiance += ((1.0 - f) * diffuseColor / kPi + specular) * e * nl;

@@ -1,25 +1,40 @@
 #version 450 core
-// normalize: C / alpha (eq. 7) behind and in the focus plane, where no splat reached the
-// background, never NaN; then the near field over it: its own C / alpha, with its summed
-// weight as coverage (each splat's weights sum to one, so a foreground that covers a pixel
-// wholly brings weight one there). Where nothing behind a partly covering near field arrived
-// (no hidden node there: under the occlusion threshold), the near field fills the pixel, as
-// one normalization of both would.
+// normalize: C / alpha (eq. 7) behind the focus plane, where no splat reached the background,
+// never NaN; then the layers before it, far to near: the in-focus nodes, then the near field,
+// each its own C / alpha with its summed weight as coverage (each splat's weights sum to one,
+// and an in-focus node weighs what it brings, so a surface that covers a pixel wholly brings
+// weight one there). Where nothing behind a partly covering layer arrived (no hidden node
+// there: under the occlusion threshold), the layer fills the pixel, as one normalization of
+// both would.
 layout(binding = 0) uniform sampler2D u_accum;
 layout(binding = 1) uniform sampler2D u_nearAccum;
+layout(binding = 2) uniform sampler2D u_focusAccum;
 uniform vec3 u_background;
 uniform float u_minAlpha;
 layout(location = 0) out vec4 o_color;
 
+// `layer` (Σ colour × weight, Σ weight) over `color`; `filled`: whether anything arrived there.
+void over(vec4 layer, inout vec3 color, inout bool filled) {
+  if (layer.a <= u_minAlpha) return;
+  float behind = filled ? 1.0 - min(layer.a, 1.0) : 0.0;  // the share left to what is behind
+  color = mix(layer.rgb / layer.a, color, behind);
+  filled = true;
+}
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 c = texelFetch(u_accum, p, 0);
-  vec3 color = c.a > u_minAlpha ? c.rgb / c.a : u_background;
-  vec4 near = texelFetch(u_nearAccum, p, 0);
-  if (near.a > u_minAlpha) {
-    float coverage = min(near.a, 1.0);
-    float behind = c.a > u_minAlpha ? 1.0 - coverage : 0.0;  // the share left to what is behind
-    color = mix(near.rgb / near.a, color, behind);
+  vec4 focus = texelFetch(u_focusAccum, p, 0);
+  bool filled = c.a > u_minAlpha;
+  vec3 color = filled ? c.rgb / c.a : u_background;
+  if (focus.a > u_minAlpha) {
+    // The in-focus layer over the splats behind, each by its coverage, renormalized where the
+    // two do not cover the pixel: a hidden in-focus node's weight (1 − Phi) is not a coverage,
+    // and the little that arrives behind it must not fill the rest at full strength.
+    float front = min(focus.a, 1.0), back = filled ? (1.0 - front) * min(c.a, 1.0) : 0.0;
+    color = (front * focus.rgb / focus.a + back * color) / (front + back);
+    filled = true;
   }
+  over(texelFetch(u_nearAccum, p, 0), color, filled);
   o_color = vec4(color, 1.0);
 }

@@ -3,7 +3,10 @@
 // them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
-// nearest node (nearest_color "pinhole"). Also writes the list
+// nearest node (nearest_color "pinhole"). Where the pinhole's alpha says part of the pixel is in
+// focus though its centre is blurred (an edge of a sharp surface, forward's
+// blurred_alpha_coc_px), that part resolves in place with its coverage and the nodes splat the
+// rest: the pixel's samples parted as an A-buffer parts them. Also writes the list
 // length (depth complexity) and counts the pixels with no list. A tint node (a translucent
 // fragment's, include/ppll.glsl) lets the nodes behind it through by its colour, front to back:
 // their weights by its mean (so that the weights still sum to one down a list of translucent
@@ -49,13 +52,24 @@ void main() {
     keptDepth[j] = z;
     count = min(count + 1, u_keepSlots);
   }
+  vec4 pinhole = texelFetch(u_pinhole, p, 0);
   vec4 sharp = vec4(0.0);
   if (listLength == 0u) {
-    sharp = vec4(texelFetch(u_pinhole, p, 0).rgb, 1.0);
+    sharp = vec4(pinhole.rgb, 1.0);
     atomicAdd(splatStats.y, 1u);
   }
   bool anyTint = false;
   for (int k = 0; k < count; ++k) anyTint = anyTint || isTintNode(nodes[keptNode[k]]);
+  // The pixel's blurred share: all of it, unless the pinhole render found part of it in focus
+  // behind a blurred centre. That part is the pinhole's colour less the blurred share of the
+  // centre's (the nearest node's) colour; the nodes carry the blurred share alone.
+  float share = 1.0;
+  if (count > 0 && u_nearestFromPinhole && !anyTint &&
+      abs(signedCoc(keptDepth[0])) >= u_sharpCoc) {
+    share = clamp(pinhole.a, 0.0, 1.0);
+    if (share < 1.0)
+      sharp += vec4(max(pinhole.rgb - share * nodeColor(nodes[keptNode[0]]), 0.0), 1.0 - share);
+  }
   vec3 passing = vec3(1.0);  // of the light behind the translucent nodes so far, per channel
   float through = 1.0;        // and the product of their means
   int opaque = 0;
@@ -72,15 +86,18 @@ void main() {
     // The nearest node's colour from the multisampled pinhole render: its pixel's area, not
     // its centre, so a slightly blurred edge is not an aliased edge blurred. Not where a
     // translucent surface is: the pinhole render holds it composited over what is behind.
-    if (k == 0 && u_nearestFromPinhole && !anyTint) color = texelFetch(u_pinhole, p, 0).rgb;
+    if (k == 0 && u_nearestFromPinhole && !anyTint && share == 1.0) color = pinhole.rgb;
     if (through <= 0.0) break;
     color *= passing / through;
-    float weight = nodeWeight(n) * through;
+    float weight = nodeWeight(n) * through * share;
     if (!translucent) ++opaque;
-    if (abs(coc) < u_sharpCoc)
+    // Where translucent nodes are, an in-focus one is no coverage of what is behind it: it
+    // goes with the splats behind (a one-pixel splat of CoC 0) rather than into `sharp`, which
+    // splat may make a layer over them.
+    if (abs(coc) < u_sharpCoc && !anyTint)
       sharp += vec4(color * weight, weight);
     else
-      appendSplat(p, color, weight, coc, k > 0);
+      appendSplat(p, color, weight, abs(coc) < u_sharpCoc ? 0.0 : coc, k > 0);
   }
   imageStore(u_sharp, p, sharp);
   imageStore(u_complexity, p, vec4(float(listLength)));

@@ -90,5 +90,39 @@ TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
   EXPECT_FLOAT_EQ(sixteen.at(16, 16)[0], 1.0f);
 }
 
+TEST(ForwardPass, AlphaCanSayWhichShareOfAPixelIsBlurred) {
+  // The quad of the test above, in focus at 2 m; at f/0.5 the sky behind it blurs by
+  // A·f/Zf·W/S = 0.1·0.05/2·32/0.036 = 2.2 px. With blurred_alpha_coc_px 1, alpha is the share
+  // of each pixel's 16 samples seeing the sky: 0 inside, 1 outside, a third at column 22.
+  auto render = [](double focusM, double blurredAlphaCocPx) {
+    PassHarness forward(
+        "forward",
+        {{"samples", 4}, {"supersample", 2}, {"blurred_alpha_coc_px", blurredAlphaCocPx}}, {32, 32},
+        quadAt2m(glm::vec3(1.0f)), Background{.color = {0, 0, 0}});
+    forward.camera() = originCamera(50, 0.5, focusM);
+    forward.run();
+    return forward.texture("color");
+  };
+  const ImageF focused = render(2, 1);
+  EXPECT_FLOAT_EQ(focused.at(16, 16)[3], 0.0f);
+  EXPECT_FLOAT_EQ(focused.at(2, 16)[3], 1.0f);
+  const float edge = focused.at(22, 16)[3];
+  EXPECT_FLOAT_EQ(edge * 16.0f, std::round(edge * 16.0f));
+  EXPECT_NEAR(edge, 1.0 / 3.0, 1.0 / 16.0);
+  EXPECT_NEAR(edge + focused.at(22, 16)[0], 1.0f, 1e-3f);  // white where in focus, black sky
+  // Focused at 10 m the other way round: the quad blurs (CoC 8.9 px), the sky is in focus
+  // (0.44 px), the edge two thirds blurred. Without the parameter alpha is 1.
+  const ImageF far = render(10, 1), unset = render(2, 0);
+  EXPECT_FLOAT_EQ(far.at(16, 16)[3], 1.0f);
+  EXPECT_FLOAT_EQ(far.at(2, 16)[3], 0.0f);
+  EXPECT_NEAR(far.at(22, 16)[3], 2.0 / 3.0, 1.0 / 16.0);
+  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(unset.at(x, 16)[3], 1.0f) << x;
+  PassHarness sharp("forward", {{"blurred_alpha_coc_px", 1}}, {32, 32}, quadAt2m(glm::vec3(1.0f)),
+                    Background{.color = {0, 0, 0}});
+  sharp.camera() = originCamera(50, 16, 2);
+  sharp.run();
+  for (int x : {2, 16}) EXPECT_FLOAT_EQ(sharp.texture("color").at(x, 16)[3], 0.0f) << x;
+}
+
 }  // namespace
 }  // namespace dof::test

@@ -3,40 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 
-#include "half_float.h"
 #include "pass_harness.h"
-#include "shared/splat_list.h"
+#include "splat_list_reader.h"
 #include "test_scenes.h"
 
 namespace dof::test {
 namespace {
 
-struct ListedSplat {
-  int x, y;  // GL pixel, rows bottom-up
-  glm::vec3 color;
-  float weight;
-  float coc;
-};
-
 std::vector<ListedSplat> readSplats(const std::vector<uint8_t>& buffer) {
-  uint32_t header[8];
-  std::memcpy(header, buffer.data(), sizeof(header));
-  std::vector<ListedSplat> out;
-  for (uint32_t i = 0; i < header[1]; ++i) {
-    uint32_t e[4];
-    std::memcpy(e, buffer.data() + kSplatHeaderBytes + i * kSplatBytes, kSplatBytes);
-    float coc;
-    std::memcpy(&coc, &e[3], 4);
-    EXPECT_EQ(e[0] >> 31, 0u) << "a single layer has nothing behind its pixels' nearest";
-    out.push_back({int(e[0] & 0xFFFF),
-                   int((e[0] >> 16) & 0x7FFF),
-                   {halfToFloat(uint16_t(e[1] & 0xFFFF)), halfToFloat(uint16_t(e[1] >> 16)),
-                    halfToFloat(uint16_t(e[2] & 0xFFFF))},
-                   halfToFloat(uint16_t(e[2] >> 16)),
-                   coc});
-  }
+  std::vector<ListedSplat> out = readSplatList(buffer);
+  for (const ListedSplat& s : out)
+    EXPECT_FALSE(s.behind) << "a single layer has nothing behind its pixels' nearest";
   std::sort(out.begin(), out.end(), [](const ListedSplat& a, const ListedSplat& b) {
     return a.y * 2 + a.x < b.y * 2 + b.x;
   });
@@ -71,9 +49,9 @@ TEST(ImageSplatsPass, ATwoByTwoImageListsItsBlurredPixels) {
   ASSERT_EQ(splats.size(), 3u);
   EXPECT_EQ(pass.report("splats"), 3.0);
   EXPECT_NEAR(pass.report("max_coc_px"), 20.0, 1e-3);
-  const ListedSplat expected[3] = {{0, 0, {0.7f, 0.8f, 0.9f}, 1.0f, 16.0f},    // z = 10 m
-                                   {1, 0, {1.0f, 0.5f, 0.25f}, 1.0f, 20.0f},   // sky
-                                   {0, 1, {0.1f, 0.2f, 0.3f}, 1.0f, -20.0f}};  // z = 1 m
+  const ListedSplat expected[3] = {{0, 0, {0.7f, 0.8f, 0.9f}, 1.0f, 16.0f, false},    // z = 10 m
+                                   {1, 0, {1.0f, 0.5f, 0.25f}, 1.0f, 20.0f, false},   // sky
+                                   {0, 1, {0.1f, 0.2f, 0.3f}, 1.0f, -20.0f, false}};  // z = 1 m
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(splats[i].x, expected[i].x) << i;
     EXPECT_EQ(splats[i].y, expected[i].y) << i;

@@ -1,4 +1,5 @@
-// normalize: colour over weight; the background where no weight arrived, never NaN.
+// normalize: colour over weight; the background where no weight arrived, never NaN; the
+// in-focus layer and the near field composited over that, far to near, each with its coverage.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@ TEST(NormalizePass, DividesByAlphaAndFillsEmptyPixelsWithTheBackground) {
                 1e-8f, 0.0f, 0.0f, 1e-9f,  // under min_alpha: counts as nothing
                 3.0f, 3.0f, 3.0f, 0.5f}};
   pass.setTexture("accum", accum);
+  pass.setTexture("focus_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
   pass.setTexture("near_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
   pass.run();
   const ImageF out = pass.texture("color");
@@ -36,6 +38,7 @@ TEST(NormalizePass, CompositesTheNearFieldOverTheRestWithItsCoverage) {
   // Behind: blue, with weight 2, 0.5 (a hidden node's 1 − Phi: known all the same) and 2;
   // nothing arrived behind the last pixel.
   pass.setTexture("accum", ImageF{4, 1, {0, 0, 2, 2, 0, 0, 0.5f, 0.5f, 0, 0, 2, 2, 0, 0, 0, 0}});
+  pass.setTexture("focus_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
   // In front: red covering nothing, a quarter, all (weight 1.5: clamped to 1) and half.
   pass.setTexture(
       "near_accum",
@@ -45,6 +48,31 @@ TEST(NormalizePass, CompositesTheNearFieldOverTheRestWithItsCoverage) {
   // Blue alone; a quarter red over blue; red; red filling what nothing behind reached.
   const float expected[4][3] = {{0, 0, 1}, {0.25f, 0, 0.75f}, {1, 0, 0}, {1, 0, 0}};
   for (int x = 0; x < 4; ++x)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << c;
+}
+
+TEST(NormalizePass, PutsTheInFocusLayerBetweenTheNearFieldAndWhatIsBehind) {
+  PassHarness pass("normalize", nlohmann::json::object(), {5, 1}, {},
+                   Background{.color = {0.1f, 0.2f, 0.3f}});
+  // Behind: blue with weight 2 (a blurred background's splats) in the first three pixels, 0.1
+  // in the last (the edge of a blurred splat's reach).
+  pass.setTexture("accum", ImageF{5, 1, {0, 0, 2,    2,   0, 0, 2, 2, 0, 0, 2, 2, 0, 0, 0, 0,  //
+                                         0, 0, 0.1f, 0.1f}});
+  // In focus: green covering all (its weight one), a quarter, all, all of a pixel nothing
+  // behind reached, and half (a hidden node's 1 − Phi).
+  pass.setTexture("focus_accum", ImageF{5, 1, {0, 1, 0, 1, 0, 0.25f, 0, 0.25f, 0, 1, 0, 1,  //
+                                               0, 1, 0, 1, 0, 0.5f,  0, 0.5f}});
+  // In front: red over the third pixel, half of it.
+  pass.setTexture("near_accum", ImageF{5, 1, {0, 0, 0, 0, 0, 0, 0, 0, 0.5f, 0, 0, 0.5f,  //
+                                              0, 0, 0, 0, 0, 0, 0, 0}});
+  pass.run();
+  const ImageF out = pass.texture("color");
+  // Green hides the blue behind it wholly (one normalization of both gave a third blue); a
+  // quarter green over blue; half red over the green; green alone; where the two layers
+  // cover 0.5 + 0.5 · 0.1 of the pixel, each its share of that: 0.5 / 0.55 green.
+  const float expected[5][3] = {
+      {0, 1, 0}, {0, 0.25f, 0.75f}, {0.5f, 0.5f, 0}, {0, 1, 0}, {0, 0.5f / 0.55f, 0.05f / 0.55f}};
+  for (int x = 0; x < 5; ++x)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << c;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ppll_stack.h"
+#include "splat_list_reader.h"
 #include "test_scenes.h"
 
 namespace dof::test {
@@ -12,20 +13,23 @@ struct Sorted {
   ImageF sharp;
   ImageF complexity;
   double splats;
+  std::vector<ListedSplat> list;
 };
 
-// The lists' own colours unless `nearestColor` says "pinhole".
+// The lists' own colours unless `nearestColor` says "pinhole"; the pinhole render is `pinhole`
+// in every pixel (magenta, alpha 1: all of each pixel blurred, where not given).
 Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
-                 const char* nearestColor = "node") {
+                 const char* nearestColor = "node", glm::vec4 pinhole = {1, 0, 1, 1}) {
   PassHarness sort("ppll_sort", {{"keep", keep}, {"nearest_color", nearestColor}}, {64, 64});
   sort.camera() = camera;
   for (const char* slot : {"heads", "nodes", "counter"})
     sort.share(slot, stack.build.resource(slot));
-  ImageF magenta{64, 64, std::vector<float>(64 * 64 * 4, 1.0f)};
-  for (size_t i = 1; i < magenta.rgba.size(); i += 4) magenta.rgba[i] = 0.0f;
-  sort.setTexture("pinhole", magenta);  // where a pixel has no list
+  ImageF render{64, 64, std::vector<float>(64 * 64 * 4)};
+  for (size_t i = 0; i < render.rgba.size(); ++i) render.rgba[i] = pinhole[int(i % 4)];
+  sort.setTexture("pinhole", render);  // where a pixel has no list
   sort.run();
-  return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats")};
+  return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats"),
+          readSplatList(sort.buffer("splats"))};
 }
 
 void expectPixel(const ImageF& image, int x, glm::vec4 expected) {
@@ -72,6 +76,37 @@ TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
   const Sorted s = sortStack(stack, 2, originCamera(50, 1e6, 3), "pinhole");
   expectPixel(s.sharp, 5, {1.0f, 0.0f, 1.0f, 1.0f});     // the sky's node: magenta
   expectPixel(s.sharp, 30, {1.0f, 0.75f, 1.0f, 1.75f});  // magenta for A + 0.75·B (green)
+}
+
+TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlace) {
+  // f/0.5 focused at 10 m: A (red, 2 m) is every centre's nearest at pixel 30 and blurred. The
+  // pinhole render says a quarter of each pixel is blurred (alpha 0.25), the rest in focus, and
+  // is grey 0.5 over the pixel: the in-focus part is that less a quarter of A's colour, with
+  // coverage 0.75; A and the node behind it splat a quarter of their weight.
+  PpllStack stack(0.25);
+  const Sorted s =
+      sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", {0.5f, 0.5f, 0.5f, 0.25f});
+  expectPixel(s.sharp, 30, {0.25f, 0.5f, 0.5f, 0.75f});
+  int seen = 0;
+  for (const ListedSplat& splat : s.list) {
+    if (splat.x != 30 || splat.y != 32) continue;
+    ++seen;
+    if (!splat.behind) {
+      // The nearest keeps its own colour (the pinhole's is the whole pixel's, not its part).
+      EXPECT_NEAR(splat.color.r, 1.0f, 1e-3f);
+      EXPECT_NEAR(splat.color.g, 0.0f, 1e-3f);
+      EXPECT_NEAR(splat.weight, 0.25f, 1e-3f);
+    } else {
+      EXPECT_NEAR(splat.weight, 0.25f * 0.75f, 1e-3f);  // B's 1 − Phi, times the share
+    }
+  }
+  EXPECT_EQ(seen, 2);
+  // The sky's pixel is in focus at its centre (0.89 px): the pinhole's colour, weight one.
+  expectPixel(s.sharp, 5, {0.5f, 0.5f, 0.5f, 1.0f});
+  // With the whole pixel blurred (alpha 1), nothing resolves in place there.
+  const Sorted blurred =
+      sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", {0.5f, 0.5f, 0.5f, 1.0f});
+  expectPixel(blurred.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
 }
 
 TEST(PpllSortPass, BlurredNodesBecomeSplats) {

@@ -278,6 +278,7 @@ ImageF composite(const char* nearField, const char* spread = "exact", float coc 
   PassHarness normalize("normalize", nlohmann::json::object(), {kSize, kSize}, {},
                         Background{.color = {0, 0, 1}});
   normalize.share("accum", splatPass.resource("accum"));
+  normalize.share("focus_accum", splatPass.resource("focus_accum"));
   normalize.share("near_accum", splatPass.resource("near_accum"));
   normalize.run();
   return normalize.texture("color");
@@ -308,6 +309,26 @@ TEST(SplatPass, ANearFieldLayerSpreadsPastItsSilhouetteOverWhatIsBehind) {
   const ImageF mixed = composite("mixed");
   EXPECT_LT(glPixel(mixed, 35, 32)[0], 0.6);
   EXPECT_NEAR(glPixel(mixed, 44, 32)[0], 0.46 / 1.46, 0.02);
+}
+
+TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
+  // An in-focus node (green, weight one) at (10, 10) beside a blurred one behind the focus at
+  // (12, 10), CoC 6: its splat reaches the in-focus pixel.
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+  float* g = sharp.at(10, kSize - 1 - 10);
+  g[1] = g[3] = 1.0f;
+  for (const char* inFocus : {"layer", "mixed"}) {
+    PassHarness pass("splat", {{"spread", "exact"}, {"in_focus", inFocus}}, {kSize, kSize});
+    runSplat(pass, {{12, 10, 6.0f}}, {}, sharp);
+    const ImageF accum = pass.texture("accum"), focus = pass.texture("focus_accum");
+    const bool layer = std::string(inFocus) == "layer";
+    const float splatWeight = glPixel(accum, 10, 10)[3] - (layer ? 0.0f : 1.0f);
+    EXPECT_GT(splatWeight, 0.01f) << inFocus;  // the blurred splat lands there either way
+    EXPECT_NEAR(glPixel(accum, 10, 10)[1], layer ? splatWeight : splatWeight + 1.0f, 1e-5f);
+    EXPECT_EQ(glPixel(focus, 10, 10)[1], layer ? 1.0f : 0.0f) << inFocus;
+    EXPECT_EQ(glPixel(focus, 10, 10)[3], layer ? 1.0f : 0.0f) << inFocus;
+    EXPECT_NEAR(energy(focus), layer ? 1.0 : 0.0, 1e-6) << inFocus;
+  }
 }
 
 TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {

@@ -1,0 +1,43 @@
+#pragma once
+// The splat list ppll_sort and image_splats write (shaders/include/splat_list.glsl), read back
+// entry by entry.
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "half_float.h"
+#include "shared/splat_list.h"
+
+namespace dof::test {
+
+struct ListedSplat {
+  int x, y;  // GL pixel, rows bottom-up
+  glm::vec3 color;
+  float weight;
+  float coc;
+  bool behind;  // not its pixel's nearest node
+};
+
+inline std::vector<ListedSplat> readSplatList(const std::vector<uint8_t>& buffer) {
+  uint32_t header[8];
+  std::memcpy(header, buffer.data(), sizeof(header));
+  std::vector<ListedSplat> out;
+  for (uint32_t i = 0; i < header[1]; ++i) {
+    uint32_t e[4];
+    std::memcpy(e, buffer.data() + kSplatHeaderBytes + i * kSplatBytes, kSplatBytes);
+    float coc;
+    std::memcpy(&coc, &e[3], 4);
+    out.push_back({int(e[0] & 0xFFFF),
+                   int((e[0] >> 16) & 0x7FFF),
+                   {halfToFloat(uint16_t(e[1] & 0xFFFF)), halfToFloat(uint16_t(e[1] >> 16)),
+                    halfToFloat(uint16_t(e[2] & 0xFFFF))},
+                   halfToFloat(uint16_t(e[2] >> 16)),
+                   coc,
+                   (e[0] >> 31) != 0});
+  }
+  return out;
+}
+
+}  // namespace dof::test
