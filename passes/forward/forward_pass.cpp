@@ -1,6 +1,7 @@
 // forward: the pinhole render of the scene, shaded (glTF PBR: lights and environment, emissive;
 // translucent surfaces far to near over the opaque ones),
-// multisampled and supersampled where asked, resolved to one sample a pixel.
+// multisampled and supersampled where asked, resolved to one sample a pixel; with focus_coc_px
+// the in-focus part of each pixel as well (its colour × coverage, and the coverage).
 #include <string>
 
 #include "graph/registry.h"
@@ -15,23 +16,27 @@ class ForwardPass : public Pass {
       : ambient_(static_cast<float>(params.getFloat("ambient"))),
         samples_(params.getInt("samples")),
         supersample_(params.getInt("supersample")),
-        blurredAlphaCocPx_(static_cast<float>(params.getFloat("blurred_alpha_coc_px"))) {}
+        focusCocPx_(static_cast<float>(params.getFloat("focus_coc_px"))) {}
 
   std::vector<SlotDecl> slots() const override {
-    return {
-        SlotDecl::textureOut("color", Format::RGBA16F,
-                             blurredAlphaCocPx_ > 0
-                                 ? "linear HDR radiance of the pinhole render; alpha: the share "
-                                   "of the pixel whose surface is blurred"
-                                 : "linear HDR radiance of the pinhole render"),
+    std::vector<SlotDecl> slots = {
+        SlotDecl::textureOut("color", Format::RGBA16F, "linear HDR radiance of the pinhole render"),
         SlotDecl::textureOut("depth", Format::Depth32F, "reversed-Z depth buffer")};
+    if (focusCocPx_ > 0)
+      slots.push_back(SlotDecl::textureOut(
+          "focus", Format::RGBA16F,
+          "the opaque surfaces and sky in focus (CoC under focus_coc_px): their colour × "
+          "the share of the pixel they cover, and that share"));
+    return slots;
   }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 out = ctx.outputSize();
+    const bool withFocus = focusCocPx_ > 0;
+    const GLuint focus = withFocus ? ctx.resource("focus").id() : 0;
     if (samples_ == 1 && supersample_ == 1) {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
-                    ctx.resource("depth").id(), ambient_, out, blurredAlphaCocPx_);
+                    ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
       return;
     }
     const glm::ivec2 big = out * supersample_;
@@ -41,24 +46,31 @@ class ForwardPass : public Pass {
     // halved: a linear blit to half size averages each 2×2 block, a box filter.
     const bool ms = samples_ > 1, ss = supersample_ > 1;
     renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), ms ? msColor_.id() : bigColor_.id(),
-                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big, blurredAlphaCocPx_);
-    if (ms)
+                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big,
+                  {withFocus ? (ms ? msFocus_.id() : bigFocus_.id()) : 0, focusCocPx_});
+    if (ms) {
       blit(msColor_.id(), msDepth_.id(), big, ss ? bigColor_.id() : color,
            ss ? bigDepth_.id() : depth, big);
-    if (ss) blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out);
+      if (withFocus) blit(msFocus_.id(), 0, big, ss ? bigFocus_.id() : focus, 0, big);
+    }
+    if (ss) {
+      blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out);
+      if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out);
+    }
     ctx.report(kScratchBytesReport, double(scratchBytes_));
   }
 
  private:
-  // Colour filtered linearly, depth taken from one sample (depth does not blend).
+  // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend).
   static void blit(GLuint fromColor, GLuint fromDepth, glm::ivec2 from, GLuint toColor,
                    GLuint toDepth, glm::ivec2 to) {
     const RenderTarget source({fromColor}, fromDepth, from.x, from.y);
     const RenderTarget target({toColor}, toDepth, to.x, to.y);
     glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
                            GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    if (fromDepth)
+      glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
+                             GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
   void prepare(glm::ivec2 big) {
@@ -73,11 +85,19 @@ class ForwardPass : public Pass {
       msColor_ = createMultisampled(GL_RGBA16F, big);
       msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, big);
       scratchBytes_ += size_t(big.x) * big.y * samples_ * (8 + 4);
+      if (focusCocPx_ > 0) {
+        msFocus_ = createMultisampled(GL_RGBA16F, big);
+        scratchBytes_ += size_t(big.x) * big.y * samples_ * 8;
+      }
     }
     if (supersample_ > 1) {
       bigColor_ = createTexture2D(GL_RGBA16F, big.x, big.y);
       bigDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, big.x, big.y);
       scratchBytes_ += size_t(big.x) * big.y * (8 + 4);
+      if (focusCocPx_ > 0) {
+        bigFocus_ = createTexture2D(GL_RGBA16F, big.x, big.y);
+        scratchBytes_ += size_t(big.x) * big.y * 8;
+      }
     }
     preparedSize_ = big;
   }
@@ -91,10 +111,10 @@ class ForwardPass : public Pass {
   float ambient_;
   int samples_;
   int supersample_;
-  float blurredAlphaCocPx_;
+  float focusCocPx_;
   glm::ivec2 preparedSize_{0, 0};
   size_t scratchBytes_ = 0;
-  GlTexture msColor_, msDepth_, bigColor_, bigDepth_;
+  GlTexture msColor_, msDepth_, msFocus_, bigColor_, bigDepth_, bigFocus_;
 };
 
 PassType makeForwardPassType() {
@@ -124,14 +144,14 @@ PassType makeForwardPassType() {
                       .doc = "2: rendered at twice the size (textures too looked up at half a "
                              "pixel's footprint) and box-filtered down; with samples 4, 16 "
                              "samples a pixel"},
-                     {.name = "blurred_alpha_coc_px",
+                     {.name = "focus_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1024.0,
-                      .doc = "> 0: alpha is the share of each pixel's samples whose surface (or "
-                             "sky) has a CoC of at least this many pixels, so ppll_sort can part "
-                             "a pixel's in-focus area from its blurred one; 0: alpha 1"}},
+                      .doc = "> 0: also the output `focus`, the opaque surfaces and sky whose CoC "
+                             "is under this many pixels: their colour × coverage of each pixel, "
+                             "and the coverage (for ppll_sort's focus input)"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 

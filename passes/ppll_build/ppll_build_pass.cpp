@@ -39,15 +39,20 @@ class PpllBuildPass : public Pass {
     const uint64_t cap =
         std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(maxPerPixel_ * pixels)));
     uint64_t capacity;
+    uint64_t counted = 0;
     if (countFirst_) {
-      capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, appendAll(ctx, true, 0)));
+      counted = appendAll(ctx, true, 0);
+      capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, counted));
     } else {
       // The previous frame's count with headroom; two nodes a pixel on the first frame.
       const double guess = previousNeed_ ? previousNeed_ * 1.25 : 2.0 * pixels;
       capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, static_cast<uint64_t>(guess)));
     }
     ctx.resizeBuffer("nodes", capacity * kPpllNodeBytes);
-    const uint64_t needed = appendAll(ctx, false, capacity);
+    // Nothing to list (every pixel in focus, nothing hidden): empty heads, no second draw.
+    const bool nothing = countFirst_ && counted == 0;
+    if (nothing) clearHeads(ctx);
+    const uint64_t needed = nothing ? 0 : appendAll(ctx, false, capacity);
     previousNeed_ = needed;
     const uint64_t stored = std::min(needed, capacity);
     ctx.report("nodes_needed", double(needed));
@@ -67,8 +72,8 @@ class PpllBuildPass : public Pass {
     const glm::ivec2 size = ctx.outputSize();
     Resource& heads = ctx.resource("heads");
     Resource& counter = ctx.resource("counter");
-    const uint32_t null = 0xFFFFFFFFu, zero = 0;
-    if (!countOnly) glClearTexImage(heads.texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
+    const uint32_t zero = 0;
+    if (!countOnly) clearHeads(ctx);
     glNamedBufferSubData(counter.buffer.id(), 0, 4, &zero);
 
     const std::string defines = countOnly ? "#define COUNT_ONLY" : "";
@@ -113,6 +118,11 @@ class PpllBuildPass : public Pass {
     uint32_t count = 0;
     glGetNamedBufferSubData(counter.buffer.id(), 0, 4, &count);
     return count;
+  }
+
+  static void clearHeads(PassContext& ctx) {
+    const uint32_t null = 0xFFFFFFFFu;
+    glClearTexImage(ctx.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
   }
 
   float ambient_;

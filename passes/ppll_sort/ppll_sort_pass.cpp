@@ -21,18 +21,25 @@ class PpllSortPass : public Pass {
       : keep_(p.getInt("keep")),
         sharpCoc_(static_cast<float>(p.getFloat("sharp_coc_px"))),
         nearestFromPinhole_(p.getString("nearest_color") == "pinhole"),
+        focusCoverage_(p.getBool("focus_coverage")),
         maxCoc_(p.getFloat("max_coc_px")) {}
 
   std::vector<SlotDecl> slots() const override {
-    return {SlotDecl::textureIn("heads", Format::R32UI, "list heads, from ppll_build"),
-            SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
-            SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
-            SlotDecl::textureIn("pinhole", Format::Any,
-                                "the pinhole render (forward), taken where a pixel has no list"),
-            splatListSlot(),
-            sharpSlot(),
-            SlotDecl::textureOut("complexity", Format::R32F,
-                                 "list length per pixel (depth complexity)")};
+    std::vector<SlotDecl> slots = {
+        SlotDecl::textureIn("heads", Format::R32UI, "list heads, from ppll_build"),
+        SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
+        SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
+        SlotDecl::textureIn("pinhole", Format::Any,
+                            "the pinhole render (forward), taken where a pixel has no list"),
+        splatListSlot(),
+        sharpSlot(),
+        SlotDecl::textureOut("complexity", Format::R32F,
+                             "list length per pixel (depth complexity)")};
+    if (focusCoverage_)
+      slots.push_back(SlotDecl::textureIn(
+          "pinhole_focus", Format::Any,
+          "the same render's in-focus part (forward's focus): colour × coverage, coverage"));
+    return slots;
   }
 
   void execute(PassContext& ctx) override {
@@ -61,6 +68,8 @@ class PpllSortPass : public Pass {
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
     glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_focusCoverage"), focusCoverage_);
+    if (focusCoverage_) glBindTextureUnit(4, ctx.resource("pinhole_focus").texture.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
@@ -73,6 +82,7 @@ class PpllSortPass : public Pass {
   int keep_;
   float sharpCoc_;
   bool nearestFromPinhole_;
+  bool focusCoverage_;
   double maxCoc_;
 };
 
@@ -94,6 +104,12 @@ PassType makePpllSortPassType() {
                   .doc = "where a pixel's nearest node takes its colour: from `pinhole` "
                          "(multisampled, the mean over the pixel's area: a blurred edge is not "
                          "an aliased edge blurred) or from its own node (the pixel's centre)"},
+                 {.name = "focus_coverage",
+                  .type = ParamType::Bool,
+                  .defaultValue = false,
+                  .doc = "true: an input `pinhole_focus` (forward's focus) parts each pixel whose "
+                         "centre is blurred: its in-focus part resolves in place with its "
+                         "coverage, its nodes splat the rest (with nearest_color pinhole)"},
                  maxCocParam()},
       .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};
 }

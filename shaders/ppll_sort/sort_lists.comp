@@ -3,10 +3,10 @@
 // them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
-// nearest node (nearest_color "pinhole"). Where the pinhole's alpha says part of the pixel is in
-// focus though its centre is blurred (an edge of a sharp surface, forward's
-// blurred_alpha_coc_px), that part resolves in place with its coverage and the nodes splat the
-// rest: the pixel's samples parted as an A-buffer parts them. Also writes the list
+// nearest node (nearest_color "pinhole"). Where the pinhole's in-focus part (forward's focus)
+// covers some of a pixel whose centre is blurred (the edge of a sharp surface), that part
+// resolves in place with its coverage and the nodes splat the rest, the nearest with the rest's
+// own colour: the pixel's samples parted as an A-buffer parts them. Also writes the list
 // length (depth complexity) and counts the pixels with no list. A tint node (a translucent
 // fragment's, include/ppll.glsl) lets the nodes behind it through by its colour, front to back:
 // their weights by its mean (so that the weights still sum to one down a list of translucent
@@ -20,6 +20,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
 layout(binding = 3) uniform sampler2D u_pinhole;
+layout(binding = 4) uniform sampler2D u_pinholeFocus;  // with u_focusCoverage
+uniform bool u_focusCoverage;
 uniform int u_keep;  // K
 // K, or (where the scene has translucent surfaces) up to 4K: K opaque nodes and the translucent
 // ones before them, each with its tint node.
@@ -30,15 +32,36 @@ uniform uint u_nodeCapacity;
 
 const int kMaxKeep = 16;
 
+// Pixels of this work group with no list: one atomic a group into the list's statistics, not
+// one a pixel (262 144 atomics on one address at 512² cost llvmpipe ~10 ms).
+shared uint groupUnlisted;
+
+void countUnlisted(bool unlisted) {
+  if (gl_LocalInvocationIndex == 0u) groupUnlisted = 0u;
+  barrier();
+  if (unlisted) atomicAdd(groupUnlisted, 1u);
+  barrier();
+  if (gl_LocalInvocationIndex == 0u && groupUnlisted > 0u) atomicAdd(splatStats.y, groupUnlisted);
+}
+
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(p, imageSize(u_sharp)))) return;
+  bool inside = all(lessThan(p, imageSize(u_sharp)));
+  uint head = inside ? imageLoad(u_heads, p).r : kNullNode;
+  countUnlisted(inside && head == kNullNode);
+  if (!inside) return;
+  vec4 pinhole = texelFetch(u_pinhole, p, 0);
+  if (head == kNullNode) {  // in focus, nothing hidden: most pixels where little is blurred
+    imageStore(u_sharp, p, vec4(pinhole.rgb, 1.0));
+    imageStore(u_complexity, p, vec4(0.0));
+    return;
+  }
   // The K nearest so far, nearest first: node indices and their depths.
   uint keptNode[kMaxKeep];
   float keptDepth[kMaxKeep];
   int count = 0;
   uint listLength = 0u;
-  for (uint i = imageLoad(u_heads, p).r; i != kNullNode && i < u_nodeCapacity; i = nodeNext(nodes[i])) {
+  for (uint i = head; i != kNullNode && i < u_nodeCapacity; i = nodeNext(nodes[i])) {
     ++listLength;
     float z = nodeDepth(nodes[i]);
     if (count == u_keepSlots && z >= keptDepth[u_keepSlots - 1]) continue;
@@ -52,23 +75,22 @@ void main() {
     keptDepth[j] = z;
     count = min(count + 1, u_keepSlots);
   }
-  vec4 pinhole = texelFetch(u_pinhole, p, 0);
   vec4 sharp = vec4(0.0);
-  if (listLength == 0u) {
-    sharp = vec4(pinhole.rgb, 1.0);
-    atomicAdd(splatStats.y, 1u);
-  }
   bool anyTint = false;
   for (int k = 0; k < count; ++k) anyTint = anyTint || isTintNode(nodes[keptNode[k]]);
   // The pixel's blurred share: all of it, unless the pinhole render found part of it in focus
-  // behind a blurred centre. That part is the pinhole's colour less the blurred share of the
-  // centre's (the nearest node's) colour; the nodes carry the blurred share alone.
+  // though its centre is blurred. The nodes then carry the blurred share alone, the nearest in
+  // the colour of that share (the whole pixel's less the in-focus part's).
   float share = 1.0;
-  if (count > 0 && u_nearestFromPinhole && !anyTint &&
+  vec3 blurredColor = pinhole.rgb;
+  if (count > 0 && u_focusCoverage && u_nearestFromPinhole && !anyTint &&
       abs(signedCoc(keptDepth[0])) >= u_sharpCoc) {
-    share = clamp(pinhole.a, 0.0, 1.0);
-    if (share < 1.0)
-      sharp += vec4(max(pinhole.rgb - share * nodeColor(nodes[keptNode[0]]), 0.0), 1.0 - share);
+    vec4 focus = texelFetch(u_pinholeFocus, p, 0);
+    share = clamp(1.0 - focus.a, 0.0, 1.0);
+    if (share < 1.0) {
+      sharp += vec4(focus.rgb, 1.0 - share);
+      blurredColor = share > 0.0 ? max(pinhole.rgb - focus.rgb, vec3(0.0)) / share : vec3(0.0);
+    }
   }
   vec3 passing = vec3(1.0);  // of the light behind the translucent nodes so far, per channel
   float through = 1.0;        // and the product of their means
@@ -86,7 +108,7 @@ void main() {
     // The nearest node's colour from the multisampled pinhole render: its pixel's area, not
     // its centre, so a slightly blurred edge is not an aliased edge blurred. Not where a
     // translucent surface is: the pinhole render holds it composited over what is behind.
-    if (k == 0 && u_nearestFromPinhole && !anyTint && share == 1.0) color = pinhole.rgb;
+    if (k == 0 && u_nearestFromPinhole && !anyTint) color = blurredColor;
     if (through <= 0.0) break;
     color *= passing / through;
     float weight = nodeWeight(n) * through * share;

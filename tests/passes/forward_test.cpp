@@ -90,38 +90,35 @@ TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
   EXPECT_FLOAT_EQ(sixteen.at(16, 16)[0], 1.0f);
 }
 
-TEST(ForwardPass, AlphaCanSayWhichShareOfAPixelIsBlurred) {
-  // The quad of the test above, in focus at 2 m; at f/0.5 the sky behind it blurs by
-  // A·f/Zf·W/S = 0.1·0.05/2·32/0.036 = 2.2 px. With blurred_alpha_coc_px 1, alpha is the share
-  // of each pixel's 16 samples seeing the sky: 0 inside, 1 outside, a third at column 22.
-  auto render = [](double focusM, double blurredAlphaCocPx) {
-    PassHarness forward(
-        "forward",
-        {{"samples", 4}, {"supersample", 2}, {"blurred_alpha_coc_px", blurredAlphaCocPx}}, {32, 32},
-        quadAt2m(glm::vec3(1.0f)), Background{.color = {0, 0, 0}});
-    forward.camera() = originCamera(50, 0.5, focusM);
+TEST(ForwardPass, TheFocusOutputHoldsTheInFocusPartOfEachPixel) {
+  // The quad of the test above (grey 0.5), in focus at 2 m; at f/0.5 the sky behind it blurs
+  // by A·f/Zf·W/S = 0.1·0.05/2·32/0.036 = 2.2 px. With focus_coc_px 1, `focus` holds the quad's
+  // share of each pixel's 16 samples and its colour times that: 1 inside, 0 outside, two thirds
+  // at column 22, where `color` mixes in the black sky.
+  auto render = [](double focusM, double fNumber = 0.5) {
+    PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"focus_coc_px", 1}},
+                        {32, 32}, quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
+    forward.camera() = originCamera(50, fNumber, focusM);
     forward.run();
-    return forward.texture("color");
+    return std::pair{forward.texture("color"), forward.texture("focus")};
   };
-  const ImageF focused = render(2, 1);
-  EXPECT_FLOAT_EQ(focused.at(16, 16)[3], 0.0f);
-  EXPECT_FLOAT_EQ(focused.at(2, 16)[3], 1.0f);
-  const float edge = focused.at(22, 16)[3];
+  const auto [color, focus] = render(2);
+  EXPECT_FLOAT_EQ(focus.at(16, 16)[3], 1.0f);
+  EXPECT_FLOAT_EQ(focus.at(16, 16)[0], 0.5f);
+  EXPECT_FLOAT_EQ(focus.at(2, 16)[3], 0.0f);
+  const float edge = focus.at(22, 16)[3];
   EXPECT_FLOAT_EQ(edge * 16.0f, std::round(edge * 16.0f));
-  EXPECT_NEAR(edge, 1.0 / 3.0, 1.0 / 16.0);
-  EXPECT_NEAR(edge + focused.at(22, 16)[0], 1.0f, 1e-3f);  // white where in focus, black sky
-  // Focused at 10 m the other way round: the quad blurs (CoC 8.9 px), the sky is in focus
-  // (0.44 px), the edge two thirds blurred. Without the parameter alpha is 1.
-  const ImageF far = render(10, 1), unset = render(2, 0);
-  EXPECT_FLOAT_EQ(far.at(16, 16)[3], 1.0f);
-  EXPECT_FLOAT_EQ(far.at(2, 16)[3], 0.0f);
-  EXPECT_NEAR(far.at(22, 16)[3], 2.0 / 3.0, 1.0 / 16.0);
-  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(unset.at(x, 16)[3], 1.0f) << x;
-  PassHarness sharp("forward", {{"blurred_alpha_coc_px", 1}}, {32, 32}, quadAt2m(glm::vec3(1.0f)),
-                    Background{.color = {0, 0, 0}});
-  sharp.camera() = originCamera(50, 16, 2);
-  sharp.run();
-  for (int x : {2, 16}) EXPECT_FLOAT_EQ(sharp.texture("color").at(x, 16)[3], 0.0f) << x;
+  EXPECT_NEAR(edge, 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_NEAR(focus.at(22, 16)[0], 0.5f * edge, 1e-3f);
+  EXPECT_NEAR(color.at(22, 16)[0], 0.5f * edge, 1e-3f);  // the same: the sky is black
+  // Focused at 10 m the other way round: the quad blurs (CoC 8.9 px) and the sky is in focus
+  // (0.44 px), a third of the edge pixel. At f/16 both are in focus.
+  const auto [farColor, farFocus] = render(10);
+  EXPECT_FLOAT_EQ(farFocus.at(16, 16)[3], 0.0f);
+  EXPECT_FLOAT_EQ(farFocus.at(2, 16)[3], 1.0f);
+  EXPECT_NEAR(farFocus.at(22, 16)[3], 1.0 / 3.0, 1.0 / 16.0);
+  const auto [sharpColor, sharpFocus] = render(2, 16);
+  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[3], 1.0f) << x;
 }
 
 }  // namespace

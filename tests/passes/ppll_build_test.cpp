@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "ppll_stack.h"
+#include "test_scenes.h"
 #include "shared/ppll_node.h"
 
 namespace dof::test {
@@ -54,6 +55,19 @@ TEST(PpllBuildPass, AnInFocusSurfaceWithNothingHiddenGetsNoList) {
   EXPECT_GT(inPlace, 300);
   EXPECT_EQ(stack.build.report("nodes_needed"), 64.0 * 64.0 - inPlace);
   EXPECT_EQ(stack.build.resource("nodes").bytes, size_t(64 * 64 - inPlace) * kPpllNodeBytes);
+}
+
+TEST(PpllBuildPass, AFrameWithNothingToListEmptiesTheListsWithoutDrawingThemAgain) {
+  // A blurred frame fills the lists; the next, at the pinhole limit with Phi 1, needs no node at
+  // all: the count finds none, and every head must be empty though no append draw clears it.
+  PpllStack stack(1.0, 16.0, 1.0, 0.25);
+  ASSERT_GT(stack.build.report("nodes_needed"), 1000.0);
+  stack.build.camera() = originCamera(50, 1e6, 3);
+  stack.build.run();
+  EXPECT_EQ(stack.build.report("nodes_needed"), 0.0);
+  EXPECT_EQ(stack.build.report("pool_bytes"), double(kPpllNodeBytes));  // one node, the least
+  for (const auto& [x, list] : stack.lists()) EXPECT_TRUE(list.empty()) << x;
+  EXPECT_EQ(stack.totalNodes(), 0.0);
 }
 
 TEST(PpllBuildPass, OverflowIsCountedAndNothingIsWrittenPastThePool) {

@@ -2,6 +2,8 @@
 // in place, blurred ones splatted.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "ppll_stack.h"
 #include "splat_list_reader.h"
 #include "test_scenes.h"
@@ -17,16 +19,25 @@ struct Sorted {
 };
 
 // The lists' own colours unless `nearestColor` says "pinhole"; the pinhole render is `pinhole`
-// in every pixel (magenta, alpha 1: all of each pixel blurred, where not given).
+// in every pixel (magenta where not given). With `focus` given, it is the render's in-focus
+// part (focus_coverage).
 Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
-                 const char* nearestColor = "node", glm::vec4 pinhole = {1, 0, 1, 1}) {
-  PassHarness sort("ppll_sort", {{"keep", keep}, {"nearest_color", nearestColor}}, {64, 64});
+                 const char* nearestColor = "node", glm::vec4 pinhole = {1, 0, 1, 1},
+                 std::optional<glm::vec4> focus = std::nullopt) {
+  PassHarness sort(
+      "ppll_sort",
+      {{"keep", keep}, {"nearest_color", nearestColor}, {"focus_coverage", focus.has_value()}},
+      {64, 64});
   sort.camera() = camera;
   for (const char* slot : {"heads", "nodes", "counter"})
     sort.share(slot, stack.build.resource(slot));
-  ImageF render{64, 64, std::vector<float>(64 * 64 * 4)};
-  for (size_t i = 0; i < render.rgba.size(); ++i) render.rgba[i] = pinhole[int(i % 4)];
-  sort.setTexture("pinhole", render);  // where a pixel has no list
+  auto filled = [](glm::vec4 v) {
+    ImageF image{64, 64, std::vector<float>(64 * 64 * 4)};
+    for (size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = v[int(i % 4)];
+    return image;
+  };
+  sort.setTexture("pinhole", filled(pinhole));  // where a pixel has no list
+  if (focus) sort.setTexture("pinhole_focus", filled(*focus));
   sort.run();
   return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats"),
           readSplatList(sort.buffer("splats"))};
@@ -80,21 +91,21 @@ TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
 
 TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlace) {
   // f/0.5 focused at 10 m: A (red, 2 m) is every centre's nearest at pixel 30 and blurred. The
-  // pinhole render says a quarter of each pixel is blurred (alpha 0.25), the rest in focus, and
-  // is grey 0.5 over the pixel: the in-focus part is that less a quarter of A's colour, with
-  // coverage 0.75; A and the node behind it splat a quarter of their weight.
+  // pinhole render is grey 0.5 over each pixel, and its in-focus part covers three quarters of
+  // it in grey 0.4 (0.3 premultiplied): that part resolves in place with coverage 0.75; A
+  // splats a quarter of its weight in the colour of the pixel's blurred quarter,
+  // (0.5 − 0.3) / 0.25 = 0.8, and the node behind it a quarter of its own.
   PpllStack stack(0.25);
-  const Sorted s =
-      sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", {0.5f, 0.5f, 0.5f, 0.25f});
-  expectPixel(s.sharp, 30, {0.25f, 0.5f, 0.5f, 0.75f});
+  const Sorted s = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole",
+                             {0.5f, 0.5f, 0.5f, 1.0f}, glm::vec4(0.3f, 0.3f, 0.3f, 0.75f));
+  expectPixel(s.sharp, 30, {0.3f, 0.3f, 0.3f, 0.75f});
   int seen = 0;
   for (const ListedSplat& splat : s.list) {
     if (splat.x != 30 || splat.y != 32) continue;
     ++seen;
     if (!splat.behind) {
-      // The nearest keeps its own colour (the pinhole's is the whole pixel's, not its part).
-      EXPECT_NEAR(splat.color.r, 1.0f, 1e-3f);
-      EXPECT_NEAR(splat.color.g, 0.0f, 1e-3f);
+      EXPECT_NEAR(splat.color.r, 0.8f, 1e-3f);
+      EXPECT_NEAR(splat.color.g, 0.8f, 1e-3f);
       EXPECT_NEAR(splat.weight, 0.25f, 1e-3f);
     } else {
       EXPECT_NEAR(splat.weight, 0.25f * 0.75f, 1e-3f);  // B's 1 − Phi, times the share
@@ -103,9 +114,9 @@ TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlac
   EXPECT_EQ(seen, 2);
   // The sky's pixel is in focus at its centre (0.89 px): the pinhole's colour, weight one.
   expectPixel(s.sharp, 5, {0.5f, 0.5f, 0.5f, 1.0f});
-  // With the whole pixel blurred (alpha 1), nothing resolves in place there.
-  const Sorted blurred =
-      sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", {0.5f, 0.5f, 0.5f, 1.0f});
+  // Where nothing of the pixel is in focus, nothing resolves in place there.
+  const Sorted blurred = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole",
+                                   {0.5f, 0.5f, 0.5f, 1.0f}, glm::vec4(0.0f));
   expectPixel(blurred.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
 }
 
