@@ -15,6 +15,7 @@ add_library(dofgraph_core STATIC
   scene/gltf_materials.cpp
   scene/environment_light.cpp
   scene/autofocus.cpp
+  scene/visible_depth.cpp
   scene/view_settings.cpp
   graph/executor.cpp
   graph/graph.cpp

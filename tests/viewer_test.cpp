@@ -259,12 +259,19 @@ bool appears(const std::string& file) {
   return true;
 }
 
+// Whole files, written aside and renamed over: the viewer watches them while the test edits,
+// and must never catch one half-written (a reload of half a file is an error it would show).
+void writeWhole(const std::string& file, const std::string& text) {
+  std::ofstream(file + ".part") << text;
+  fs::rename(file + ".part", file);
+}
+
 void replaceIn(const std::string& file, const std::string& from, const std::string& to) {
   std::string text = readTextFile(file);
   const size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from << " in " << file;
   text.replace(at, from.size(), to);
-  std::ofstream(file) << text;
+  writeWhole(file, text);
 }
 
 TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
@@ -295,7 +302,7 @@ TEST_F(Viewer, FollowsEditsAndKeepsTheLastGoodPictureThroughBrokenOnes) {
     replaceIn(path("g.json"), "\"type\": \"occlusoin\"", "\"type\": \"occlusion\"");
     replaceIn(normalize, "void main() {", "void main() {\n  float broken = vec3(1.0);");
   });
-  edit(5, [&] { std::ofstream(normalize) << goodShader; });
+  edit(5, [&] { writeWhole(normalize, goodShader); });
   viewer.join();
   ASSERT_EQ(result.code, 0) << result.output;
 

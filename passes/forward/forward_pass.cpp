@@ -2,9 +2,12 @@
 // translucent surfaces far to near over the opaque ones),
 // multisampled and supersampled where asked, resolved to one sample a pixel; with focus_coc_px
 // the in-focus part of each pixel as well (its colour × coverage, and the coverage).
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "graph/registry.h"
+#include "scene/visible_depth.h"
 #include "shared/pinhole_render.h"
 
 namespace dof {
@@ -32,15 +35,30 @@ class ForwardPass : public Pass {
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 out = ctx.outputSize();
-    const bool withFocus = focusCocPx_ > 0;
+    const FocusCase focusCase = focusCocPx_ > 0 ? focusCaseOf(ctx) : FocusCase::None;
+    const bool withFocus = focusCase == FocusCase::Mixed;
     const GLuint focus = withFocus ? ctx.resource("focus").id() : 0;
+    auto finish = [&] {
+      // Wholly in focus, the in-focus part is the render itself (alpha one: coverage one);
+      // wholly blurred, nothing: no second target drawn either way.
+      if (focusCase == FocusCase::All) {
+        const RenderTarget from({ctx.resource("color").id()}, 0, out.x, out.y);
+        const RenderTarget to({ctx.resource("focus").id()}, 0, out.x, out.y);
+        glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, out.x, out.y, 0, 0, out.x, out.y,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      } else if (focusCase == FocusCase::Nothing) {
+        const float zero[4] = {0, 0, 0, 0};
+        glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);
+      }
+    };
     if (samples_ == 1 && supersample_ == 1) {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
                     ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
+      finish();
       return;
     }
     const glm::ivec2 big = out * supersample_;
-    prepare(big);
+    prepare(big, withFocus);
     const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
     // halved: a linear blit to half size averages each 2×2 block, a box filter.
@@ -57,10 +75,31 @@ class ForwardPass : public Pass {
       blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out);
       if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out);
     }
+    finish();
     ctx.report(kScratchBytesReport, double(scratchBytes_));
   }
 
  private:
+  // Whether the frame can hold both in-focus and blurred surfaces: from the CoC at the nearest
+  // and farthest planar depths the view can see of the scene (draw by draw, scene/
+  // visible_depth.h; the CoC is monotonic either side of the focus) and at infinity, the sky's.
+  enum class FocusCase { None, Mixed, All, Nothing };
+  FocusCase focusCaseOf(PassContext& ctx) const {
+    const Lens lens = ctx.lens();
+    const Camera& camera = ctx.camera();
+    const DepthRange seen = visibleDepthRange(
+        ctx.scene().scene(), viewUniformsFor(camera, ctx.outputSize()), camera.nearM);
+    const double sky = lens.cocPixelsAtInfinity();
+    if (!seen.any) return sky < focusCocPx_ ? FocusCase::All : FocusCase::Nothing;
+    const double a = std::abs(lens.signedCocPixels(seen.nearest)),
+                 b = std::abs(lens.signedCocPixels(seen.farthest));
+    const double focus = camera.focusDistanceM;
+    const double least = seen.nearest <= focus && focus <= seen.farthest ? 0.0 : std::min(a, b);
+    if (std::max({a, b, sky}) < focusCocPx_) return FocusCase::All;
+    if (std::min(least, sky) >= focusCocPx_) return FocusCase::Nothing;
+    return FocusCase::Mixed;
+  }
+
   // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend).
   static void blit(GLuint fromColor, GLuint fromDepth, glm::ivec2 from, GLuint toColor,
                    GLuint toDepth, glm::ivec2 to) {
@@ -73,9 +112,14 @@ class ForwardPass : public Pass {
                              GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
-  void prepare(glm::ivec2 big) {
-    if (big == preparedSize_) return;
+  // The multisampled and supersampled targets for `big`; the in-focus ones only once a frame
+  // has both in-focus and blurred surfaces (`withFocus`).
+  void prepare(glm::ivec2 big, bool withFocus) {
+    if (big == preparedSize_ && (!withFocus || focusPrepared_)) return;
     scratchBytes_ = 0;
+    focusPrepared_ = withFocus;
+    msFocus_ = GlTexture();
+    bigFocus_ = GlTexture();
     if (samples_ > 1) {
       GLint most = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &most);
@@ -85,7 +129,7 @@ class ForwardPass : public Pass {
       msColor_ = createMultisampled(GL_RGBA16F, big);
       msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, big);
       scratchBytes_ += size_t(big.x) * big.y * samples_ * (8 + 4);
-      if (focusCocPx_ > 0) {
+      if (withFocus) {
         msFocus_ = createMultisampled(GL_RGBA16F, big);
         scratchBytes_ += size_t(big.x) * big.y * samples_ * 8;
       }
@@ -94,7 +138,7 @@ class ForwardPass : public Pass {
       bigColor_ = createTexture2D(GL_RGBA16F, big.x, big.y);
       bigDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, big.x, big.y);
       scratchBytes_ += size_t(big.x) * big.y * (8 + 4);
-      if (focusCocPx_ > 0) {
+      if (withFocus) {
         bigFocus_ = createTexture2D(GL_RGBA16F, big.x, big.y);
         scratchBytes_ += size_t(big.x) * big.y * 8;
       }
@@ -113,6 +157,7 @@ class ForwardPass : public Pass {
   int supersample_;
   float focusCocPx_;
   glm::ivec2 preparedSize_{0, 0};
+  bool focusPrepared_ = false;
   size_t scratchBytes_ = 0;
   GlTexture msColor_, msDepth_, msFocus_, bigColor_, bigDepth_, bigFocus_;
 };

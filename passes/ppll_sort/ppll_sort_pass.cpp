@@ -51,6 +51,10 @@ class PpllSortPass : public Pass {
     const int slots = ctx.scene().hasTranslucent() ? std::min(4 * keep_, kMaxKeepSlots) : keep_;
     const uint64_t capacity = std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y);
 
+    if (appended == 0) {
+      resolveEveryPixelInPlace(ctx);
+      return;
+    }
     const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"});
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
@@ -79,6 +83,28 @@ class PpllSortPass : public Pass {
   }
 
  private:
+  // No pixel has a list (ppll_build found nothing blurred or hidden): every one takes the
+  // pinhole render with weight one, as the sort would give it, without walking 0 lists.
+  static void resolveEveryPixelInPlace(PassContext& ctx) {
+    const glm::ivec2 size = ctx.outputSize();
+    ctx.resizeBuffer("splats", kSplatHeaderBytes);
+    const uint32_t header[8] = {6, 0, 0, 0, 0, uint32_t(size.x) * uint32_t(size.y), 0, 0};
+    glNamedBufferSubData(ctx.resource("splats").buffer.id(), 0, sizeof(header), header);
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("complexity").texture.id(), 0, GL_RED, GL_FLOAT, zero);
+    const RenderTarget from({ctx.resource("pinhole").texture.id()}, 0, size.x, size.y);
+    const RenderTarget to({ctx.resource("sharp").texture.id()}, 0, size.x, size.y);
+    // forward's alpha is one everywhere (opaque, sky and blended surfaces alike): the weight of
+    // a pixel resolved in place.
+    glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    ctx.report("splats", 0);
+    ctx.report("max_coc_px", 0);
+    ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
+    ctx.report("pixels_resolved_in_place", double(size.x) * size.y);
+    ctx.report("pixels_listed", 0);
+  }
+
   int keep_;
   float sharpCoc_;
   bool nearestFromPinhole_;

@@ -112,13 +112,20 @@ TEST(ForwardPass, TheFocusOutputHoldsTheInFocusPartOfEachPixel) {
   EXPECT_NEAR(focus.at(22, 16)[0], 0.5f * edge, 1e-3f);
   EXPECT_NEAR(color.at(22, 16)[0], 0.5f * edge, 1e-3f);  // the same: the sky is black
   // Focused at 10 m the other way round: the quad blurs (CoC 8.9 px) and the sky is in focus
-  // (0.44 px), a third of the edge pixel. At f/16 both are in focus.
+  // (0.44 px), a third of the edge pixel.
   const auto [farColor, farFocus] = render(10);
   EXPECT_FLOAT_EQ(farFocus.at(16, 16)[3], 0.0f);
   EXPECT_FLOAT_EQ(farFocus.at(2, 16)[3], 1.0f);
   EXPECT_NEAR(farFocus.at(22, 16)[3], 1.0 / 3.0, 1.0 / 16.0);
+  // At f/16 both are in focus: the pass knows it from the scene's bounds and copies the render
+  // (coverage one). Focused at 0.5 m nothing is (quad 6.7 px, sky 8.9 px): nothing there.
   const auto [sharpColor, sharpFocus] = render(2, 16);
-  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[3], 1.0f) << x;
+  for (int x : {2, 16, 22}) {
+    EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[3], 1.0f) << x;
+    EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[0], sharpColor.at(x, 16)[0]) << x;
+  }
+  const auto [nearColor, nearFocus] = render(0.5);
+  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(nearFocus.at(x, 16)[3], 0.0f) << x;
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 #include <cstring>
 
 #include "ppll_stack.h"
-#include "test_scenes.h"
 #include "shared/ppll_node.h"
+#include "test_scenes.h"
 
 namespace dof::test {
 namespace {
