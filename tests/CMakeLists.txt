@@ -33,6 +33,7 @@ add_executable(dofgraph_tests
   plugin_test.cpp
   resource_view_test.cpp
   scene_camera_test.cpp
+  visible_depth_test.cpp
   shader_library_test.cpp
   title_test.cpp
   transparency_test.cpp
