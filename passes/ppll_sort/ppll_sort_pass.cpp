@@ -134,7 +134,8 @@ PassType makePpllSortPassType() {
                   .type = ParamType::Bool,
                   .defaultValue = false,
                   .doc = "true: an input `pinhole_focus` (forward's focus) parts each pixel whose "
-                         "centre is blurred: its in-focus part resolves in place with its "
+                         "centre is blurred behind the focus: its in-focus part resolves in "
+                         "place with its "
                          "coverage, its nodes splat the rest (with nearest_color pinhole)"},
                  maxCocParam()},
       .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};

@@ -4,9 +4,11 @@
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
 // nearest node (nearest_color "pinhole"). Where the pinhole's in-focus part (forward's focus)
-// covers some of a pixel whose centre is blurred (the edge of a sharp surface), that part
-// resolves in place with its coverage and the nodes splat the rest, the nearest with the rest's
-// own colour: the pixel's samples parted as an A-buffer parts them. Also writes the list
+// covers some of a pixel whose centre is blurred behind the focus (the edge of a sharp surface
+// before a blurred background), that part resolves in place with its coverage and the nodes
+// splat the rest, the nearest with the rest's own colour: the pixel's samples parted as an
+// A-buffer parts them. A centre in front of the focus is not parted: its near-field splat
+// carries the pixel (parted, the fence's bar edges measured 0.5 dB worse). Also writes the list
 // length (depth complexity) and counts the pixels with no list. A tint node (a translucent
 // fragment's, include/ppll.glsl) lets the nodes behind it through by its colour, front to back:
 // their weights by its mean (so that the weights still sum to one down a list of translucent
@@ -79,12 +81,12 @@ void main() {
   bool anyTint = false;
   for (int k = 0; k < count; ++k) anyTint = anyTint || isTintNode(nodes[keptNode[k]]);
   // The pixel's blurred share: all of it, unless the pinhole render found part of it in focus
-  // though its centre is blurred. The nodes then carry the blurred share alone, the nearest in
-  // the colour of that share (the whole pixel's less the in-focus part's).
+  // though its centre is blurred behind the focus. The nodes then carry the blurred share
+  // alone, the nearest in the colour of that share (the whole pixel's less the in-focus part's).
   float share = 1.0;
   vec3 blurredColor = pinhole.rgb;
   if (count > 0 && u_focusCoverage && u_nearestFromPinhole && !anyTint &&
-      abs(signedCoc(keptDepth[0])) >= u_sharpCoc) {
+      signedCoc(keptDepth[0]) >= u_sharpCoc) {
     vec4 focus = texelFetch(u_pinholeFocus, p, 0);
     share = clamp(1.0 - focus.a, 0.0, 1.0);
     if (share < 1.0) {

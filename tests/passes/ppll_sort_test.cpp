@@ -90,14 +90,14 @@ TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
 }
 
 TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlace) {
-  // f/0.5 focused at 10 m: A (red, 2 m) is every centre's nearest at pixel 30 and blurred. The
-  // pinhole render is grey 0.5 over each pixel, and its in-focus part covers three quarters of
-  // it in grey 0.4 (0.3 premultiplied): that part resolves in place with coverage 0.75; A
-  // splats a quarter of its weight in the colour of the pixel's blurred quarter,
-  // (0.5 − 0.3) / 0.25 = 0.8, and the node behind it a quarter of its own.
+  // f/0.5 focused at 1 m: A (red, 2 m) is every centre's nearest at pixel 30 and blurred behind
+  // the focus. The pinhole render is grey 0.5 over each pixel, and its in-focus part covers
+  // three quarters of it in grey 0.4 (0.3 premultiplied): that part resolves in place with
+  // coverage 0.75; A splats a quarter of its weight in the colour of the pixel's blurred
+  // quarter, (0.5 − 0.3) / 0.25 = 0.8, and the node behind it a quarter of its own.
   PpllStack stack(0.25);
-  const Sorted s = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole",
-                             {0.5f, 0.5f, 0.5f, 1.0f}, glm::vec4(0.3f, 0.3f, 0.3f, 0.75f));
+  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f), inFocus(0.3f, 0.3f, 0.3f, 0.75f);
+  const Sorted s = sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", grey, inFocus);
   expectPixel(s.sharp, 30, {0.3f, 0.3f, 0.3f, 0.75f});
   int seen = 0;
   for (const ListedSplat& splat : s.list) {
@@ -112,12 +112,19 @@ TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlac
     }
   }
   EXPECT_EQ(seen, 2);
-  // The sky's pixel is in focus at its centre (0.89 px): the pinhole's colour, weight one.
-  expectPixel(s.sharp, 5, {0.5f, 0.5f, 0.5f, 1.0f});
   // Where nothing of the pixel is in focus, nothing resolves in place there.
-  const Sorted blurred = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole",
-                                   {0.5f, 0.5f, 0.5f, 1.0f}, glm::vec4(0.0f));
+  const Sorted blurred =
+      sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", grey, glm::vec4(0.0f));
   expectPixel(blurred.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
+  // A blurred centre in front of the focus (focused at 10 m) is not parted: the near field's
+  // own splat carries the whole pixel (parting it there measured worse, on builtin:fence).
+  const Sorted near = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", grey, inFocus);
+  expectPixel(near.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
+  for (const ListedSplat& splat : near.list)
+    if (splat.x == 30 && splat.y == 32 && !splat.behind) {
+      EXPECT_NEAR(splat.color.r, 0.5f, 1e-3f);
+      EXPECT_NEAR(splat.weight, 1.0f, 1e-3f);
+    }
 }
 
 TEST(PpllSortPass, BlurredNodesBecomeSplats) {
