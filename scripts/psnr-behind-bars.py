@@ -6,22 +6,11 @@ bars' CoC either side): where partial occlusion decides what shows (all .pfm, li
   scripts/psnr-behind-bars.py REFERENCE.pfm BARS_COC_PX IMAGE.pfm...
 
 docs/benchmark.md has the commands."""
-import math
-import struct
+import os
 import sys
 
-
-def read_pfm(path):
-    with open(path, "rb") as f:
-        f.readline()
-        w, h = map(int, f.readline().split())
-        scale = float(f.readline())
-        return w, h, struct.unpack(("<" if scale < 0 else ">") + "%df" % (w * h * 3), f.read())
-
-
-def srgb(v):
-    v = min(max(v, 0.0), 1.0)
-    return v * 12.92 if v <= 0.0031308 else 1.055 * v ** (1 / 2.4) - 0.055
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pfm import psnr, read_pfm  # noqa: E402
 
 
 def main():
@@ -35,11 +24,9 @@ def main():
     columns = [x for x in range(w) if any(abs(x + 0.5 - c) <= half for c in centres)]
     for path in sys.argv[3:]:
         _, _, img = read_pfm(path)
-        se = sum((srgb(img[(y * w + x) * 3 + c]) - srgb(ref[(y * w + x) * 3 + c])) ** 2
-                 for y in range(h) for x in columns for c in range(3))
-        n = 3 * h * len(columns)
+        pixels = [y * w + x for y in range(h) for x in columns]
         print(f"{path}: behind the bars ({len(columns)} of {w} columns) "
-              f"psnr={10 * math.log10(n / se):.2f} dB")
+              f"psnr={psnr(ref, img, pixels):.2f} dB")
 
 
 main()

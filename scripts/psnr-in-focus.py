@@ -9,21 +9,11 @@ given by its value at infinity (dofgraph lens prints it) and the focus distance.
 DEPTH: a graph whose output is depth.linear_depth; REFERENCE: the anti-aliased pinhole
 (graphs/accumulation.json at camera.f_number=1e6); docs/benchmark.md has the commands."""
 import math
-import struct
+import os
 import sys
 
-
-def read_pfm(path):
-    with open(path, "rb") as f:
-        f.readline()
-        w, h = map(int, f.readline().split())
-        scale = float(f.readline())
-        return w, h, struct.unpack(("<" if scale < 0 else ">") + "%df" % (w * h * 3), f.read())
-
-
-def srgb(v):
-    v = min(max(v, 0.0), 1.0)
-    return v * 12.92 if v <= 0.0031308 else 1.055 * v ** (1 / 2.4) - 0.055
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pfm import psnr, read_pfm  # noqa: E402
 
 
 def dilate(mask, w, h, r):
@@ -53,14 +43,8 @@ def main():
         coc = coc_inf if z >= 1e29 or z <= 0 else coc_inf * abs(1 - focus / z)
         blurred.append(1 if coc >= 1.0 else 0)
     near_blur = dilate(blurred, w, h, radius)
-    se, n = 0.0, 0
-    for i in range(w * h):
-        if near_blur[i]:
-            continue
-        se += sum((srgb(img[i * 3 + c]) - srgb(ref[i * 3 + c])) ** 2 for c in range(3))
-        n += 1
-    psnr = 10 * math.log10(3 * n / se) if se > 0 else float("inf")
-    print(f"in focus: {n} px, psnr={psnr:.2f} dB")
+    in_focus = [i for i in range(w * h) if not near_blur[i]]
+    print(f"in focus: {len(in_focus)} px, psnr={psnr(ref, img, in_focus):.2f} dB")
 
 
 main()

@@ -15,6 +15,9 @@ TEST(VisibleDepth, BoxesInTheFrustumCountTheRestDoNot) {
                                  {{-1.0f, -1.0f}, {1.0f, 1.0f}, -5.0f, {0, 1, 0}},
                                  {{3.0f, -0.1f}, {4.0f, 0.1f}, -1.0f, {0, 0, 1}},
                                  {{-0.3f, -0.3f}, {0.3f, 0.3f}, 2.0f, {1, 1, 1}}});
+  // The boxes come from the scene, computed once with its bounds.
+  EXPECT_EQ(scene.draws[1].boxMin, glm::vec3(-1.0f, -1.0f, -5.0f));
+  EXPECT_EQ(scene.draws[1].boxMax, glm::vec3(1.0f, 1.0f, -5.0f));
   const Camera camera = originCamera(50, 2, 3);
   const DepthRange seen = visibleDepthRange(scene, viewUniformsFor(camera, {64, 64}), 0.1);
   ASSERT_TRUE(seen.any);

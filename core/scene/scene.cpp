@@ -10,16 +10,34 @@
 
 namespace dof {
 
+namespace {
+
+bool finite(const glm::vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+}  // namespace
+
 void Scene::computeBounds() {
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   bool any = false;
   for (const auto& v : vertices) {
-    if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
-        !std::isfinite(v.position.z))
-      continue;
+    if (!finite(v.position)) continue;
     lo = glm::min(lo, v.position);
     hi = glm::max(hi, v.position);
     any = true;
+  }
+  // Once here, not each frame: forward tells a frame wholly in focus from these boxes
+  // (scene/visible_depth.h).
+  for (DrawRange& draw : draws) {
+    draw.boxMin = glm::vec3(std::numeric_limits<float>::max());
+    draw.boxMax = glm::vec3(-std::numeric_limits<float>::max());
+    for (uint32_t i = draw.firstIndex; i < draw.firstIndex + draw.indexCount; ++i) {
+      const glm::vec3& p = vertices[indices[i]].position;
+      if (!finite(p)) continue;
+      draw.boxMin = glm::min(draw.boxMin, p);
+      draw.boxMax = glm::max(draw.boxMax, p);
+    }
   }
   boundsMin = any ? lo : glm::vec3(0.0f);
   boundsMax = any ? hi : glm::vec3(0.0f);

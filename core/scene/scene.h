@@ -61,6 +61,9 @@ struct DrawRange {
   uint32_t firstIndex = 0;
   uint32_t indexCount = 0;
   int material = 0;
+  // The box of its finite vertices, set by Scene::computeBounds (empty: boxMin > boxMax).
+  glm::vec3 boxMin{0.0f};
+  glm::vec3 boxMax{-1.0f};
 };
 
 // KHR_lights_punctual in radiometric units (the file's lux and candela over 683 lm/W).
@@ -112,6 +115,7 @@ struct Scene {
   glm::vec3 framingMax{0.0f};
 
   size_t triangleCount() const { return indices.size() / 3; }
+  // The bounds, the framing and every draw range's box.
   void computeBounds();
 };
 

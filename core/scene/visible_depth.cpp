@@ -23,13 +23,8 @@ DepthRange visibleDepthRange(const Scene& scene, const ViewUniforms& view, doubl
   DepthRange range;
   const glm::mat4 viewProjection = view.projection * view.view;
   for (const DrawRange& draw : scene.draws) {
-    if (draw.indexCount == 0) continue;
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (uint32_t i = draw.firstIndex; i < draw.firstIndex + draw.indexCount; ++i) {
-      const glm::vec3& p = scene.vertices[scene.indices[i]].position;
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    const glm::vec3 &lo = draw.boxMin, &hi = draw.boxMax;
+    if (lo.x > hi.x) continue;  // no finite vertex
     glm::vec4 clip[8];
     double nearest = 1e300, farthest = -1e300;
     for (int c = 0; c < 8; ++c) {

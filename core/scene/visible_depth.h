@@ -1,7 +1,8 @@
 #pragma once
-// The planar depths a view can see of a scene, bounded draw by draw: each draw range's box, if
-// any of it lies in the view's frustum, adds its depths (clipped to the near plane). Coarse but
-// conservative, so a pass can tell from it that a frame holds nothing blurred, or nothing sharp.
+// The planar depths a view can see of a scene, bounded draw by draw: each draw range's box
+// (Scene::computeBounds), if any of it lies in the view's frustum, adds its depths (clipped to
+// the near plane). Coarse but conservative, so a pass can tell from it that a frame holds
+// nothing blurred, or nothing sharp.
 #include "scene/gpu_scene.h"
 #include "scene/scene.h"
 

@@ -42,10 +42,7 @@ class ForwardPass : public Pass {
       // Wholly in focus, the in-focus part is the render itself (alpha one: coverage one);
       // wholly blurred, nothing: no second target drawn either way.
       if (focusCase == FocusCase::All) {
-        const RenderTarget from({ctx.resource("color").id()}, 0, out.x, out.y);
-        const RenderTarget to({ctx.resource("focus").id()}, 0, out.x, out.y);
-        glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, out.x, out.y, 0, 0, out.x, out.y,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        blit(ctx.resource("color").id(), 0, out, ctx.resource("focus").id(), 0, out);
       } else if (focusCase == FocusCase::Nothing) {
         const float zero[4] = {0, 0, 0, 0};
         glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);

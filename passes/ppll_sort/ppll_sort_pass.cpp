@@ -77,9 +77,7 @@ class PpllSortPass : public Pass {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
-    const uint32_t unlisted = reportSplatList(ctx).resolvedInPlace;
-    ctx.report("pixels_resolved_in_place", unlisted);
-    ctx.report("pixels_listed", double(size.x) * size.y - unlisted);
+    reportPixels(ctx);
   }
 
  private:
@@ -87,9 +85,7 @@ class PpllSortPass : public Pass {
   // pinhole render with weight one, as the sort would give it, without walking 0 lists.
   static void resolveEveryPixelInPlace(PassContext& ctx) {
     const glm::ivec2 size = ctx.outputSize();
-    ctx.resizeBuffer("splats", kSplatHeaderBytes);
-    const uint32_t header[8] = {6, 0, 0, 0, 0, uint32_t(size.x) * uint32_t(size.y), 0, 0};
-    glNamedBufferSubData(ctx.resource("splats").buffer.id(), 0, sizeof(header), header);
+    resetSplatList(ctx, 0, 0, uint32_t(size.x) * uint32_t(size.y));
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("complexity").texture.id(), 0, GL_RED, GL_FLOAT, zero);
     const RenderTarget from({ctx.resource("pinhole").texture.id()}, 0, size.x, size.y);
@@ -98,11 +94,15 @@ class PpllSortPass : public Pass {
     // a pixel resolved in place.
     glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    ctx.report("splats", 0);
-    ctx.report("max_coc_px", 0);
-    ctx.report("splat_bytes", double(ctx.resource("splats").bytes));
-    ctx.report("pixels_resolved_in_place", double(size.x) * size.y);
-    ctx.report("pixels_listed", 0);
+    reportPixels(ctx);
+  }
+
+  // The splat list's counts, and how many pixels had a list.
+  static void reportPixels(PassContext& ctx) {
+    const glm::ivec2 size = ctx.outputSize();
+    const uint32_t unlisted = reportSplatList(ctx).resolvedInPlace;
+    ctx.report("pixels_resolved_in_place", unlisted);
+    ctx.report("pixels_listed", double(size.x) * size.y - unlisted);
   }
 
   int keep_;

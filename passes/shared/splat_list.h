@@ -41,14 +41,19 @@ inline SlotDecl sharpSlot() {
                               "in-focus nodes resolved in place: rgb × weight, weight");
 }
 
-// Sizes the list for `capacity` splats, empties it, and binds it for `program` (binding 1).
-inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program) {
+// Sizes the list for `capacity` splats and empties it (`resolvedInPlace` pixels counted in its
+// header: what a producer that walks no pixel knows beforehand), bound at binding 1; `program`,
+// where given, is told the capacity.
+inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program,
+                           uint32_t resolvedInPlace = 0) {
   ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
   const GLuint buffer = ctx.resource("splats").buffer.id();
-  const uint32_t header[8] = {6, 0, 0, 0, 0, 0, 0, 0};  // six vertices a quad, no splats yet
+  // Six vertices a quad, no splats yet.
+  const uint32_t header[8] = {6, 0, 0, 0, 0, resolvedInPlace, 0, 0};
   glNamedBufferSubData(buffer, 0, sizeof(header), header);
-  glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
-                      static_cast<GLuint>(capacity));
+  if (program)
+    glProgramUniform1ui(program, glGetUniformLocation(program, "u_splatCapacity"),
+                        static_cast<GLuint>(capacity));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer);
 }
 
