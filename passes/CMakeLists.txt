@@ -21,6 +21,7 @@ add_library(dofgraph_passes OBJECT
   sayg/sayg_pass.cpp
   shared/aperture_taps.cpp
   shared/coc_tiles.cpp
+  shared/visible_coc.cpp
   splat/splat_pass.cpp
   splat/sprite_pyramid.cpp
 )

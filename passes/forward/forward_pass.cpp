@@ -7,8 +7,8 @@
 #include <string>
 
 #include "graph/registry.h"
-#include "scene/visible_depth.h"
 #include "shared/pinhole_render.h"
+#include "shared/visible_coc.h"
 
 namespace dof {
 namespace {
@@ -77,23 +77,12 @@ class ForwardPass : public Pass {
   }
 
  private:
-  // Whether the frame can hold both in-focus and blurred surfaces: from the CoC at the nearest
-  // and farthest planar depths the view can see of the scene (draw by draw, scene/
-  // visible_depth.h; the CoC is monotonic either side of the focus) and at infinity, the sky's.
+  // Whether the frame can hold both in-focus and blurred surfaces (shared/visible_coc.h).
   enum class FocusCase { None, Mixed, All, Nothing };
   FocusCase focusCaseOf(PassContext& ctx) const {
-    const Lens lens = ctx.lens();
-    const Camera& camera = ctx.camera();
-    const DepthRange seen = visibleDepthRange(
-        ctx.scene().scene(), viewUniformsFor(camera, ctx.outputSize()), camera.nearM);
-    const double sky = lens.cocPixelsAtInfinity();
-    if (!seen.any) return sky < focusCocPx_ ? FocusCase::All : FocusCase::Nothing;
-    const double a = std::abs(lens.signedCocPixels(seen.nearest)),
-                 b = std::abs(lens.signedCocPixels(seen.farthest));
-    const double focus = camera.focusDistanceM;
-    const double least = seen.nearest <= focus && focus <= seen.farthest ? 0.0 : std::min(a, b);
-    if (std::max({a, b, sky}) < focusCocPx_) return FocusCase::All;
-    if (std::min(least, sky) >= focusCocPx_) return FocusCase::Nothing;
+    const VisibleCoc seen = visibleCocOf(ctx);
+    if (seen.largest < focusCocPx_) return FocusCase::All;
+    if (seen.least >= focusCocPx_) return FocusCase::Nothing;
     return FocusCase::Mixed;
   }
 

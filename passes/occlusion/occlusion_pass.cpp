@@ -1,6 +1,7 @@
 // occlusion: the occlusion factor Phi of the thesis' eq. (1), per pixel.
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
+#include "shared/visible_coc.h"
 
 namespace dof {
 namespace {
@@ -20,6 +21,15 @@ class OcclusionPass : public Pass {
   }
 
   void execute(PassContext& ctx) override {
+    // Seen from the CPU to hold no CoC past the threshold: Phi is one everywhere, nothing to
+    // count.
+    const bool opaque = visibleCocOf(ctx).largest < threshold_;
+    ctx.report("skipped_no_blur", opaque ? 1 : 0);
+    if (opaque) {
+      const float one = 1.0f;
+      glClearTexImage(ctx.resource("occlusion").id(), 0, GL_RED, GL_FLOAT, &one);
+      return;
+    }
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource("occlusion").id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "occlusion/occlusion.frag"});

@@ -12,6 +12,7 @@
 #include "lens/lens_uniforms.h"
 #include "scene/gpu_scene.h"
 #include "shared/ppll_node.h"
+#include "shared/visible_coc.h"
 
 namespace dof {
 namespace {
@@ -40,7 +41,12 @@ class PpllBuildPass : public Pass {
         std::max<uint64_t>(1, static_cast<uint64_t>(std::ceil(maxPerPixel_ * pixels)));
     uint64_t capacity;
     uint64_t counted = 0;
-    if (countFirst_) {
+    // Seen from the CPU to hold nothing blurred: no pixel asks for a node, no count drawn.
+    const bool noBlur = nothingToList(ctx);
+    ctx.report("skipped_no_blur", noBlur ? 1 : 0);
+    if (noBlur) {
+      capacity = 1;
+    } else if (countFirst_) {
       counted = appendAll(ctx, true, 0);
       capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, counted));
     } else {
@@ -50,7 +56,7 @@ class PpllBuildPass : public Pass {
     }
     ctx.resizeBuffer("nodes", capacity * kPpllNodeBytes);
     // Nothing to list (every pixel in focus, nothing hidden): empty heads, no second draw.
-    const bool nothing = countFirst_ && counted == 0;
+    const bool nothing = noBlur || (countFirst_ && counted == 0);
     if (nothing) clearHeads(ctx);
     const uint64_t needed = nothing ? 0 : appendAll(ctx, false, capacity);
     previousNeed_ = needed;
@@ -118,6 +124,14 @@ class PpllBuildPass : public Pass {
     uint32_t count = 0;
     glGetNamedBufferSubData(counter.buffer.id(), 0, 4, &count);
     return count;
+  }
+
+  // Every surface the view can see, and the sky, has a CoC under the sharp threshold and under
+  // a pixel (so no occlusion window is wider than its pixel: Phi is one everywhere), and no
+  // surface is translucent.
+  bool nothingToList(PassContext& ctx) const {
+    return !ctx.scene().hasTranslucent() &&
+           visibleCocOf(ctx).largest < std::min(double(resolveSharp_), 1.0);
   }
 
   static void clearHeads(PassContext& ctx) {

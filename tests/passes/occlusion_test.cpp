@@ -15,15 +15,25 @@ ImageF depthStep(int w, int h) {
   return d;
 }
 
+// What the pass sees of the scene (it skips the count where the view holds no CoC past the
+// threshold): a quad at 1 m over the step's near side, or only the 10 m plane in focus.
+Scene stepScene(bool nearSide) {
+  std::vector<TestQuad> quads = {{{-50.0f, -50.0f}, {50.0f, 50.0f}, -10.0f, {1, 1, 1}}};
+  if (nearSide) quads.push_back({{-1.0f, -1.0f}, {0.0f, 1.0f}, -1.0f, {1, 1, 1}});
+  return quadScene(quads);
+}
+
 TEST(OcclusionPass, PhiProfileAcrossADepthStep) {
   const int w = 64, h = 16;
-  PassHarness pass("occlusion", {{"threshold_px", 8}, {"epsilon", 0.02}, {"taps", 0}}, {w, h});
+  PassHarness pass("occlusion", {{"threshold_px", 8}, {"epsilon", 0.02}, {"taps", 0}}, {w, h},
+                   stepScene(true));
   // 100 mm f/1 on a 36 mm, 64 px sensor: CoC(1 m) = 0.1·0.1/10 · 9 · 64/0.036 = 16 px, so the
   // window is ±8 px; the near limit is 6.4 m.
   pass.camera() = originCamera(100, 1, 10);
   ASSERT_NEAR(Lens::of(pass.camera(), w).cocPixels(1.0), 16.0, 1e-9);
   pass.setTexture("linear_depth", depthStep(w, h));
   pass.run();
+  EXPECT_EQ(pass.report("skipped_no_blur"), 0.0);
   const ImageF phi = pass.texture("occlusion");
   for (int x = 0; x < w; ++x) {
     double expected = 1.0;  // the far side lies beyond the near limit
@@ -44,7 +54,7 @@ TEST(OcclusionPass, AWideWindowCountedOnStratumCentresIsWithinAStratumOfTheExact
   // The same step on 256 px: CoC 64, a 65 px window counted on 12 × 12 taps. Across the
   // step, only the stratum holding the edge can be miscounted: |error| ≤ 1/12.
   const int w = 256, h = 16;
-  PassHarness pass("occlusion", {{"threshold_px", 8}, {"taps", 12}}, {w, h});
+  PassHarness pass("occlusion", {{"threshold_px", 8}, {"taps", 12}}, {w, h}, stepScene(true));
   pass.camera() = originCamera(100, 1, 10);
   ASSERT_NEAR(Lens::of(pass.camera(), w).cocPixels(1.0), 64.0, 1e-9);
   pass.setTexture("linear_depth", depthStep(w, h));
@@ -71,6 +81,18 @@ TEST(OcclusionPass, SmallCocIsOpaque) {
   pass.run();
   const ImageF phi = pass.texture("occlusion");
   for (int x = 0; x < 64; ++x) EXPECT_FLOAT_EQ(phi.at(x, 8)[0], 1.0f);
+}
+
+TEST(OcclusionPass, AViewWithNoCocPastTheThresholdIsOpaqueWithoutCounting) {
+  // The scene holds only the plane in focus (sky 1.8 px): the pass clears Phi to one without
+  // reading the depth, whose step would otherwise count 9/17 at its edge.
+  PassHarness pass("occlusion", {{"threshold_px", 8}, {"taps", 0}}, {64, 16}, stepScene(false));
+  pass.camera() = originCamera(100, 1, 10);
+  pass.setTexture("linear_depth", depthStep(64, 16));
+  pass.run();
+  EXPECT_EQ(pass.report("skipped_no_blur"), 1.0);
+  const ImageF phi = pass.texture("occlusion");
+  for (int x = 0; x < 64; ++x) EXPECT_FLOAT_EQ(phi.at(x, 8)[0], 1.0f) << x;
 }
 
 }  // namespace

@@ -60,12 +60,25 @@ TEST(PpllBuildPass, AnInFocusSurfaceWithNothingHiddenGetsNoList) {
 TEST(PpllBuildPass, AFrameWithNothingToListEmptiesTheListsWithoutDrawingThemAgain) {
   // A blurred frame fills the lists; the next, at the pinhole limit with Phi 1, needs no node at
   // all: the count finds none, and every head must be empty though no append draw clears it.
+  // Seen from the CPU (every CoC the view can see under a pixel), the count is not drawn either.
   PpllStack stack(1.0, 16.0, 1.0, 0.25);
   ASSERT_GT(stack.build.report("nodes_needed"), 1000.0);
+  EXPECT_EQ(stack.build.report("skipped_no_blur"), 0.0);
   stack.build.camera() = originCamera(50, 1e6, 3);
   stack.build.run();
+  EXPECT_EQ(stack.build.report("skipped_no_blur"), 1.0);
   EXPECT_EQ(stack.build.report("nodes_needed"), 0.0);
   EXPECT_EQ(stack.build.report("pool_bytes"), double(kPpllNodeBytes));  // one node, the least
+  for (const auto& [x, list] : stack.lists()) EXPECT_TRUE(list.empty()) << x;
+  EXPECT_EQ(stack.totalNodes(), 0.0);
+}
+
+TEST(PpllBuildPass, AFrameWhoseCountFindsNothingIsEmptiedToo) {
+  // f/0.25 blurs A by 3 px and the sky by 5.9, so the CPU cannot rule a list out; but with
+  // every CoC under resolve_sharp_px and Phi 1 the count finds no pixel that needs one.
+  PpllStack stack(1.0, 16.0, 32.0, 0.25);
+  EXPECT_EQ(stack.build.report("skipped_no_blur"), 0.0);
+  EXPECT_EQ(stack.build.report("nodes_needed"), 0.0);
   for (const auto& [x, list] : stack.lists()) EXPECT_TRUE(list.empty()) << x;
   EXPECT_EQ(stack.totalNodes(), 0.0);
 }
