@@ -22,6 +22,7 @@ add_library(dofgraph_passes OBJECT
   shared/aperture_taps.cpp
   shared/coc_tiles.cpp
   shared/visible_coc.cpp
+  splat/flat_background.cpp
   splat/splat_pass.cpp
   splat/sprite_pyramid.cpp
 )

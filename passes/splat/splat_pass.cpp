@@ -7,9 +7,14 @@
 // behind a surface in focus does not show through it). With spread "pyramid" a CoC
 // wider than sprite_px is merged with its neighbours on a coarser level (sprite_pyramid.h), so
 // a source pixel costs no more fragments than one of CoC sprite_px and the cost stops growing
-// with the blur.
+// with the blur. With flat_background a one-coloured sky's splats are left out wherever only
+// the sky reaches (flat_background.h).
+#include <cmath>
+
 #include "graph/registry.h"
+#include "scene/gpu_scene.h"
 #include "shared/splat_list.h"
+#include "splat/flat_background.h"
 #include "splat/sprite_pyramid.h"
 
 namespace dof {
@@ -23,7 +28,8 @@ class SplatPass : public Pass {
         nearLayer_(p.getString("near_field") == "layer"),
         focusLayer_(nearLayer_ && p.getString("in_focus") == "layer"),
         pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
-                 p.getInt("detail")) {}
+                 p.getInt("detail")),
+        flatBackground_(p.getBool("flat_background")) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
@@ -46,7 +52,20 @@ class SplatPass : public Pass {
     const SplatListStats list = readSplatStats(ctx.resource("splats").buffer.id());
     pyramid_.prepare(size, pyramid_.levelsFor(list.maxCoc, size));
     ctx.report("pyramid_levels", pyramid_.levels());
-    ctx.report(kScratchBytesReport, double(pyramid_.bytes()));
+    // An environment is no one colour: every splat of it is drawn.
+    if (flatBackground_ && list.count > 0 && !ctx.scene().hasEnvironment())
+      flat_.classify(
+          ctx, pyramid_,
+          {.splatCount = list.count,
+           .largestCoc = list.maxCoc,
+           .color = ctx.scene().background().color * float(std::exp2(ctx.camera().exposureEv)),
+           .nearLayer = nearLayer_,
+           .sharp = ctx.resource("sharp").id()});
+    else
+      flat_.disable();
+    // The gather's program is the pyramid's; its left-out test is set here, as on the sprites.
+    flat_.bind(ctx.program({"splat/gather_sources.comp"}));
+    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes()));
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).
@@ -74,6 +93,7 @@ class SplatPass : public Pass {
     pyramid_.splat(ctx, list.count, nearLayer_);
     pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
+    ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
   }
 
  private:
@@ -85,6 +105,7 @@ class SplatPass : public Pass {
     const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer);
     pyramid_.setLayout(program);
+    flat_.bind(program);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
@@ -110,6 +131,8 @@ class SplatPass : public Pass {
   bool nearLayer_;
   bool focusLayer_;
   SpritePyramid pyramid_;
+  bool flatBackground_;
+  FlatBackground flat_;
 };
 
 PassType makeSplatPassType() {
@@ -164,7 +187,14 @@ PassType makeSplatPassType() {
                       .min = 0.0,
                       .max = 4.0,
                       .doc = "with spread pyramid, how many levels finer than its merge level a "
-                             "merged sprite is drawn (sprites up to sprite_px · 2^detail texels)"}},
+                             "merged sprite is drawn (sprites up to sprite_px · 2^detail texels)"},
+                     {.name = "flat_background",
+                      .type = ParamType::Bool,
+                      .defaultValue = true,
+                      .doc = "true: where the background is one colour, its splats whose every "
+                             "pixel reached sums that colour alone are not drawn, and those "
+                             "pixels take it once, by 8-px tile (splat.flat_background_tiles); "
+                             "false: every splat drawn"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -6,6 +6,7 @@
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
+#include "splat/flat_background.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -18,7 +19,7 @@ void main() {
   uvec4 s = splats[i];
   float coc = uintBitsToFloat(s.w);
   int level = pyramidLevel(abs(coc));
-  if (level == 0) return;  // drawn exactly at level 0
+  if (level == 0 || flatLeftOut(s)) return;  // drawn exactly at level 0, or left out
   ivec2 pixel = ivec2(s.x & 0xFFFFu, (s.x >> 16) & 0x7FFFu);
   bool behind = (s.x >> 31) != 0u;
   int kind = coc >= 0.0 ? kKindBehind : (behind ? kKindHiddenFront : kKindNear);

@@ -4,9 +4,10 @@
 // whose centre is off-screen still lands, and no point-size limit applies).
 // With LAYER_NEAR only the near field's splats are drawn (a pixel's nearest node, in front of
 // the focus plane), with LAYER_FAR only the others, without either every splat. Splats the
-// sprite pyramid merges at a coarser level are left to it.
+// sprite pyramid merges at a coarser level are left to it, and those of a flat background out.
 #include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
+#include "splat/flat_background.glsl"
 #include "splat/sprite_quad.glsl"
 
 uniform vec2 u_viewport;
@@ -20,7 +21,7 @@ void main() {
   v_mirror = coc < 0.0 ? 1.0 : 0.0;
   emitSpriteQuad(center, max(abs(coc), 1e-3), u_viewport);
   bool near = coc < 0.0 && !behind;
-  if (pyramidLevel(abs(coc)) != 0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+  if (pyramidLevel(abs(coc)) != 0 || flatLeftOut(s)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 #if defined(LAYER_NEAR)
   if (!near) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: no fragment
 #elif defined(LAYER_FAR)

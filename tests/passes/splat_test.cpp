@@ -331,6 +331,39 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
   }
 }
 
+TEST(SplatPass, AFlatBackgroundsSplatsAreLeftOutWhereNothingElseReaches) {
+  // Every pixel a splat of the background's colour (white here), CoC 4 behind the focus: its
+  // reach is 3 px. An in-focus pixel at (10, 10) (reach 1) is something else: its 8-px tile
+  // (1, 1) and those whose nearest pixels are within 4 px of it (the tiles around) keep their
+  // splats, the other 55 of 64 tiles are flat.
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+  float* g = sharp.at(10, kSize - 1 - 10);
+  g[1] = g[3] = 1.0f;
+  std::vector<Splat> field;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      if (x != 10 || y != 10) field.push_back({x, y, 4.0f});
+  const Background white{.color = {1, 1, 1}};
+  ImageF accum[2];
+  for (bool flat : {false, true}) {
+    PassHarness pass("splat", {{"flat_background", flat}}, {kSize, kSize}, {}, white);
+    runSplat(pass, field, {}, sharp);
+    EXPECT_EQ(pass.report("flat_background_tiles"), flat ? 55.0 : 0.0);
+    accum[flat] = pass.texture("accum");
+  }
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const float *all = glPixel(accum[0], x, y), *left = glPixel(accum[1], x, y);
+      // Where a left-out splat could reach (x or y past 20), only the weight differs: every
+      // pixel still sums white alone. Nearer the in-focus pixel nothing differs at all.
+      ASSERT_GT(left[3], 0.25f) << x << ", " << y;  // a corner pixel has a quarter disc, 0.43
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(left[c] / left[3], 1.0f, 1e-5f) << x << ", " << y;
+      if (x <= 20 && y <= 20) {
+        for (int c = 0; c < 4; ++c) EXPECT_NEAR(left[c], all[c], 1e-5f) << x << ", " << y;
+      }
+    }
+}
+
 TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {
   // CoC 40 (merged 8×8, drawn on level 2): the same layered compositing from the coarse
   // level, within a few hundredths of the disc convolved with the square.

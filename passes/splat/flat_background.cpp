@@ -1,0 +1,83 @@
+#include "splat/flat_background.h"
+
+#include "shared/splat_list.h"
+
+namespace dof {
+namespace {
+
+constexpr int kTilePx = 8;  // kFlatTilePx in shaders/splat/flat_background.glsl
+
+}  // namespace
+
+void FlatBackground::prepare(glm::ivec2 image) {
+  if (image == image_ && reach_.id() != 0) return;
+  image_ = image;
+  tiles_ = (image + kTilePx - 1) / kTilePx;
+  reach_ = createBuffer(size_t(tileCount()) * 3 * sizeof(uint32_t));
+  counter_ = createBuffer(sizeof(uint32_t));
+}
+
+void FlatBackground::bind(GLuint program) const {
+  glProgramUniform1i(program, uniformLocation(program, "u_flatCull"), enabled_);
+  glProgramUniform3f(program, uniformLocation(program, "u_flatBackground"), color_.r, color_.g,
+                     color_.b);
+  glProgramUniform1i(program, uniformLocation(program, "u_flatTilesX"), tiles_.x);
+  glProgramUniform1i(program, uniformLocation(program, "u_flatTileCount"), tileCount());
+  glProgramUniform1f(program, uniformLocation(program, "u_largestCoc"), largestCoc_);
+  glProgramUniform1i(program, uniformLocation(program, "u_flatNearLayer"), nearLayer_);
+  if (enabled_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, reach_.id());
+}
+
+void FlatBackground::classify(PassContext& ctx, const SpritePyramid& pyramid,
+                              const FlatBackgroundFrame& frame) {
+  prepare(ctx.outputSize());
+  enabled_ = true;
+  color_ = frame.color;
+  nearLayer_ = frame.nearLayer;
+  largestCoc_ = frame.largestCoc;
+  const uint32_t zero = 0;
+  glClearNamedBufferData(reach_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glClearNamedBufferData(counter_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  auto program = [&](const char* file) {
+    const GLuint p = ctx.program({file});
+    pyramid.setLayout(p);
+    bind(p);
+    glUseProgram(p);
+    return p;
+  };
+  const GLuint reach = program("splat/flat_reach.comp");
+  glProgramUniform1ui(reach, uniformLocation(reach, "u_splatCount"), frame.splatCount);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
+  glDispatchCompute((frame.splatCount + 63) / 64, 1, 1);
+  program("splat/flat_sharp.comp");
+  glBindTextureUnit(0, frame.sharp);
+  dispatchPerPixel(image_);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  const GLuint tiles = program("splat/flat_tiles.comp");
+  glProgramUniform2i(tiles, uniformLocation(tiles, "u_flatTiles"), tiles_.x, tiles_.y);
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_.id());
+  dispatchPerPixel(tiles_);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
+}
+
+uint32_t FlatBackground::fill(PassContext& ctx, GLuint accum) const {
+  if (!enabled_) return 0;
+  const RenderTarget target({accum}, 0, image_.x, image_.y);
+  const GLuint program = ctx.program({"splat/flat_fill.vert", "splat/flat_fill.frag"});
+  bind(program);
+  glProgramUniform2f(program, uniformLocation(program, "u_viewport"), float(image_.x),
+                     float(image_.y));
+  glUseProgram(program);
+  enableAdditiveBlending();
+  const GlVertexArray vao = createVertexArray();
+  glBindVertexArray(vao.id());
+  glDrawArrays(GL_TRIANGLES, 0, 6 * tileCount());
+  glBindVertexArray(0);
+  glDisable(GL_BLEND);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  uint32_t flat = 0;
+  glGetNamedBufferSubData(counter_.id(), 0, sizeof(flat), &flat);
+  return flat;
+}
+
+}  // namespace dof

@@ -1,0 +1,54 @@
+#pragma once
+// Splats of a flat background left out. Where the scene's background is one colour (no
+// environment), a pixel that sums nothing but splats of that colour normalizes to that colour
+// whatever their weights: a splat of the background's colour whose every pixel reached is such
+// a pixel changes nothing but a weight. Such splats are not drawn (found by 8-px tile: its
+// background splats' reach against the reach of everything else around, in-focus pixels
+// included), and the pixels they would have reached take the colour once, a quad a tile. A
+// clear sky out of focus costs a few hundred quads instead of a sprite a pixel.
+// shaders/splat/flat_background.glsl holds the test the draws share.
+#include <glm/glm.hpp>
+
+#include "gl/gl.h"
+#include "graph/pass.h"
+#include "splat/sprite_pyramid.h"
+
+namespace dof {
+
+struct FlatBackgroundFrame {
+  uint32_t splatCount = 0;
+  float largestCoc = 0.0f;
+  glm::vec3 color{0.0f};  // the background's, as the splats carry it (exposed)
+  bool nearLayer = false;
+  GLuint sharp = 0;  // the in-focus nodes resolved in place
+};
+
+class FlatBackground {
+ public:
+  // Finds this frame's flat tiles (after the pyramid is prepared: the reach of a merged splat
+  // depends on its level).
+  void classify(PassContext& ctx, const SpritePyramid& pyramid, const FlatBackgroundFrame& frame);
+  // Every splat drawn this frame.
+  void disable() { enabled_ = false; }
+  // Sets the uniforms of shaders/splat/flat_background.glsl on `program` and binds the tiles.
+  void bind(GLuint program) const;
+  // Adds the background's colour, weight one, over each flat tile's reach into `accum`; returns
+  // how many tiles were flat.
+  uint32_t fill(PassContext& ctx, GLuint accum) const;
+  size_t bytes() const { return enabled_ ? size_t(tileCount()) * 12 + 4 : 0; }
+
+ private:
+  int tileCount() const { return tiles_.x * tiles_.y; }
+  void prepare(glm::ivec2 image);
+
+  bool enabled_ = false;
+  glm::ivec2 image_{0};
+  glm::ivec2 tiles_{0};
+  glm::vec3 color_{0.0f};
+  bool nearLayer_ = false;
+  float largestCoc_ = 0.0f;
+  GlBuffer reach_;    // shaders/splat/flat_background.glsl's flatTiles
+  GlBuffer counter_;  // flat tiles found
+};
+
+}  // namespace dof
