@@ -7,6 +7,7 @@
 #include <string>
 
 #include "graph/registry.h"
+#include "lens/lens_uniforms.h"
 #include "shared/pinhole_render.h"
 #include "shared/visible_coc.h"
 
@@ -19,12 +20,17 @@ class ForwardPass : public Pass {
       : ambient_(static_cast<float>(params.getFloat("ambient"))),
         samples_(params.getInt("samples")),
         supersample_(params.getInt("supersample")),
-        focusCocPx_(static_cast<float>(params.getFloat("focus_coc_px"))) {}
+        focusCocPx_(static_cast<float>(params.getFloat("focus_coc_px"))),
+        aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))) {}
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
         SlotDecl::textureOut("color", Format::RGBA16F, "linear HDR radiance of the pinhole render"),
         SlotDecl::textureOut("depth", Format::Depth32F, "reversed-Z depth buffer")};
+    if (aaCocPx_ > 0)
+      slots.push_back(SlotDecl::textureIn(
+          "linear_depth", Format::R32F,
+          "planar depth (the depth pass): where its CoC is under aa_coc_px, anti-aliased"));
     if (focusCocPx_ > 0)
       slots.push_back(SlotDecl::textureOut(
           "focus", Format::RGBA16F,
@@ -54,23 +60,43 @@ class ForwardPass : public Pass {
       finish();
       return;
     }
+    // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
+    // sample a pixel elsewhere: a blurred pixel's aliasing is blurred away with it.
+    const Box region = aaCocPx_ > 0 ? aaRegion(ctx) : Box{{0, 0}, out};
+    ctx.report("aa_pixels", double(region.area()));
+    const bool partial = region.area() < double(out.x) * out.y;
+    if (partial)
+      renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
+                    ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
+    if (region.area() == 0) {
+      finish();
+      return;
+    }
     const glm::ivec2 big = out * supersample_;
     prepare(big, withFocus);
     const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
     // halved: a linear blit to half size averages each 2×2 block, a box filter.
     const bool ms = samples_ > 1, ss = supersample_ > 1;
+    const Box bigRegion{region.lo * supersample_, region.hi * supersample_};
+    if (partial) {
+      glEnable(GL_SCISSOR_TEST);  // the clears too
+      glScissor(bigRegion.lo.x, bigRegion.lo.y, bigRegion.size().x, bigRegion.size().y);
+    }
     renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), ms ? msColor_.id() : bigColor_.id(),
                   ms ? msDepth_.id() : bigDepth_.id(), ambient_, big,
                   {withFocus ? (ms ? msFocus_.id() : bigFocus_.id()) : 0, focusCocPx_});
+    glDisable(GL_SCISSOR_TEST);
     if (ms) {
       blit(msColor_.id(), msDepth_.id(), big, ss ? bigColor_.id() : color,
-           ss ? bigDepth_.id() : depth, big);
-      if (withFocus) blit(msFocus_.id(), 0, big, ss ? bigFocus_.id() : focus, 0, big);
+           ss ? bigDepth_.id() : depth, big, bigRegion, ss ? bigRegion : region);
+      if (withFocus)
+        blit(msFocus_.id(), 0, big, ss ? bigFocus_.id() : focus, 0, big, bigRegion,
+             ss ? bigRegion : region);
     }
     if (ss) {
-      blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out);
-      if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out);
+      blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out, bigRegion, region);
+      if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out, bigRegion, region);
     }
     finish();
     ctx.report(kScratchBytesReport, double(scratchBytes_));
@@ -86,16 +112,54 @@ class ForwardPass : public Pass {
     return FocusCase::Mixed;
   }
 
-  // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend).
+  // A pixel box: lo included, hi excluded.
+  struct Box {
+    glm::ivec2 lo, hi;
+    glm::ivec2 size() const { return hi - lo; }
+    double area() const { return double(size().x) * size().y; }
+  };
+
+  // The box of the pixels whose CoC is under aa_coc_px, widened by two pixels (an edge pixel's
+  // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
+  // or the whole frame where that box covers more than half of it (the one-sample render
+  // everywhere would cost more than it saves); empty where no pixel is that sharp.
+  Box aaRegion(PassContext& ctx) const {
+    const glm::ivec2 out = ctx.outputSize();
+    const GLuint program = ctx.program({"forward/aa_region.comp"});
+    setLensUniforms(program, ctx.lens(), 1e30);
+    glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), aaCocPx_);
+    const int none[4] = {out.x, out.y, -1, -1};
+    const GlBuffer box = createBuffer(sizeof(none), none);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, box.id());
+    glBindTextureUnit(0, ctx.resource("linear_depth").id());
+    glUseProgram(program);
+    glDispatchCompute((out.x + 7) / 8, (out.y + 7) / 8, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    int found[4];
+    glGetNamedBufferSubData(box.id(), 0, sizeof(found), found);
+    if (found[2] < 0) return {{0, 0}, {0, 0}};
+    constexpr int kMargin = 2;
+    const Box region{glm::max(glm::ivec2(found[0], found[1]) - kMargin, glm::ivec2(0)),
+                     glm::min(glm::ivec2(found[2], found[3]) + 1 + kMargin, out)};
+    if (region.area() > 0.5 * double(out.x) * out.y) return {{0, 0}, out};
+    return region;
+  }
+
+  // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend);
+  // the boxes `fromBox` of `from` to `toBox` of `to` (the whole images where not given).
   static void blit(GLuint fromColor, GLuint fromDepth, glm::ivec2 from, GLuint toColor,
-                   GLuint toDepth, glm::ivec2 to) {
+                   GLuint toDepth, glm::ivec2 to, Box fromBox = {}, Box toBox = {}) {
+    if (fromBox.area() == 0) fromBox = {{0, 0}, from};
+    if (toBox.area() == 0) toBox = {{0, 0}, to};
     const RenderTarget source({fromColor}, fromDepth, from.x, from.y);
     const RenderTarget target({toColor}, toDepth, to.x, to.y);
-    glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
-                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    if (fromDepth)
-      glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, from.x, from.y, 0, 0, to.x, to.y,
-                             GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    auto copy = [&](GLbitfield what, GLenum filter) {
+      glBlitNamedFramebuffer(source.id(), target.id(), fromBox.lo.x, fromBox.lo.y, fromBox.hi.x,
+                             fromBox.hi.y, toBox.lo.x, toBox.lo.y, toBox.hi.x, toBox.hi.y, what,
+                             filter);
+    };
+    copy(GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    if (fromDepth) copy(GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
   // The multisampled and supersampled targets for `big`; the in-focus ones only once a frame
@@ -142,6 +206,7 @@ class ForwardPass : public Pass {
   int samples_;
   int supersample_;
   float focusCocPx_;
+  float aaCocPx_;
   glm::ivec2 preparedSize_{0, 0};
   bool focusPrepared_ = false;
   size_t scratchBytes_ = 0;
@@ -182,7 +247,16 @@ PassType makeForwardPassType() {
                       .max = 1024.0,
                       .doc = "> 0: also the output `focus`, the opaque surfaces and sky whose CoC "
                              "is under this many pixels: their colour × coverage of each pixel, "
-                             "and the coverage (for ppll_sort's focus input)"}},
+                             "and the coverage (for ppll_sort's focus input)"},
+                     {.name = "aa_coc_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 0.0,
+                      .min = 0.0,
+                      .max = 1024.0,
+                      .doc = "> 0 (with samples or supersample): an input `linear_depth`, and "
+                             "the anti-aliased render only over the box of the pixels whose CoC "
+                             "is under this (widened by 2 px; the whole frame past half of it), "
+                             "one sample a pixel elsewhere (pinhole.aa_pixels)"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 

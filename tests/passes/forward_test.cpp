@@ -128,5 +128,37 @@ TEST(ForwardPass, TheFocusOutputHoldsTheInFocusPartOfEachPixel) {
   for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(nearFocus.at(x, 16)[3], 0.0f) << x;
 }
 
+TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
+  // The quad of the tests above in focus at 2 m (f/0.5), and one at 5 m to its right, blurred
+  // by 1.3 px (2.2 · (1 − 2/5)), its left edge at column 26.67. With aa_coc_px 1 the 16-sample
+  // render covers the box of the sharp quad's pixels, columns and rows 9 to 22, widened by 2:
+  // 7 to 24, 18² px. There the edge is anti-aliased as without the box; outside it the far
+  // quad's edge is one sample a pixel.
+  const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, {1, 1, 1}},
+                                 {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
+  const Camera camera = originCamera(50, 0.5, 2);
+  PassHarness depth("depth", nlohmann::json::object(), {32, 32}, scene);
+  depth.camera() = camera;
+  depth.run();
+  auto render = [&](nlohmann::json params) {
+    PassHarness forward("forward", params, {32, 32}, scene, Background{.color = {0, 0, 0}});
+    forward.camera() = camera;
+    if (params.contains("aa_coc_px")) forward.share("linear_depth", depth.resource("linear_depth"));
+    forward.run();
+    return std::pair{forward.texture("color"),
+                     params.contains("aa_coc_px") ? forward.report("aa_pixels") : 0.0};
+  };
+  const auto [boxed, pixels] = render({{"samples", 4}, {"supersample", 2}, {"aa_coc_px", 1}});
+  const ImageF everywhere = render({{"samples", 4}, {"supersample", 2}}).first;
+  const ImageF one = render(nlohmann::json::object()).first;
+  EXPECT_EQ(pixels, 18.0 * 18.0);
+  for (int x : {8, 9, 16, 22, 23})
+    EXPECT_FLOAT_EQ(boxed.at(x, 16)[0], everywhere.at(x, 16)[0]) << x;
+  EXPECT_NEAR(everywhere.at(22, 16)[0], 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_NEAR(everywhere.at(26, 16)[0], 1.0 / 3.0, 1.0 / 16.0);  // the far edge, 16 samples
+  for (int x : {25, 26, 27, 31}) EXPECT_FLOAT_EQ(boxed.at(x, 16)[0], one.at(x, 16)[0]) << x;
+  EXPECT_TRUE(one.at(26, 16)[0] == 0.0f || one.at(26, 16)[0] == 1.0f);
+}
+
 }  // namespace
 }  // namespace dof::test
