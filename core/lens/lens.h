@@ -2,6 +2,7 @@
 // The camera and its thin-lens math, in one place for every pass and the command line.
 // Convention (Blender/Cycles, Unreal, Unity): horizontal field of view
 // 2·atan(S / 2f), no focus breathing, aperture diameter A = f/N, planar focus at Zf.
+#include <cmath>
 #include <glm/glm.hpp>
 #include <limits>
 #include <string>
@@ -40,6 +41,8 @@ struct Camera {
   CocModel cocModel = CocModel::Physical;
   LinearCoc linearCoc;
   double exposureEv = 0.0;  // linear radiance is scaled by 2^exposure before output
+
+  double exposureScale() const { return std::exp2(exposureEv); }
 };
 
 // The lens of a camera on an image `widthPx` wide, in metres.

@@ -287,7 +287,7 @@ ViewUniforms viewUniformsFor(const Camera& camera, glm::ivec2 size) {
   v.view = glm::mat4(viewMatrix(camera));
   v.projection = glm::mat4(projectionMatrix(camera, static_cast<double>(size.x) / size.y));
   v.cameraPosition = glm::vec3(camera.position);
-  v.exposure = static_cast<float>(std::exp2(camera.exposureEv));
+  v.exposure = static_cast<float>(camera.exposureScale());
   return v;
 }
 }  // namespace dof

@@ -54,9 +54,12 @@ class ForwardPass : public Pass {
         glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);
       }
     };
-    if (samples_ == 1 && supersample_ == 1) {
+    auto renderOneSample = [&] {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
                     ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
+    };
+    if (samples_ == 1 && supersample_ == 1) {
+      renderOneSample();
       finish();
       return;
     }
@@ -65,9 +68,7 @@ class ForwardPass : public Pass {
     const Box region = aaCocPx_ > 0 ? aaRegion(ctx) : Box{{0, 0}, out};
     ctx.report("aa_pixels", double(region.area()));
     const bool partial = region.area() < double(out.x) * out.y;
-    if (partial)
-      renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
-                    ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
+    if (partial) renderOneSample();
     if (region.area() == 0) {
       finish();
       return;
@@ -123,20 +124,21 @@ class ForwardPass : public Pass {
   // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
   // or the whole frame where that box covers more than half of it (the one-sample render
   // everywhere would cost more than it saves); empty where no pixel is that sharp.
-  Box aaRegion(PassContext& ctx) const {
+  Box aaRegion(PassContext& ctx) {
     const glm::ivec2 out = ctx.outputSize();
     const GLuint program = ctx.program({"forward/aa_region.comp"});
     setLensUniforms(program, ctx.lens(), 1e30);
     glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), aaCocPx_);
     const int none[4] = {out.x, out.y, -1, -1};
-    const GlBuffer box = createBuffer(sizeof(none), none);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, box.id());
+    if (aaBox_.id() == 0) aaBox_ = createBuffer(sizeof(none));
+    glNamedBufferSubData(aaBox_.id(), 0, sizeof(none), none);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, aaBox_.id());
     glBindTextureUnit(0, ctx.resource("linear_depth").id());
     glUseProgram(program);
     glDispatchCompute((out.x + 7) / 8, (out.y + 7) / 8, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     int found[4];
-    glGetNamedBufferSubData(box.id(), 0, sizeof(found), found);
+    glGetNamedBufferSubData(aaBox_.id(), 0, sizeof(found), found);
     if (found[2] < 0) return {{0, 0}, {0, 0}};
     constexpr int kMargin = 2;
     const Box region{glm::max(glm::ivec2(found[0], found[1]) - kMargin, glm::ivec2(0)),
@@ -211,6 +213,7 @@ class ForwardPass : public Pass {
   bool focusPrepared_ = false;
   size_t scratchBytes_ = 0;
   GlTexture msColor_, msDepth_, msFocus_, bigColor_, bigDepth_, bigFocus_;
+  GlBuffer aaBox_;  // aa_region.comp's box, read back each frame
 };
 
 PassType makeForwardPassType() {

@@ -28,7 +28,7 @@ class NormalizePass : public Pass {
     const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "normalize/normalize.frag"});
     const glm::vec3 background =
-        ctx.scene().background().color * float(std::exp2(ctx.camera().exposureEv));
+        ctx.scene().background().color * float(ctx.camera().exposureScale());
     glProgramUniform3fv(program, glGetUniformLocation(program, "u_background"), 1,
                         glm::value_ptr(background));
     glProgramUniform1f(program, glGetUniformLocation(program, "u_minAlpha"), minAlpha_);

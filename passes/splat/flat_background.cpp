@@ -13,7 +13,7 @@ void FlatBackground::prepare(glm::ivec2 image) {
   if (image == image_ && reach_.id() != 0) return;
   image_ = image;
   tiles_ = (image + kTilePx - 1) / kTilePx;
-  reach_ = createBuffer(size_t(tileCount()) * 3 * sizeof(uint32_t));
+  reach_ = createBuffer(tilesBytes());
   counter_ = createBuffer(sizeof(uint32_t));
 }
 

@@ -35,10 +35,12 @@ class FlatBackground {
   // Adds the background's colour, weight one, over each flat tile's reach into `accum`; returns
   // how many tiles were flat.
   uint32_t fill(PassContext& ctx, GLuint accum) const;
-  size_t bytes() const { return enabled_ ? size_t(tileCount()) * 12 + 4 : 0; }
+  size_t bytes() const { return enabled_ ? tilesBytes() + sizeof(uint32_t) : 0; }
 
  private:
   int tileCount() const { return tiles_.x * tiles_.y; }
+  // Three words a tile: the two reaches and the flag (shaders/splat/flat_background.glsl).
+  size_t tilesBytes() const { return size_t(tileCount()) * 3 * sizeof(uint32_t); }
   void prepare(glm::ivec2 image);
 
   bool enabled_ = false;

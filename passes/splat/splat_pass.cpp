@@ -9,8 +9,6 @@
 // a source pixel costs no more fragments than one of CoC sprite_px and the cost stops growing
 // with the blur. With flat_background a one-coloured sky's splats are left out wherever only
 // the sky reaches (flat_background.h).
-#include <cmath>
-
 #include "graph/registry.h"
 #include "scene/gpu_scene.h"
 #include "shared/splat_list.h"
@@ -54,17 +52,14 @@ class SplatPass : public Pass {
     ctx.report("pyramid_levels", pyramid_.levels());
     // An environment is no one colour: every splat of it is drawn.
     if (flatBackground_ && list.count > 0 && !ctx.scene().hasEnvironment())
-      flat_.classify(
-          ctx, pyramid_,
-          {.splatCount = list.count,
-           .largestCoc = list.maxCoc,
-           .color = ctx.scene().background().color * float(std::exp2(ctx.camera().exposureEv)),
-           .nearLayer = nearLayer_,
-           .sharp = ctx.resource("sharp").id()});
+      flat_.classify(ctx, pyramid_,
+                     {.splatCount = list.count,
+                      .largestCoc = list.maxCoc,
+                      .color = ctx.scene().background().color * float(ctx.camera().exposureScale()),
+                      .nearLayer = nearLayer_,
+                      .sharp = ctx.resource("sharp").id()});
     else
       flat_.disable();
-    // The gather's program is the pyramid's; its left-out test is set here, as on the sprites.
-    flat_.bind(ctx.program({"splat/gather_sources.comp"}));
     ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes()));
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
@@ -90,7 +85,7 @@ class SplatPass : public Pass {
     // of the other layer is dropped in the vertex shader before it makes any.
     if (nearLayer_) drawSplats(ctx, list.count, "near_accum", "#define LAYER_NEAR");
     drawSplats(ctx, list.count, "accum", nearLayer_ ? "#define LAYER_FAR" : "");
-    pyramid_.splat(ctx, list.count, nearLayer_);
+    pyramid_.splat(ctx, list.count, nearLayer_, [&](GLuint gather) { flat_.bind(gather); });
     pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));

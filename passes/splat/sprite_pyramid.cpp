@@ -65,9 +65,10 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
 }
 
-void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer) {
+void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer,
+                          const std::function<void(GLuint)>& setUpGather) {
   if (levels_ == 1) return;
-  gatherSources(ctx, splatCount);
+  gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
@@ -83,11 +84,13 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer)
   glDisable(GL_BLEND);
 }
 
-void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount) {
+void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
+                                  const std::function<void(GLuint)>& setUp) {
   const float zero = 0.0f;
   glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
   const GLuint program = ctx.program({"splat/gather_sources.comp"});
   setLayout(program);
+  setUp(program);
   glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());

@@ -7,6 +7,7 @@
 // limit · 2^detail texels wide), integrating the PSF over that level's texels so it still
 // weighs one, and the levels are added into the image upsampled. A source pixel of level L
 // costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
+#include <functional>
 #include <glm/glm.hpp>
 
 #include "gl/gl.h"
@@ -28,8 +29,9 @@ class SpritePyramid {
   void setLayout(GLuint program) const;
   // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
   // cells level by level into the sums (far row; near row where `nearLayer`, else all in the far
-  // row).
-  void splat(PassContext& ctx, uint32_t splatCount, bool nearLayer);
+  // row). `setUpGather` sets what else the gather's program reads (which splats it leaves out).
+  void splat(PassContext& ctx, uint32_t splatCount, bool nearLayer,
+             const std::function<void(GLuint)>& setUpGather);
   // Adds the far (row 0) or near (row 1) sums of every coarse level into `target`.
   void addInto(PassContext& ctx, GLuint target, int row) const;
 
@@ -37,7 +39,8 @@ class SpritePyramid {
   size_t bytes() const;
 
  private:
-  void gatherSources(PassContext& ctx, uint32_t splatCount);
+  void gatherSources(PassContext& ctx, uint32_t splatCount,
+                     const std::function<void(GLuint)>& setUp);
   void splatLevel(PassContext& ctx, int level, int row, int firstKind, int kinds) const;
 
   float limit_;

@@ -25,3 +25,9 @@ bool appendSplat(ivec2 pixel, vec3 color, float weight, float coc, bool behind) 
                     packHalf2x16(vec2(color.b, weight)), floatBitsToUint(coc));
   return true;
 }
+
+// An entry read back, as appendSplat wrote it.
+ivec2 splatPixel(uvec4 s) { return ivec2(s.x & 0xFFFFu, (s.x >> 16) & 0x7FFFu); }
+bool splatBehind(uvec4 s) { return (s.x >> 31) != 0u; }
+vec4 splatColorWeight(uvec4 s) { return vec4(unpackHalf2x16(s.y), unpackHalf2x16(s.z)); }
+float splatCoc(uvec4 s) { return uintBitsToFloat(s.w); }

@@ -1,6 +1,7 @@
 // The flat background's tiles (passes/splat/flat_background.h): a splat of the background's
 // colour whose every pixel reached receives nothing but the background's colour is left
-// unsplatted, and those pixels take the colour once, by tile. Needs splat/pyramid.glsl first.
+// unsplatted, and those pixels take the colour once, by tile. Needs include/splat_list.glsl
+// and splat/pyramid.glsl first.
 const int kFlatTilePx = 8;
 layout(std430, binding = 3) buffer FlatTiles {
   // Per tile: the widest reach (pixels, float bits; 0: none) of what is not the background
@@ -43,11 +44,6 @@ bool flatCounts(float coc, bool behind) { return !(u_flatNearLayer && coc < 0.0 
 // Whether splat `s` is left out: of the background's colour, in a tile found flat.
 bool flatLeftOut(uvec4 s) {
   if (!u_flatCull) return false;
-  float coc = uintBitsToFloat(s.w);
-  bool behind = (s.x >> 31) != 0u;
-  if (!flatCounts(coc, behind)) return false;
-  vec3 c = vec3(unpackHalf2x16(s.y), unpackHalf2x16(s.z).x);
-  if (!flatColor(c)) return false;
-  ivec2 pixel = ivec2(s.x & 0xFFFFu, (s.x >> 16) & 0x7FFFu);
-  return flatTiles[2 * u_flatTileCount + flatTileOf(pixel)] != 0u;
+  if (!flatCounts(splatCoc(s), splatBehind(s)) || !flatColor(splatColorWeight(s).rgb)) return false;
+  return flatTiles[2 * u_flatTileCount + flatTileOf(splatPixel(s))] != 0u;
 }

@@ -2,6 +2,7 @@
 // splat (flat background), last: one quad a flat tile, over every pixel its left-out splats
 // would have reached (the tile widened by its background reach), adding the background's
 // colour with weight one: those pixels sum nothing else, so their C / alpha is that colour.
+#include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/sprite_quad.glsl"

@@ -12,11 +12,10 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= u_splatCount) return;
   uvec4 s = splats[i];
-  float coc = uintBitsToFloat(s.w);
-  if (!flatCounts(coc, (s.x >> 31) != 0u)) return;
-  ivec2 pixel = ivec2(s.x & 0xFFFFu, (s.x >> 16) & 0x7FFFu);
-  bool background = flatColor(vec3(unpackHalf2x16(s.y), unpackHalf2x16(s.z).x));
-  int tile = flatTileOf(pixel);
+  float coc = splatCoc(s);
+  if (!flatCounts(coc, splatBehind(s))) return;
+  bool background = flatColor(splatColorWeight(s).rgb);
+  int tile = flatTileOf(splatPixel(s));
   uint reach = floatBitsToUint(flatReach(abs(coc)));
   atomicMax(flatTiles[(background ? u_flatTileCount : 0) + tile], reach);
 }

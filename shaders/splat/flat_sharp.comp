@@ -1,6 +1,7 @@
 #version 450 core
 // splat (flat background), second: a pixel with in-focus nodes resolved in place is not the
 // background (its in-focus layer weighs against the splats behind it): reach one.
+#include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 

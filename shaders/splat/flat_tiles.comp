@@ -3,6 +3,7 @@
 // reaches any pixel they reach (two reaches apart, tile to tile, either axis), so each such
 // pixel would sum the background's colour alone. Past 16 tiles of reach it is not tried (the
 // pyramid merges such blurs cheaply anyway).
+#include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 

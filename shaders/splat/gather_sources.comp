@@ -17,14 +17,14 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= u_splatCount) return;
   uvec4 s = splats[i];
-  float coc = uintBitsToFloat(s.w);
+  float coc = splatCoc(s);
   int level = pyramidLevel(abs(coc));
   if (level == 0 || flatLeftOut(s)) return;  // drawn exactly at level 0, or left out
-  ivec2 pixel = ivec2(s.x & 0xFFFFu, (s.x >> 16) & 0x7FFFu);
-  bool behind = (s.x >> 31) != 0u;
+  ivec2 pixel = splatPixel(s);
+  bool behind = splatBehind(s);
   int kind = coc >= 0.0 ? kKindBehind : (behind ? kKindHiddenFront : kKindNear);
   ivec2 texel = regionOrigin(level, kind) + (pixel >> level);
-  vec4 colorWeight = vec4(unpackHalf2x16(s.y), unpackHalf2x16(s.z));
+  vec4 colorWeight = splatColorWeight(s);
   float w = colorWeight.a;
   if (w <= 0.0) return;
   vec2 center = vec2(pixel) + 0.5;

@@ -14,10 +14,10 @@ uniform vec2 u_viewport;
 
 void main() {
   uvec4 s = splats[gl_VertexID / 6];
-  vec2 center = vec2(float(s.x & 0xFFFFu), float((s.x >> 16) & 0x7FFFu)) + 0.5;
-  bool behind = (s.x >> 31) != 0u;
-  float coc = uintBitsToFloat(s.w);
-  v_colorWeight = vec4(unpackHalf2x16(s.y), unpackHalf2x16(s.z));
+  vec2 center = vec2(splatPixel(s)) + 0.5;
+  bool behind = splatBehind(s);
+  float coc = splatCoc(s);
+  v_colorWeight = splatColorWeight(s);
   v_mirror = coc < 0.0 ? 1.0 : 0.0;
   emitSpriteQuad(center, max(abs(coc), 1e-3), u_viewport);
   bool near = coc < 0.0 && !behind;
