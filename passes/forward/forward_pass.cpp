@@ -126,6 +126,10 @@ class ForwardPass : public Pass {
   // everywhere would cost more than it saves); empty where no pixel is that sharp.
   Box aaRegion(PassContext& ctx) {
     const glm::ivec2 out = ctx.outputSize();
+    // What the view can see answers it without reading the depth where all or none is sharp.
+    const VisibleCoc seen = visibleCocOf(ctx);
+    if (seen.largest < aaCocPx_) return {{0, 0}, out};
+    if (seen.least >= aaCocPx_) return {{0, 0}, {0, 0}};
     const GLuint program = ctx.program({"forward/aa_region.comp"});
     setLensUniforms(program, ctx.lens(), 1e30);
     glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), aaCocPx_);

@@ -160,5 +160,24 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
   EXPECT_TRUE(one.at(26, 16)[0] == 0.0f || one.at(26, 16)[0] == 1.0f);
 }
 
+TEST(ForwardPass, AViewAllSharpOrAllBlurredTakesItsBoxFromTheSceneWithoutTheDepth) {
+  // The two quads above. At f/16 every CoC the view can see (quads and sky) is under 1 px: the
+  // 16 samples cover the whole frame, though the depth given says every pixel is blurred (at
+  // 0.1 m). Focused at 0.3 m, at f/0.5, none is under 1 px: one sample everywhere, though the
+  // depth given says every pixel is at the focus. Neither reads the depth.
+  const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, {1, 1, 1}},
+                                 {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
+  auto aaPixels = [&](const Camera& camera, float depthGiven) {
+    PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"aa_coc_px", 1}}, {32, 32},
+                        scene, Background{.color = {0, 0, 0}});
+    forward.camera() = camera;
+    forward.setTexture("linear_depth", ImageF{32, 32, std::vector<float>(32 * 32 * 4, depthGiven)});
+    forward.run();
+    return forward.report("aa_pixels");
+  };
+  EXPECT_EQ(aaPixels(originCamera(50, 16, 2), 0.1f), 32.0 * 32.0);
+  EXPECT_EQ(aaPixels(originCamera(50, 0.5, 0.3), 0.3f), 0.0);
+}
+
 }  // namespace
 }  // namespace dof::test
