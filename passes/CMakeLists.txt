@@ -24,6 +24,7 @@ add_library(dofgraph_passes OBJECT
   shared/visible_coc.cpp
   splat/flat_background.cpp
   splat/splat_pass.cpp
+  splat/sprite_draw.cpp
   splat/sprite_pyramid.cpp
 )
 target_include_directories(dofgraph_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 #include "scene/gpu_scene.h"
 #include "shared/splat_list.h"
 #include "splat/flat_background.h"
+#include "splat/sprite_draw.h"
 #include "splat/sprite_pyramid.h"
 
 namespace dof {
@@ -83,9 +84,12 @@ class SplatPass : public Pass {
     glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
     // One draw a layer, each into its own target: a fragment writes one texture, and a splat
     // of the other layer is dropped in the vertex shader before it makes any.
-    if (nearLayer_) drawSplats(ctx, list.count, "near_accum", "#define LAYER_NEAR");
-    drawSplats(ctx, list.count, "accum", nearLayer_ ? "#define LAYER_FAR" : "");
-    pyramid_.splat(ctx, list.count, nearLayer_, [&](GLuint gather) { flat_.bind(gather); });
+    const SpriteDraw draw = spriteDrawFor(pyramid_.widestTexels(0, list.maxCoc));
+    ctx.report("sprite_points", draw.points ? 1 : 0);
+    if (nearLayer_) drawSplats(ctx, list.count, draw, "near_accum", "#define LAYER_NEAR\n");
+    drawSplats(ctx, list.count, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
+    pyramid_.splat(ctx, list.count, list.maxCoc, nearLayer_,
+                   [&](GLuint gather) { flat_.bind(gather); });
     pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
@@ -93,12 +97,13 @@ class SplatPass : public Pass {
 
  private:
   // Adds the splats `layer` selects (every one where it is empty) of level 0 into the target
-  // `slot`.
-  void drawSplats(PassContext& ctx, uint32_t count, const char* slot,
+  // `slot`, drawn as `draw` says.
+  void drawSplats(PassContext& ctx, uint32_t count, const SpriteDraw& draw, const char* slot,
                   const std::string& layer) const {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
-    const GLuint program = ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer);
+    const GLuint program =
+        ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define());
     pyramid_.setLayout(program);
     flat_.bind(program);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
@@ -108,10 +113,7 @@ class SplatPass : public Pass {
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
     enableAdditiveBlending();
     glUseProgram(program);
-    const GlVertexArray vao = createVertexArray();
-    glBindVertexArray(vao.id());
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * count));
-    glBindVertexArray(0);
+    draw.draw(GLsizei(count));
     glDisable(GL_BLEND);
   }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "shared/splat_list.h"
+#include "splat/sprite_draw.h"
 
 namespace dof {
 namespace {
@@ -48,6 +49,12 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels) {
   sums_ = createTexture2D(GL_RGBA32F, x, kSumRows * rowHeight_);
 }
 
+float SpritePyramid::widestTexels(int level, float largestCoc) const {
+  const bool coarsest = level == levels_ - 1;
+  const float widest = coarsest ? largestCoc : std::min(largestCoc, limit_ * float(1 << level));
+  return widest / float(1 << std::max(level - detail_, 0));
+}
+
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
   return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + 16 * kSumRows);
@@ -65,7 +72,7 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
 }
 
-void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer,
+void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
                           const std::function<void(GLuint)>& setUpGather) {
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount, setUpGather);
@@ -77,8 +84,8 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, bool nearLayer,
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int level = 1; level < levels_; ++level) {
-    splatLevel(ctx, level, 0, 0, nearLayer ? kKindNear : kSourceKinds);
-    if (nearLayer) splatLevel(ctx, level, 1, kKindNear, 1);
+    splatLevel(ctx, level, largestCoc, 0, 0, nearLayer ? kKindNear : kSourceKinds);
+    if (nearLayer) splatLevel(ctx, level, largestCoc, 1, kKindNear, 1);
   }
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
@@ -98,8 +105,8 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
   glDispatchCompute((splatCount + 63) / 64, 1, 1);
 }
 
-void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKind,
-                               int kinds) const {
+void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row,
+                               int firstKind, int kinds) const {
   // Drawn on level 0 the sprites go straight into the image's sums.
   const int drawn = std::max(level - detail_, 0);
   const glm::ivec2 size = levelSize_[drawn];
@@ -111,8 +118,10 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
-  const GLuint program = ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
-                                     row == 1 ? "#define LAYER_NEAR" : "#define LAYER_FAR");
+  const SpriteDraw draw = spriteDrawFor(widestTexels(level, largestCoc));
+  const GLuint program =
+      ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
+                  (row == 1 ? "#define LAYER_NEAR\n" : "#define LAYER_FAR\n") + draw.define());
   setLayout(program);
   glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
   glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
@@ -120,11 +129,8 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, int row, int firstKi
   glProgramUniform2f(program, uniformLocation(program, "u_regionOrigin"), float(origin.x),
                      float(origin.y));
   glUseProgram(program);
-  const GlVertexArray vao = createVertexArray();
-  glBindVertexArray(vao.id());
   const glm::ivec2 cells = levelSize_[level];
-  glDrawArrays(GL_TRIANGLES, 0, 6 * cells.x * cells.y * kinds);
-  glBindVertexArray(0);
+  draw.draw(cells.x * cells.y * kinds);
 }
 
 void SpritePyramid::addInto(PassContext& ctx, GLuint target, int row) const {

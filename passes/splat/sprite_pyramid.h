@@ -30,18 +30,23 @@ class SpritePyramid {
   // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
   // cells level by level into the sums (far row; near row where `nearLayer`, else all in the far
   // row). `setUpGather` sets what else the gather's program reads (which splats it leaves out).
-  void splat(PassContext& ctx, uint32_t splatCount, bool nearLayer,
+  // `largestCoc`: the list's, which bounds the merged sprites' sizes.
+  void splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
              const std::function<void(GLuint)>& setUpGather);
   // Adds the far (row 0) or near (row 1) sums of every coarse level into `target`.
   void addInto(PassContext& ctx, GLuint target, int row) const;
 
+  // The widest sprite square of `level`, in the texels of the level it is drawn on, for splats
+  // up to `largestCoc`: each level holds CoCs up to the limit · 2^level, the coarsest any.
+  float widestTexels(int level, float largestCoc) const;
   int levels() const { return levels_; }
   size_t bytes() const;
 
  private:
   void gatherSources(PassContext& ctx, uint32_t splatCount,
                      const std::function<void(GLuint)>& setUp);
-  void splatLevel(PassContext& ctx, int level, int row, int firstKind, int kinds) const;
+  void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind,
+                  int kinds) const;
 
   float limit_;
   int detail_;

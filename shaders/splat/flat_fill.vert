@@ -18,5 +18,5 @@ void main() {
   // Whole pixels: a splat reaches the pixels within its reach of its own.
   float reach = floor(uintBitsToFloat(flatTiles[u_flatTileCount + tile]));
   vec2 center = (vec2(tile % u_flatTilesX, tile / u_flatTilesX) + 0.5) * float(kFlatTilePx);
-  emitSpriteQuad(center, float(kFlatTilePx) + 2.0 * reach, u_viewport);
+  emitSprite(center, float(kFlatTilePx) + 2.0 * reach, u_viewport);
 }

@@ -1,8 +1,9 @@
 #version 450 core
-// splat (pyramid): one quad a merged source of level u_level, in the texels of the level it is
-// drawn on: its weighted mean position and CoC, its mean colour and summed weight. Drawn with
-// the viewport and scissor on that level's region of the sum atlas (or on the image), so the
-// quad is clipped to the level.
+// splat (pyramid): one sprite (a point or a quad: passes/splat/sprite_draw.h) a merged source of
+// level u_level, in the texels of the level it is drawn on: its weighted mean position and CoC,
+// its mean colour and summed weight. Drawn with the viewport and scissor on that level's region
+// of the sum atlas (or on the image), so the sprite is clipped to the level. Its centre, the
+// mean of its sources', lies in its own cell, inside the level (a point there is not dropped).
 #include "splat/pyramid.glsl"
 #include "splat/sprite_quad.glsl"
 
@@ -13,8 +14,8 @@ uniform int u_firstKind;
 void main() {
   ivec2 size = u_levelSize[u_level];
   int cellCount = size.x * size.y;
-  int kind = u_firstKind + (gl_VertexID / 6) / cellCount;
-  int cell = (gl_VertexID / 6) % cellCount;
+  int kind = u_firstKind + spriteIndex() / cellCount;
+  int cell = spriteIndex() % cellCount;
   ivec2 texel = regionOrigin(u_level, kind) + ivec2(cell % size.x, cell / size.x);
   uint at = cellOffset(texel);
   vec4 cw = vec4(cells[at], cells[at + 1u], cells[at + 2u], cells[at + 3u]);
@@ -27,5 +28,5 @@ void main() {
   float scale = 1.0 / float(1 << drawn);
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
   v_mirror = kind == kKindBehind ? 0.0 : 1.0;
-  emitSpriteQuad(m.xy / cw.a * scale, m.z / cw.a * scale, vec2(u_levelSize[drawn]));
+  emitSprite(m.xy / cw.a * scale, m.z / cw.a * scale, vec2(u_levelSize[drawn]));
 }

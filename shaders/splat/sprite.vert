@@ -1,7 +1,7 @@
 #version 450 core
-// splat: one quad a splat (six vertices of one draw, not instances: llvmpipe pays per
-// instance), covering every pixel its CoC-wide square touches (quads, not points: a sprite
-// whose centre is off-screen still lands, and no point-size limit applies).
+// splat: one sprite a splat, a point or a quad of six vertices (passes/splat/sprite_draw.h; one
+// draw, not instances: llvmpipe pays per instance), covering every pixel its CoC-wide square
+// touches. A splat's centre is its own pixel's: never off-screen, so a point is never dropped.
 // With LAYER_NEAR only the near field's splats are drawn (a pixel's nearest node, in front of
 // the focus plane), with LAYER_FAR only the others, without either every splat. Splats the
 // sprite pyramid merges at a coarser level are left to it, and those of a flat background out.
@@ -13,13 +13,13 @@
 uniform vec2 u_viewport;
 
 void main() {
-  uvec4 s = splats[gl_VertexID / 6];
+  uvec4 s = splats[spriteIndex()];
   vec2 center = vec2(splatPixel(s)) + 0.5;
   bool behind = splatBehind(s);
   float coc = splatCoc(s);
   v_colorWeight = splatColorWeight(s);
   v_mirror = coc < 0.0 ? 1.0 : 0.0;
-  emitSpriteQuad(center, max(abs(coc), 1e-3), u_viewport);
+  emitSprite(center, max(abs(coc), 1e-3), u_viewport);
   bool near = coc < 0.0 && !behind;
   if (pyramidLevel(abs(coc)) != 0 || flatLeftOut(s)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 #if defined(LAYER_NEAR)

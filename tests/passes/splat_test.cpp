@@ -20,11 +20,12 @@ struct Splat {
 };
 
 // Runs the splat pass on the given splats (white, weight one) over `sharp` (empty where not
-// given).
+// given). The list's header gives their largest |CoC|, or `listedLargest` where that is set.
 void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
-              const ImageF& sharp = {}, int size = kSize) {
-  float largest = 0.0f;
-  for (const auto& s : splats) largest = std::max(largest, std::abs(s.coc));
+              const ImageF& sharp = {}, int size = kSize, float listedLargest = 0.0f) {
+  float largest = listedLargest;
+  for (const auto& s : splats)
+    if (listedLargest == 0.0f) largest = std::max(largest, std::abs(s.coc));
   uint32_t largestBits;
   std::memcpy(&largestBits, &largest, 4);
   std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
@@ -124,6 +125,28 @@ TEST(SplatPass, BeyondThePointSizeLimitTheSpriteKeepsItsTrueSize) {
   // Kn/CoC²; a point sprite clamped to 255 px would weigh (255/300)⁻² more.
   const double expected = 64.0 * 64.0 * (4.0 / M_PI) / (300.0 * 300.0);
   EXPECT_NEAR(energy(splat({{32, 32, 300.0f}})), expected, expected * 1e-3);
+}
+
+TEST(SplatPass, SpritesDrawnAsPointsOrQuadsAddTheSameSums) {
+  // Sprites go as points where the list's widest fits the point size, else as quads: the same
+  // splats (CoC up to 8 px, on the borders too, both sides of the focus plane) in a list that
+  // says its largest CoC is 300 px are drawn as quads, and sum to the same, bit for bit.
+  std::vector<Splat> splats;
+  const float cocs[] = {0.4f, 1.0f, 1.7f, 2.5f, 3.0f, 5.5f, 7.77f, -2.2f, -6.0f, -8.0f};
+  for (int i = 0; i < 40; ++i) splats.push_back({(i * 37) % kSize, (i * 23) % kSize, cocs[i % 10]});
+  splats.push_back({0, 0, 6.0f});
+  splats.push_back({kSize - 1, kSize - 1, -7.0f});
+  ImageF sums[2];
+  for (int quads = 0; quads < 2; ++quads) {
+    PassHarness pass("splat", {{"spread", "exact"}}, {kSize, kSize});
+    runSplat(pass, splats, {}, {}, kSize, quads ? 300.0f : 0.0f);
+    EXPECT_EQ(pass.report("sprite_points"), quads ? 0.0 : 1.0);
+    sums[quads] = pass.texture("accum");
+    const ImageF near = pass.texture("near_accum");
+    sums[quads].rgba.insert(sums[quads].rgba.end(), near.rgba.begin(), near.rgba.end());
+  }
+  EXPECT_GT(energy(sums[0]), 30.0);
+  EXPECT_EQ(sums[0].rgba, sums[1].rgba);
 }
 
 TEST(SplatPass, ApertureUprightBehindFocusPointReflectedInFront) {
@@ -362,6 +385,18 @@ TEST(SplatPass, AFlatBackgroundsSplatsAreLeftOutWhereNothingElseReaches) {
         for (int c = 0; c < 4; ++c) EXPECT_NEAR(left[c], all[c], 1e-5f) << x << ", " << y;
       }
     }
+}
+
+TEST(SplatPass, APyramidSpriteAtTheCornerKeepsItsEnergy) {
+  // One splat in the corner pixel at CoC 38: merged on level 3, drawn on level 2 about 0.125
+  // texels from its edge, a sprite 9.5 texels wide whose box's centre is the level's corner
+  // (sprite_quad.glsl moves a point's centre in from there). In front of the focus plane the
+  // near field folds what falls outside back in: energy one. Behind, the image keeps what the
+  // exact sprite keeps of it, a quarter and two half-pixel strips.
+  EXPECT_NEAR(energy(splat({{0, 0, -38.0f}}, {}, "rgba32f", "pyramid")), 1.0, 1e-4);
+  const double exact = energy(splat({{0, 0, 38.0f}}));
+  EXPECT_NEAR(exact, 0.25 + 1.0 / (M_PI * 19.0), 5e-3);
+  EXPECT_NEAR(energy(splat({{0, 0, 38.0f}}, {}, "rgba32f", "pyramid")), exact, 0.01);
 }
 
 TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {
