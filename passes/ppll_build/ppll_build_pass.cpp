@@ -1,12 +1,15 @@
 // ppll_build: the scene, shaded as the forward pass shades it, appended to per-pixel linked
 // lists: each pixel's visible fragment and, where Phi < 1, the hidden ones (weight 1 − Phi),
-// the background at infinity included. The node pool is sized from what this frame needs, and
-// a pixel whose visible surface is in focus with nothing hidden behind it takes no node at all:
-// ppll_sort takes the pinhole render there (at f/8 hardly a pixel needs a list).
+// the background at infinity included. The node pool is sized from what this frame needs
+// (counted by a first draw, or the previous frame's need with a quarter more, drawn again where
+// that falls short: one draw a frame while the view holds still), and a pixel whose visible surface
+// is in focus with nothing hidden behind it takes no node at all: ppll_sort takes the pinhole
+// render there (at f/8 hardly a pixel needs a list).
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <iostream>
+#include <optional>
 
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
@@ -44,21 +47,31 @@ class PpllBuildPass : public Pass {
     // Seen from the CPU to hold nothing blurred: no pixel asks for a node, no count drawn.
     const bool noBlur = nothingToList(ctx);
     ctx.report("skipped_no_blur", noBlur ? 1 : 0);
+    // Counted where asked, and on a first frame (no previous count to size it from).
+    const bool count = !noBlur && (countFirst_ || !previousNeed_);
     if (noBlur) {
       capacity = 1;
-    } else if (countFirst_) {
+    } else if (count) {
       counted = appendAll(ctx, true, 0);
       capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, counted));
     } else {
-      // The previous frame's count with headroom; two nodes a pixel on the first frame.
-      const double guess = previousNeed_ ? previousNeed_ * 1.25 : 2.0 * pixels;
+      const double guess = double(*previousNeed_) * 1.25;
       capacity = std::min<uint64_t>(cap, std::max<uint64_t>(1, static_cast<uint64_t>(guess)));
     }
     ctx.resizeBuffer("nodes", capacity * kPpllNodeBytes);
     // Nothing to list (every pixel in focus, nothing hidden): empty heads, no second draw.
-    const bool nothing = noBlur || (countFirst_ && counted == 0);
+    const bool nothing = noBlur || (count && counted == 0);
     if (nothing) clearHeads(ctx);
-    const uint64_t needed = nothing ? 0 : appendAll(ctx, false, capacity);
+    uint64_t needed = nothing ? 0 : appendAll(ctx, false, capacity);
+    const bool redraw = !count && needed > capacity && capacity < cap;
+    ctx.report("redrawn", redraw ? 1 : 0);
+    if (redraw) {
+      // The view changed past the headroom: drawn again into a pool of what it asked for, so
+      // a frame never loses fragments the cap would have kept.
+      capacity = std::min(cap, needed);
+      ctx.resizeBuffer("nodes", capacity * kPpllNodeBytes);
+      needed = appendAll(ctx, false, capacity);
+    }
     previousNeed_ = needed;
     const uint64_t stored = std::min(needed, capacity);
     ctx.report("nodes_needed", double(needed));
@@ -143,7 +156,7 @@ class PpllBuildPass : public Pass {
   bool countFirst_;
   double maxPerPixel_;
   float resolveSharp_;
-  uint64_t previousNeed_ = 0;
+  std::optional<uint64_t> previousNeed_;  // none before the first frame
 };
 
 PassType makePpllBuildPassType() {
@@ -161,7 +174,10 @@ PassType makePpllBuildPassType() {
             .type = ParamType::Enum,
             .defaultValue = "count",
             .choices = {"count", "previous_frame"},
-            .doc = "size the node pool from a counting pass, or from the previous frame's count"},
+            .doc = "size the node pool from a counting pass (two draws a frame), or from the "
+                   "previous frame's need with a quarter more (one draw a frame; counted on the "
+                   "first, and drawn again into a pool of its need where a frame asks for more: "
+                   "build.redrawn)"},
            {.name = "max_nodes_per_pixel",
             .type = ParamType::Float,
             .defaultValue = 16.0,

@@ -83,6 +83,35 @@ TEST(PpllBuildPass, AFrameWhoseCountFindsNothingIsEmptiedToo) {
   EXPECT_EQ(stack.totalNodes(), 0.0);
 }
 
+TEST(PpllBuildPass, SizedFromThePreviousFrameAFrameThatAsksForMoreIsDrawnAgain) {
+  // pool_sizing previous_frame: the first frame, opaque, is counted (one node a pixel, exactly)
+  // and sizes the next frame's pool at 1.25 nodes a pixel; the next, see-through, asks for more:
+  // drawn again into a pool of what it asked for, it holds every list the counted pool holds.
+  // The one after it fits its pool.
+  PpllStack counted(0.25);
+  PpllStack stack(1.0, 16.0, 0.0, 2.0, "previous_frame");
+  const double opaque = 64.0 * 64.0;
+  EXPECT_EQ(stack.build.report("nodes_needed"), opaque);
+  EXPECT_EQ(stack.build.report("redrawn"), 0.0);
+  EXPECT_EQ(stack.build.report("pool_bytes"), opaque * kPpllNodeBytes);
+  stack.runWithPhi(0.25);
+  const double needed = counted.build.report("nodes_needed");
+  ASSERT_GT(needed, 1.25 * opaque);
+  EXPECT_EQ(stack.build.report("redrawn"), 1.0);
+  EXPECT_EQ(stack.build.report("nodes_needed"), needed);
+  EXPECT_EQ(stack.build.report("overflow"), 0.0);
+  EXPECT_EQ(stack.build.resource("nodes").bytes, size_t(needed) * kPpllNodeBytes);
+  const auto lists = stack.lists(), expected = counted.lists();
+  for (const auto& [x, list] : expected) {
+    ASSERT_EQ(lists.at(x).size(), list.size()) << x;
+    for (size_t i = 0; i < list.size(); ++i) EXPECT_EQ(lists.at(x)[i].depth, list[i].depth) << x;
+  }
+  stack.runWithPhi(0.25);
+  EXPECT_EQ(stack.build.report("redrawn"), 0.0);
+  EXPECT_EQ(stack.build.report("overflow"), 0.0);
+  EXPECT_EQ(stack.build.report("pool_bytes"), std::floor(1.25 * needed) * kPpllNodeBytes);
+}
+
 TEST(PpllBuildPass, OverflowIsCountedAndNothingIsWrittenPastThePool) {
   PpllStack stack(0.25, 0.5);  // a cap of half a node a pixel
   const double needed = stack.build.report("nodes_needed");

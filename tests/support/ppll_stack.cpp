@@ -31,17 +31,23 @@ std::vector<uint32_t> readHeads(const Resource& heads) {
 
 }  // namespace
 
-PpllStack::PpllStack(double phi, double maxNodesPerPixel, double resolveSharpPx, double fNumber)
+PpllStack::PpllStack(double phi, double maxNodesPerPixel, double resolveSharpPx, double fNumber,
+                     const char* poolSizing)
     : depth("depth", nlohmann::json::object(), {64, 64}, stackScene()),
       build("ppll_build",
-            {{"max_nodes_per_pixel", maxNodesPerPixel}, {"resolve_sharp_px", resolveSharpPx}},
+            {{"max_nodes_per_pixel", maxNodesPerPixel},
+             {"resolve_sharp_px", resolveSharpPx},
+             {"pool_sizing", poolSizing}},
             {64, 64}, stackScene(), Background{{0.2f, 0.2f, 0.2f}, ""}) {
   depth.camera() = originCamera(50, fNumber, 3);
   build.camera() = depth.camera();
   depth.run();
   build.share("linear_depth", depth.resource("linear_depth"));
-  ImageF occlusion{64, 64, std::vector<float>(64 * 64 * 4, float(phi))};
-  build.setTexture("occlusion", occlusion);
+  runWithPhi(phi);
+}
+
+void PpllStack::runWithPhi(double phi) {
+  build.setTexture("occlusion", ImageF{64, 64, std::vector<float>(64 * 64 * 4, float(phi))});
   build.run();
 }
 

@@ -22,11 +22,12 @@ struct ListNode {
 struct PpllStack {
   // Focus 3 m (B) with a 50 mm lens at fNumber. resolveSharpPx 0: every pixel gets a list.
   explicit PpllStack(double phi, double maxNodesPerPixel = 16.0, double resolveSharpPx = 0.0,
-                     double fNumber = 2.0);
+                     double fNumber = 2.0, const char* poolSizing = "count");
 
   // The lists along row 32 (columns 5, 16, 30, 45), walked on the CPU, nearest first.
   std::map<int, std::vector<ListNode>> lists();
-  double totalNodes();  // nodes in every list of the image
+  double totalNodes();          // nodes in every list of the image
+  void runWithPhi(double phi);  // the build again, with another constant Phi
 
   PassHarness depth;
   PassHarness build;
