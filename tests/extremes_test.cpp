@@ -177,6 +177,7 @@ TEST(Extremes, SkyAtInfinityKeepsDepthPrecisionAndItsLimitCoc) {
   PassHarness build("ppll_build", nlohmann::json::object(), {64, 64}, walls, background);
   build.camera() = c;
   build.share("linear_depth", depth.resource("linear_depth"));
+  build.share("depth", depth.resource("depth"));
   build.setTexture("occlusion", ImageF{64, 64, std::vector<float>(64 * 64 * 4, 1.0f)});
   build.run();
   PassHarness pinhole("forward", nlohmann::json::object(), {64, 64}, walls, background);
@@ -219,6 +220,7 @@ TEST(Extremes, PpllOverflowIsCountedAndNeverWrittenPastThePool) {
   build.camera() = camera;
   build.guardBuffers(4096);
   build.share("linear_depth", depth.resource("linear_depth"));
+  build.share("depth", depth.resource("depth"));
   build.setTexture("occlusion", ImageF{32, 32, std::vector<float>(32 * 32 * 4, 0.0f)});
   build.run();
   EXPECT_EQ(build.report("nodes_needed"), 32.0 * 32.0 * 65.0);

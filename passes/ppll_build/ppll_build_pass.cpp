@@ -31,6 +31,9 @@ class PpllBuildPass : public Pass {
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("linear_depth", Format::R32F, "visible depth, from the depth pass"),
             SlotDecl::textureIn("occlusion", Format::R32F, "Phi, from the occlusion pass"),
+            SlotDecl::textureIn("depth", Format::Depth32F,
+                                "reversed-Z depth buffer, from the depth pass: where Phi is one, "
+                                "what lies behind it is turned away before it is shaded"),
             SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
             SlotDecl::bufferOut("nodes", BufferSize::dynamic(),
                                 "node pool, 16 B a node: sized from the fragments counted"),
@@ -49,6 +52,7 @@ class PpllBuildPass : public Pass {
     ctx.report("skipped_no_blur", noBlur ? 1 : 0);
     // Counted where asked, and on a first frame (no previous count to size it from).
     const bool count = !noBlur && (countFirst_ || !previousNeed_);
+    if (!noBlur) prepareEarlyDepth(ctx);
     if (noBlur) {
       capacity = 1;
     } else if (count) {
@@ -122,14 +126,20 @@ class PpllBuildPass : public Pass {
                               glGetUniformLocation(background, "u_inverseViewProjection"), 1,
                               GL_FALSE, glm::value_ptr(directionUnprojection(view)));
 
-    const RenderTarget target({}, 0, size.x, size.y);
+    const RenderTarget target({}, earlyDepth_.id(), size.x, size.y);
     glBindImageTexture(0, heads.texture.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
     glBindTextureUnit(4, ctx.resource("linear_depth").id());
     glBindTextureUnit(5, ctx.resource("occlusion").id());
     glBindTextureUnit(10, gpuScene.environmentTexture());
-    gpuScene.draw(scene);  // no depth test: the hidden fragments are the point
+    // Tested, not written: the hidden fragments are the point where Phi < 1.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GEQUAL);
+    glDepthMask(GL_FALSE);
+    gpuScene.draw(scene);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DEPTH_TEST);
     glUseProgram(background);
     drawFullscreenTriangle();
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
@@ -147,6 +157,24 @@ class PpllBuildPass : public Pass {
            visibleCocOf(ctx).largest < std::min(double(resolveSharp_), 1.0);
   }
 
+  // The depth the scene draw is tested against (shaders/ppll_build/early_depth.frag).
+  void prepareEarlyDepth(PassContext& ctx) {
+    const glm::ivec2 size = ctx.outputSize();
+    if (size != earlyDepthSize_) {
+      earlyDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, size.x, size.y);
+      earlyDepthSize_ = size;
+    }
+    ctx.report(kScratchBytesReport, double(size.x) * size.y * 4);
+    const RenderTarget target({}, earlyDepth_.id(), size.x, size.y);
+    glUseProgram(ctx.program({"include/fullscreen.vert", "ppll_build/early_depth.frag"}));
+    glBindTextureUnit(0, ctx.resource("depth").id());
+    glBindTextureUnit(1, ctx.resource("occlusion").id());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    drawFullscreenTriangle();
+    glDisable(GL_DEPTH_TEST);
+  }
+
   static void clearHeads(PassContext& ctx) {
     const uint32_t null = 0xFFFFFFFFu;
     glClearTexImage(ctx.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
@@ -157,6 +185,8 @@ class PpllBuildPass : public Pass {
   double maxPerPixel_;
   float resolveSharp_;
   std::optional<uint64_t> previousNeed_;  // none before the first frame
+  GlTexture earlyDepth_;
+  glm::ivec2 earlyDepthSize_{0, 0};
 };
 
 PassType makePpllBuildPassType() {

@@ -13,6 +13,8 @@ out vec3 v_normal;
 out vec2 v_uv;
 out vec4 v_tangent;
 out float v_viewDepth;  // planar distance from the camera along its axis, metres
+// The same depth in every pass that draws the scene: ppll_build tests against the depth pass'.
+invariant gl_Position;
 
 void main() {
   vec4 view = u_view * vec4(a_position, 1.0);

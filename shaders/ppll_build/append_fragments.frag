@@ -6,10 +6,13 @@
 // where the scene has translucent surfaces (u_listEveryPixel), whose pixels need their lists.
 // A translucent fragment appends two nodes at its depth: its own light, over its opacity (one
 // minus the mean of what passes), and a tint node (weight kTintNode) holding what passes per
-// channel, by which ppll_sort lets the nodes behind it through.
+// channel, by which ppll_sort lets the nodes behind it through. Tested against early_depth.frag's
+// depth before it runs: where Phi is one, a fragment behind the visible surface never does.
 #include "include/scene.glsl"
 #include "include/ppll.glsl"
 #include "include/lens.glsl"
+
+layout(early_fragment_tests) in;
 
 in vec3 v_worldPosition;
 in vec3 v_normal;

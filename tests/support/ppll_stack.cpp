@@ -43,6 +43,7 @@ PpllStack::PpllStack(double phi, double maxNodesPerPixel, double resolveSharpPx,
   build.camera() = depth.camera();
   depth.run();
   build.share("linear_depth", depth.resource("linear_depth"));
+  build.share("depth", depth.resource("depth"));
   runWithPhi(phi);
 }
 
