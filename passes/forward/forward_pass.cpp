@@ -41,7 +41,9 @@ class ForwardPass : public Pass {
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 out = ctx.outputSize();
-    const FocusCase focusCase = focusCocPx_ > 0 ? focusCaseOf(ctx) : FocusCase::None;
+    // What the view can see, projected once for the focus case and the anti-aliasing box.
+    const VisibleCoc seen = focusCocPx_ > 0 || aaCocPx_ > 0 ? visibleCocOf(ctx) : VisibleCoc{};
+    const FocusCase focusCase = focusCocPx_ > 0 ? focusCaseOf(seen) : FocusCase::None;
     const bool withFocus = focusCase == FocusCase::Mixed;
     const GLuint focus = withFocus ? ctx.resource("focus").id() : 0;
     auto finish = [&] {
@@ -65,7 +67,7 @@ class ForwardPass : public Pass {
     }
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
     // sample a pixel elsewhere: a blurred pixel's aliasing is blurred away with it.
-    const Box region = aaCocPx_ > 0 ? aaRegion(ctx) : Box{{0, 0}, out};
+    const Box region = aaCocPx_ > 0 ? aaRegion(ctx, seen) : Box{{0, 0}, out};
     ctx.report("aa_pixels", double(region.area()));
     const bool partial = region.area() < double(out.x) * out.y;
     if (partial) renderOneSample();
@@ -106,8 +108,7 @@ class ForwardPass : public Pass {
  private:
   // Whether the frame can hold both in-focus and blurred surfaces (shared/visible_coc.h).
   enum class FocusCase { None, Mixed, All, Nothing };
-  FocusCase focusCaseOf(PassContext& ctx) const {
-    const VisibleCoc seen = visibleCocOf(ctx);
+  FocusCase focusCaseOf(const VisibleCoc& seen) const {
     if (seen.largest < focusCocPx_) return FocusCase::All;
     if (seen.least >= focusCocPx_) return FocusCase::Nothing;
     return FocusCase::Mixed;
@@ -124,10 +125,9 @@ class ForwardPass : public Pass {
   // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
   // or the whole frame where that box covers more than half of it (the one-sample render
   // everywhere would cost more than it saves); empty where no pixel is that sharp.
-  Box aaRegion(PassContext& ctx) {
+  Box aaRegion(PassContext& ctx, const VisibleCoc& seen) {
     const glm::ivec2 out = ctx.outputSize();
     // What the view can see answers it without reading the depth where all or none is sharp.
-    const VisibleCoc seen = visibleCocOf(ctx);
     if (seen.largest < aaCocPx_) return {{0, 0}, out};
     if (seen.least >= aaCocPx_) return {{0, 0}, {0, 0}};
     const GLuint program = ctx.program({"forward/aa_region.comp"});

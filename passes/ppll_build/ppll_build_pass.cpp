@@ -53,6 +53,8 @@ class PpllBuildPass : public Pass {
     // Counted where asked, and on a first frame (no previous count to size it from).
     const bool count = !noBlur && (countFirst_ || !previousNeed_);
     if (!noBlur) prepareEarlyDepth(ctx);
+    // Held from the first blurred frame on, the frames with nothing to list included.
+    ctx.report(kScratchBytesReport, double(earlyDepthSize_.x) * earlyDepthSize_.y * 4);
     if (noBlur) {
       capacity = 1;
     } else if (count) {
@@ -164,7 +166,6 @@ class PpllBuildPass : public Pass {
       earlyDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, size.x, size.y);
       earlyDepthSize_ = size;
     }
-    ctx.report(kScratchBytesReport, double(size.x) * size.y * 4);
     const RenderTarget target({}, earlyDepth_.id(), size.x, size.y);
     glUseProgram(ctx.program({"include/fullscreen.vert", "ppll_build/early_depth.frag"}));
     glBindTextureUnit(0, ctx.resource("depth").id());
