@@ -21,7 +21,9 @@ class ForwardPass : public Pass {
         samples_(params.getInt("samples")),
         supersample_(params.getInt("supersample")),
         focusCocPx_(static_cast<float>(params.getFloat("focus_coc_px"))),
-        aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))) {}
+        aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))),
+        msCocPx_(static_cast<float>(params.getFloat("ms_coc_px"))),
+        outsideAaDrawn_(params.getString("outside_aa") == "one_sample") {}
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
@@ -67,10 +69,15 @@ class ForwardPass : public Pass {
     }
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
     // sample a pixel elsewhere: a blurred pixel's aliasing is blurred away with it.
-    const Box region = aaCocPx_ > 0 ? aaRegion(ctx, seen) : Box{{0, 0}, out};
+    const Box region = aaCocPx_ > 0 ? aaRegion(ctx, seen, aaCocPx_) : Box{{0, 0}, out};
     ctx.report("aa_pixels", double(region.area()));
     const bool partial = region.area() < double(out.x) * out.y;
-    if (partial) renderOneSample();
+    if (partial) {
+      if (outsideAaDrawn_)
+        renderOneSample();
+      else
+        clearOutputs(ctx, withFocus);
+    }
     if (region.area() == 0) {
       finish();
       return;
@@ -79,25 +86,23 @@ class ForwardPass : public Pass {
     prepare(big, withFocus);
     const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
-    // halved: a linear blit to half size averages each 2×2 block, a box filter.
+    // halved: a linear blit to half size averages each 2×2 block, a box filter. With
+    // ms_coc_px, multisampled only over the box of what is sharper still, supersampled alone
+    // over the rest of the box (both into the supersampled targets, halved together), where
+    // that spares the multisamples over at least half a box that is not the whole frame (the
+    // second draw beside the multisampled one measured no faster otherwise: docs/benchmark.md).
     const bool ms = samples_ > 1, ss = supersample_ > 1;
-    const Box bigRegion{region.lo * supersample_, region.hi * supersample_};
-    if (partial) {
-      glEnable(GL_SCISSOR_TEST);  // the clears too
-      glScissor(bigRegion.lo.x, bigRegion.lo.y, bigRegion.size().x, bigRegion.size().y);
+    const bool splits = ms && ss && msCocPx_ > 0;
+    Box msRegion = region;
+    if (splits && partial) {
+      const Box sharper = aaRegion(ctx, seen, msCocPx_).within(region);
+      if (sharper.area() <= 0.5 * region.area()) msRegion = sharper;
     }
-    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), ms ? msColor_.id() : bigColor_.id(),
-                  ms ? msDepth_.id() : bigDepth_.id(), ambient_, big,
-                  {withFocus ? (ms ? msFocus_.id() : bigFocus_.id()) : 0, focusCocPx_});
-    glDisable(GL_SCISSOR_TEST);
-    if (ms) {
-      blit(msColor_.id(), msDepth_.id(), big, ss ? bigColor_.id() : color,
-           ss ? bigDepth_.id() : depth, big, bigRegion, ss ? bigRegion : region);
-      if (withFocus)
-        blit(msFocus_.id(), 0, big, ss ? bigFocus_.id() : focus, 0, big, bigRegion,
-             ss ? bigRegion : region);
-    }
+    if (splits) ctx.report("ms_pixels", msRegion.area());
+    if (msRegion.area() < region.area()) draw(ctx, region, big, false, withFocus);
+    if (msRegion.area() > 0) draw(ctx, msRegion, big, ms, withFocus);
     if (ss) {
+      const Box bigRegion = region.scaled(supersample_);
       blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out, bigRegion, region);
       if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out, bigRegion, region);
     }
@@ -119,20 +124,25 @@ class ForwardPass : public Pass {
     glm::ivec2 lo, hi;
     glm::ivec2 size() const { return hi - lo; }
     double area() const { return double(size().x) * size().y; }
+    Box scaled(int by) const { return {lo * by, hi * by}; }
+    Box within(Box outer) const {
+      const Box b{glm::max(lo, outer.lo), glm::min(hi, outer.hi)};
+      return glm::any(glm::lessThanEqual(b.hi, b.lo)) ? Box{{0, 0}, {0, 0}} : b;
+    }
   };
 
   // The box of the pixels whose CoC is under aa_coc_px, widened by two pixels (an edge pixel's
   // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
   // or the whole frame where that box covers more than half of it (the one-sample render
   // everywhere would cost more than it saves); empty where no pixel is that sharp.
-  Box aaRegion(PassContext& ctx, const VisibleCoc& seen) {
+  Box aaRegion(PassContext& ctx, const VisibleCoc& seen, float cocPx) {
     const glm::ivec2 out = ctx.outputSize();
     // What the view can see answers it without reading the depth where all or none is sharp.
-    if (seen.largest < aaCocPx_) return {{0, 0}, out};
-    if (seen.least >= aaCocPx_) return {{0, 0}, {0, 0}};
+    if (seen.largest < cocPx) return {{0, 0}, out};
+    if (seen.least >= cocPx) return {{0, 0}, {0, 0}};
     const GLuint program = ctx.program({"forward/aa_region.comp"});
     setLensUniforms(program, ctx.lens(), 1e30);
-    glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), aaCocPx_);
+    glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), cocPx);
     const int none[4] = {out.x, out.y, -1, -1};
     if (aaBox_.id() == 0) aaBox_ = createBuffer(sizeof(none));
     glNamedBufferSubData(aaBox_.id(), 0, sizeof(none), none);
@@ -149,6 +159,40 @@ class ForwardPass : public Pass {
                      glm::min(glm::ivec2(found[2], found[3]) + 1 + kMargin, out)};
     if (region.area() > 0.5 * double(out.x) * out.y) return {{0, 0}, out};
     return region;
+  }
+
+  // outside_aa "none": what the box leaves is not drawn, colour, alpha, depth and in-focus part
+  // zero (the far plane), so a reader can tell it from a drawn pixel (whose alpha is one).
+  static void clearOutputs(PassContext& ctx, bool withFocus) {
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    glClearTexImage(ctx.resource("depth").id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, zero);
+    if (withFocus) glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);
+  }
+
+  // The render over `box` (scissored to it, unless it is the whole image) at `big`'s size,
+  // multisampled and resolved where `multisampled`, into the supersampled targets where there
+  // are some, else the outputs.
+  void draw(PassContext& ctx, Box box, glm::ivec2 big, bool multisampled, bool withFocus) {
+    const glm::ivec2 out = ctx.outputSize();
+    const bool ss = supersample_ > 1;
+    const Box bigBox = box.scaled(supersample_);
+    const GLuint color = ss ? bigColor_.id() : ctx.resource("color").id();
+    const GLuint depth = ss ? bigDepth_.id() : ctx.resource("depth").id();
+    const GLuint focus = !withFocus ? 0 : ss ? bigFocus_.id() : ctx.resource("focus").id();
+    const bool partial = box.area() < double(out.x) * out.y;
+    if (partial) {
+      glEnable(GL_SCISSOR_TEST);  // the clears too
+      glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
+    }
+    const GLuint drawnFocus = multisampled && withFocus ? msFocus_.id() : focus;
+    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor_.id() : color,
+                  multisampled ? msDepth_.id() : depth, ambient_, big, {drawnFocus, focusCocPx_});
+    glDisable(GL_SCISSOR_TEST);
+    if (!multisampled) return;
+    const Box to = ss ? bigBox : box;
+    blit(msColor_.id(), msDepth_.id(), big, color, depth, big, bigBox, to);
+    if (withFocus) blit(msFocus_.id(), 0, big, focus, 0, big, bigBox, to);
   }
 
   // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend);
@@ -213,6 +257,8 @@ class ForwardPass : public Pass {
   int supersample_;
   float focusCocPx_;
   float aaCocPx_;
+  float msCocPx_;
+  bool outsideAaDrawn_;  // outside_aa "one_sample"
   glm::ivec2 preparedSize_{0, 0};
   bool focusPrepared_ = false;
   size_t scratchBytes_ = 0;
@@ -263,7 +309,24 @@ PassType makeForwardPassType() {
                       .doc = "> 0 (with samples or supersample): an input `linear_depth`, and "
                              "the anti-aliased render only over the box of the pixels whose CoC "
                              "is under this (widened by 2 px; the whole frame past half of it), "
-                             "one sample a pixel elsewhere (pinhole.aa_pixels)"}},
+                             "one sample a pixel elsewhere (pinhole.aa_pixels)"},
+                     {.name = "ms_coc_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 0.0,
+                      .min = 0.0,
+                      .max = 1024.0,
+                      .doc = "> 0 (with aa_coc_px, samples and supersample 2): multisampled "
+                             "only over the box of the pixels whose CoC is under this (widened "
+                             "alike; pinhole.ms_pixels), supersampled alone over the rest of the "
+                             "aa_coc_px box (16 samples a pixel there, 4 beside it), where it is "
+                             "at most half of a box that is not the whole frame"},
+                     {.name = "outside_aa",
+                      .type = ParamType::Enum,
+                      .defaultValue = "one_sample",
+                      .choices = {"one_sample", "none"},
+                      .doc = "with aa_coc_px, the pixels outside its box: rendered at one sample, "
+                             "or not drawn (colour, alpha, depth and focus zero) for a reader "
+                             "that has their colour already (ppll_sort takes its nodes' there)"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 

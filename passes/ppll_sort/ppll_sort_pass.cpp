@@ -30,7 +30,8 @@ class PpllSortPass : public Pass {
         SlotDecl::bufferIn("nodes", "node pool, from ppll_build"),
         SlotDecl::counterIn("counter", "fragments appended, from ppll_build"),
         SlotDecl::textureIn("pinhole", Format::Any,
-                            "the pinhole render (forward), taken where a pixel has no list"),
+                            "the pinhole render (forward), taken where a pixel has no list; "
+                            "alpha zero where it left a pixel undrawn (outside_aa \"none\")"),
         splatListSlot(),
         sharpSlot(),
         SlotDecl::textureOut("complexity", Format::R32F,
@@ -129,7 +130,8 @@ PassType makePpllSortPassType() {
                   .choices = {"pinhole", "node"},
                   .doc = "where a pixel's nearest node takes its colour: from `pinhole` "
                          "(multisampled, the mean over the pixel's area: a blurred edge is not "
-                         "an aliased edge blurred) or from its own node (the pixel's centre)"},
+                         "an aliased edge blurred; not where it left the pixel undrawn) or "
+                         "from its own node (the pixel's centre)"},
                  {.name = "focus_coverage",
                   .type = ParamType::Bool,
                   .defaultValue = false,

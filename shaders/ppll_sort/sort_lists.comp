@@ -54,7 +54,7 @@ void main() {
   if (!inside) return;
   vec4 pinhole = texelFetch(u_pinhole, p, 0);
   if (head == kNullNode) {  // in focus, nothing hidden: most pixels where little is blurred
-    imageStore(u_sharp, p, vec4(pinhole.rgb, 1.0));
+    imageStore(u_sharp, p, pinhole);  // alpha one where drawn: weight one
     imageStore(u_complexity, p, vec4(0.0));
     return;
   }
@@ -85,7 +85,9 @@ void main() {
   // alone, the nearest in the colour of that share (the whole pixel's less the in-focus part's).
   float share = 1.0;
   vec3 blurredColor = pinhole.rgb;
-  if (count > 0 && u_focusCoverage && u_nearestFromPinhole && !anyTint &&
+  // Alpha zero: forward left the pixel undrawn (outside_aa "none"); its nodes have their colour.
+  bool fromPinhole = u_nearestFromPinhole && !anyTint && pinhole.a > 0.0;
+  if (count > 0 && u_focusCoverage && fromPinhole &&
       signedCoc(keptDepth[0]) >= u_sharpCoc) {
     vec4 focus = texelFetch(u_pinholeFocus, p, 0);
     share = clamp(1.0 - focus.a, 0.0, 1.0);
@@ -110,7 +112,7 @@ void main() {
     // The nearest node's colour from the multisampled pinhole render: its pixel's area, not
     // its centre, so a slightly blurred edge is not an aliased edge blurred. Not where a
     // translucent surface is: the pinhole render holds it composited over what is behind.
-    if (k == 0 && u_nearestFromPinhole && !anyTint) color = blurredColor;
+    if (k == 0 && fromPinhole) color = blurredColor;
     if (through <= 0.0) break;
     color *= passing / through;
     float weight = nodeWeight(n) * through * share;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "pass_harness.h"
 #include "test_scenes.h"
@@ -133,7 +134,7 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
   // by 1.3 px (2.2 · (1 − 2/5)), its left edge at column 26.67. With aa_coc_px 1 the 16-sample
   // render covers the box of the sharp quad's pixels, columns and rows 9 to 22, widened by 2:
   // 7 to 24, 18² px. There the edge is anti-aliased as without the box; outside it the far
-  // quad's edge is one sample a pixel.
+  // quad's edge is one sample a pixel, or (outside_aa "none") not drawn at all.
   const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, {1, 1, 1}},
                                  {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
   const Camera camera = originCamera(50, 0.5, 2);
@@ -158,6 +159,69 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
   EXPECT_NEAR(everywhere.at(26, 16)[0], 1.0 / 3.0, 1.0 / 16.0);  // the far edge, 16 samples
   for (int x : {25, 26, 27, 31}) EXPECT_FLOAT_EQ(boxed.at(x, 16)[0], one.at(x, 16)[0]) << x;
   EXPECT_TRUE(one.at(26, 16)[0] == 0.0f || one.at(26, 16)[0] == 1.0f);
+  // outside_aa "none": the box as before, nothing outside it (alpha zero, not the sky's one),
+  // though a frame before (at f/16, sharp everywhere) drew every pixel of the same targets.
+  PassHarness forward(
+      "forward", {{"samples", 4}, {"supersample", 2}, {"aa_coc_px", 1}, {"outside_aa", "none"}},
+      {32, 32}, scene, Background{.color = {0, 0, 0}});
+  forward.share("linear_depth", depth.resource("linear_depth"));
+  forward.camera() = originCamera(50, 16, 2);
+  forward.run();
+  EXPECT_EQ(forward.texture("color").at(31, 16)[3], 1.0f);
+  forward.camera() = camera;
+  forward.run();
+  const ImageF undrawn = forward.texture("color");
+  for (int x : {8, 16, 22, 23})
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(undrawn.at(x, 16)[c], boxed.at(x, 16)[c]) << x;
+  for (int x : {4, 25, 26, 31}) {
+    EXPECT_EQ(boxed.at(x, 16)[3], 1.0f) << x;
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(undrawn.at(x, 16)[c], 0.0f) << x;
+  }
+}
+
+TEST(ForwardPass, MultisampledOnlyOverTheBoxOfWhatIsSharperStill) {
+  // 64², 88.9 px a unit of tangent: a quad ±0.15 m in focus at 2 m (f/0.5), pixels 25 to 38,
+  // and one 1.2 to 1.7 m right at 5 m, blurred by 2.6 px, columns 53 to 62, rows 23 to 40;
+  // the sky's CoC is 4.4. With aa_coc_px 3 the box holds both quads, 41 × 22 px widened by 2;
+  // with ms_coc_px 1 only the near quad's 18² (a third of it) is multisampled: its edges as at
+  // 16 samples, the far quad's left edge (2/3 of pixel 53 covered) at the 2x2 supersamples
+  // alone, one of its two columns: 1/2. Not split where the sharper box is over half the box
+  // (the near quad ±0.25 m: 26² of 45 × 26) or the box is the whole frame (aa_coc_px 5).
+  const Camera camera = originCamera(50, 0.5, 2);
+  auto render = [&](float nearHalf, double msCocPx, double aaCocPx) {
+    const Scene scene = quadScene({{{-nearHalf, -nearHalf}, {nearHalf, nearHalf}, -2.0f, {1, 1, 1}},
+                                   {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
+    PassHarness depth("depth", nlohmann::json::object(), {64, 64}, scene);
+    depth.camera() = camera;
+    depth.run();
+    PassHarness forward("forward",
+                        {{"samples", 4},
+                         {"supersample", 2},
+                         {"aa_coc_px", aaCocPx},
+                         {"ms_coc_px", msCocPx},
+                         {"outside_aa", "none"}},
+                        {64, 64}, scene, Background{.color = {0, 0, 0}});
+    forward.camera() = camera;
+    forward.share("linear_depth", depth.resource("linear_depth"));
+    forward.run();
+    return std::tuple{forward.texture("color"), forward.report("aa_pixels"),
+                      msCocPx > 0 ? forward.report("ms_pixels") : 0.0};
+  };
+  const auto [split, aaPixels, msPixels] = render(0.15f, 1, 3);
+  const ImageF sixteen = std::get<0>(render(0.15f, 0, 3));
+  EXPECT_EQ(aaPixels, 41.0 * 22.0);
+  EXPECT_EQ(msPixels, 18.0 * 18.0);
+  for (int x : {24, 25, 32, 38, 39}) EXPECT_FLOAT_EQ(split.at(x, 32)[0], sixteen.at(x, 32)[0]) << x;
+  EXPECT_NEAR(sixteen.at(53, 32)[0], 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_FLOAT_EQ(split.at(53, 32)[0], 0.5f);
+  for (int x : {52, 54}) EXPECT_FLOAT_EQ(split.at(x, 32)[0], sixteen.at(x, 32)[0]) << x;
+  const auto [wider, widerAaPixels, widerMsPixels] = render(0.25f, 1, 3);
+  EXPECT_EQ(widerAaPixels, 45.0 * 26.0);
+  EXPECT_EQ(widerMsPixels, widerAaPixels);
+  EXPECT_FLOAT_EQ(wider.at(53, 32)[0], sixteen.at(53, 32)[0]);
+  const auto [whole, wholeAaPixels, wholeMsPixels] = render(0.15f, 1, 5);
+  EXPECT_EQ(wholeMsPixels, 64.0 * 64.0);
+  EXPECT_FLOAT_EQ(whole.at(53, 32)[0], sixteen.at(53, 32)[0]);
 }
 
 TEST(ForwardPass, AViewAllSharpOrAllBlurredTakesItsBoxFromTheSceneWithoutTheDepth) {

@@ -87,6 +87,10 @@ TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
   const Sorted s = sortStack(stack, 2, originCamera(50, 1e6, 3), "pinhole");
   expectPixel(s.sharp, 5, {1.0f, 0.0f, 1.0f, 1.0f});     // the sky's node: magenta
   expectPixel(s.sharp, 30, {1.0f, 0.75f, 1.0f, 1.75f});  // magenta for A + 0.75·B (green)
+  // Alpha zero: forward left the pixels undrawn (outside_aa "none"); the nodes keep their own.
+  const Sorted undrawn = sortStack(stack, 2, originCamera(50, 1e6, 3), "pinhole", glm::vec4(0.0f));
+  expectPixel(undrawn.sharp, 5, {0.2f, 0.2f, 0.2f, 1.0f});
+  expectPixel(undrawn.sharp, 30, {1.0f, 0.75f, 0.0f, 1.75f});
 }
 
 TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlace) {
@@ -116,6 +120,10 @@ TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlac
   const Sorted blurred =
       sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", grey, glm::vec4(0.0f));
   expectPixel(blurred.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
+  // Nor where the pinhole render left the pixel undrawn (alpha zero), whatever its focus says.
+  const Sorted undrawn =
+      sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", glm::vec4(0.0f), inFocus);
+  expectPixel(undrawn.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
   // A blurred centre in front of the focus (focused at 10 m) is not parted: the near field's
   // own splat carries the whole pixel (parting it there measured worse, on builtin:fence).
   const Sorted near = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", grey, inFocus);
