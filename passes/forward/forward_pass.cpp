@@ -68,10 +68,13 @@ class ForwardPass : public Pass {
       return;
     }
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
-    // sample a pixel elsewhere: a blurred pixel's aliasing is blurred away with it.
-    const Box region = aaCocPx_ > 0 ? aaRegion(ctx, seen, aaCocPx_) : Box{{0, 0}, out};
+    // sample a pixel elsewhere or nothing (outside_aa): a blurred pixel's aliasing is blurred
+    // away with it.
+    const Box whole{{0, 0}, out};
+    const AaBoxes boxes = aaCocPx_ > 0 ? aaBoxes(ctx, seen) : AaBoxes{whole, whole};
+    const Box region = boxes.aa;
     ctx.report("aa_pixels", double(region.area()));
-    const bool partial = region.area() < double(out.x) * out.y;
+    const bool partial = !region.covers(out);
     if (partial) {
       if (outsideAaDrawn_)
         renderOneSample();
@@ -93,11 +96,8 @@ class ForwardPass : public Pass {
     // second draw beside the multisampled one measured no faster otherwise: docs/benchmark.md).
     const bool ms = samples_ > 1, ss = supersample_ > 1;
     const bool splits = ms && ss && msCocPx_ > 0;
-    Box msRegion = region;
-    if (splits && partial) {
-      const Box sharper = aaRegion(ctx, seen, msCocPx_).within(region);
-      if (sharper.area() <= 0.5 * region.area()) msRegion = sharper;
-    }
+    const Box msRegion =
+        splits && partial && boxes.ms.area() <= 0.5 * region.area() ? boxes.ms : region;
     if (splits) ctx.report("ms_pixels", msRegion.area());
     if (msRegion.area() < region.area()) draw(ctx, region, big, false, withFocus);
     if (msRegion.area() > 0) draw(ctx, msRegion, big, ms, withFocus);
@@ -125,25 +125,28 @@ class ForwardPass : public Pass {
     glm::ivec2 size() const { return hi - lo; }
     double area() const { return double(size().x) * size().y; }
     Box scaled(int by) const { return {lo * by, hi * by}; }
-    Box within(Box outer) const {
-      const Box b{glm::max(lo, outer.lo), glm::min(hi, outer.hi)};
-      return glm::any(glm::lessThanEqual(b.hi, b.lo)) ? Box{{0, 0}, {0, 0}} : b;
-    }
+    bool covers(glm::ivec2 image) const { return area() >= double(image.x) * image.y; }
   };
 
   // The box of the pixels whose CoC is under aa_coc_px, widened by two pixels (an edge pixel's
   // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
   // or the whole frame where that box covers more than half of it (the one-sample render
-  // everywhere would cost more than it saves); empty where no pixel is that sharp.
-  Box aaRegion(PassContext& ctx, const VisibleCoc& seen, float cocPx) {
+  // everywhere would cost more than it saves); empty where no pixel is that sharp. And, found
+  // in the same pass over the depth, the box of those under ms_coc_px, widened alike (the
+  // first box itself where that box is the whole frame or empty: nothing to split then).
+  struct AaBoxes {
+    Box aa, ms;
+  };
+  AaBoxes aaBoxes(PassContext& ctx, const VisibleCoc& seen) {
     const glm::ivec2 out = ctx.outputSize();
     // What the view can see answers it without reading the depth where all or none is sharp.
-    if (seen.largest < cocPx) return {{0, 0}, out};
-    if (seen.least >= cocPx) return {{0, 0}, {0, 0}};
+    const Box whole{{0, 0}, out}, empty{{0, 0}, {0, 0}};
+    if (seen.largest < aaCocPx_) return {whole, whole};
+    if (seen.least >= aaCocPx_) return {empty, empty};
     const GLuint program = ctx.program({"forward/aa_region.comp"});
     setLensUniforms(program, ctx.lens(), 1e30);
-    glProgramUniform1f(program, uniformLocation(program, "u_aaCocPx"), cocPx);
-    const int none[4] = {out.x, out.y, -1, -1};
+    glProgramUniform2f(program, uniformLocation(program, "u_cocPx"), aaCocPx_, msCocPx_);
+    const int none[8] = {out.x, out.y, -1, -1, out.x, out.y, -1, -1};
     if (aaBox_.id() == 0) aaBox_ = createBuffer(sizeof(none));
     glNamedBufferSubData(aaBox_.id(), 0, sizeof(none), none);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, aaBox_.id());
@@ -151,14 +154,18 @@ class ForwardPass : public Pass {
     glUseProgram(program);
     glDispatchCompute((out.x + 7) / 8, (out.y + 7) / 8, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    int found[4];
+    int found[8];
     glGetNamedBufferSubData(aaBox_.id(), 0, sizeof(found), found);
-    if (found[2] < 0) return {{0, 0}, {0, 0}};
-    constexpr int kMargin = 2;
-    const Box region{glm::max(glm::ivec2(found[0], found[1]) - kMargin, glm::ivec2(0)),
-                     glm::min(glm::ivec2(found[2], found[3]) + 1 + kMargin, out)};
-    if (region.area() > 0.5 * double(out.x) * out.y) return {{0, 0}, out};
-    return region;
+    auto widened = [&](const int* box) {
+      constexpr int kMargin = 2;
+      if (box[2] < 0) return empty;
+      return Box{glm::max(glm::ivec2(box[0], box[1]) - kMargin, glm::ivec2(0)),
+                 glm::min(glm::ivec2(box[2], box[3]) + 1 + kMargin, out)};
+    };
+    const Box aa = widened(found);
+    if (aa.area() == 0) return {empty, empty};
+    if (aa.area() > 0.5 * double(out.x) * out.y) return {whole, whole};
+    return {aa, widened(found + 4)};
   }
 
   // outside_aa "none": what the box leaves is not drawn, colour, alpha, depth and in-focus part
@@ -180,8 +187,7 @@ class ForwardPass : public Pass {
     const GLuint color = ss ? bigColor_.id() : ctx.resource("color").id();
     const GLuint depth = ss ? bigDepth_.id() : ctx.resource("depth").id();
     const GLuint focus = !withFocus ? 0 : ss ? bigFocus_.id() : ctx.resource("focus").id();
-    const bool partial = box.area() < double(out.x) * out.y;
-    if (partial) {
+    if (!box.covers(out)) {
       glEnable(GL_SCISSOR_TEST);  // the clears too
       glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
     }
@@ -309,7 +315,8 @@ PassType makeForwardPassType() {
                       .doc = "> 0 (with samples or supersample): an input `linear_depth`, and "
                              "the anti-aliased render only over the box of the pixels whose CoC "
                              "is under this (widened by 2 px; the whole frame past half of it), "
-                             "one sample a pixel elsewhere (pinhole.aa_pixels)"},
+                             "one sample a pixel or nothing elsewhere (outside_aa; "
+                             "pinhole.aa_pixels)"},
                      {.name = "ms_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,
