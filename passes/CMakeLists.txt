@@ -24,6 +24,7 @@ add_library(dofgraph_passes OBJECT
   shared/visible_coc.cpp
   splat/flat_background.cpp
   splat/splat_pass.cpp
+  splat/splat_receivers.cpp
   splat/sprite_draw.cpp
   splat/sprite_pyramid.cpp
 )

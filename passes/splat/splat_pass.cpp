@@ -13,6 +13,7 @@
 #include "scene/gpu_scene.h"
 #include "shared/splat_list.h"
 #include "splat/flat_background.h"
+#include "splat/splat_receivers.h"
 #include "splat/sprite_draw.h"
 #include "splat/sprite_pyramid.h"
 
@@ -28,7 +29,8 @@ class SplatPass : public Pass {
         focusLayer_(nearLayer_ && p.getString("in_focus") == "layer"),
         pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
                  p.getInt("detail")),
-        flatBackground_(p.getBool("flat_background")) {}
+        flatBackground_(p.getBool("flat_background")),
+        limitReach_(p.getString("behind_reach") == "receiver") {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
@@ -61,7 +63,11 @@ class SplatPass : public Pass {
                       .sharp = ctx.resource("sharp").id()});
     else
       flat_.disable();
-    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes()));
+    // An empty list has nothing to limit (and no sprite to draw).
+    limitingReach_ = limitReach_ && list.count > 0;
+    if (limitingReach_) receivers_.build(ctx, pyramid_, list.count, ctx.resource("sharp").id());
+    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes() +
+                                           (limitingReach_ ? receivers_.bytes() : 0)));
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).
@@ -88,8 +94,9 @@ class SplatPass : public Pass {
     ctx.report("sprite_points", draw.points ? 1 : 0);
     if (nearLayer_) drawSplats(ctx, list.count, draw, "near_accum", "#define LAYER_NEAR\n");
     drawSplats(ctx, list.count, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
-    pyramid_.splat(ctx, list.count, list.maxCoc, nearLayer_,
-                   [&](GLuint gather) { flat_.bind(gather); });
+    pyramid_.splat(
+        ctx, list.count, list.maxCoc, nearLayer_, [&](GLuint gather) { flat_.bind(gather); },
+        [&](GLuint program, int level) { bindReceivers(program, level); });
     pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
@@ -106,6 +113,7 @@ class SplatPass : public Pass {
         ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define());
     pyramid_.setLayout(program);
     flat_.bind(program);
+    bindReceivers(program, 0);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
@@ -115,6 +123,11 @@ class SplatPass : public Pass {
     glUseProgram(program);
     draw.draw(GLsizei(count));
     glDisable(GL_BLEND);
+  }
+
+  void bindReceivers(GLuint program, int level) const {
+    glProgramUniform1i(program, uniformLocation(program, "u_limitReach"), limitingReach_);
+    if (limitingReach_) receivers_.bind(program, level);
   }
 
   SlotDecl accumSlot(const char* name, const char* doc) const {
@@ -130,6 +143,9 @@ class SplatPass : public Pass {
   SpritePyramid pyramid_;
   bool flatBackground_;
   FlatBackground flat_;
+  bool limitReach_;
+  bool limitingReach_ = false;  // this frame
+  SplatReceivers receivers_;
 };
 
 PassType makeSplatPassType() {
@@ -191,7 +207,15 @@ PassType makeSplatPassType() {
                       .doc = "true: where the background is one colour, its splats whose every "
                              "pixel reached sums that colour alone are not drawn, and those "
                              "pixels take it once, by 8-px tile (splat.flat_background_tiles); "
-                             "false: every splat drawn"}},
+                             "false: every splat drawn"},
+                     {.name = "behind_reach",
+                      .type = ParamType::Enum,
+                      .defaultValue = "receiver",
+                      .choices = {"receiver", "sprite"},
+                      .doc = "receiver: a splat behind the focus plane reaches a pixel only within "
+                             "the CoC of that pixel's nearest surface (zero where it is in focus, "
+                             "no limit in front of the focus plane), as the lens sees past that "
+                             "surface; sprite: its whole sprite (the thesis)"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -73,7 +73,8 @@ void SpritePyramid::setLayout(GLuint program) const {
 }
 
 void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
-                          const std::function<void(GLuint)>& setUpGather) {
+                          const std::function<void(GLuint)>& setUpGather,
+                          const std::function<void(GLuint, int)>& setUpDraw) {
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
@@ -84,8 +85,8 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int level = 1; level < levels_; ++level) {
-    splatLevel(ctx, level, largestCoc, 0, 0, nearLayer ? kKindNear : kSourceKinds);
-    if (nearLayer) splatLevel(ctx, level, largestCoc, 1, kKindNear, 1);
+    splatLevel(ctx, level, largestCoc, 0, 0, nearLayer ? kKindNear : kSourceKinds, setUpDraw);
+    if (nearLayer) splatLevel(ctx, level, largestCoc, 1, kKindNear, 1, setUpDraw);
   }
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
@@ -106,7 +107,8 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
 }
 
 void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row,
-                               int firstKind, int kinds) const {
+                               int firstKind, int kinds,
+                               const std::function<void(GLuint, int)>& setUpDraw) const {
   // Drawn on level 0 the sprites go straight into the image's sums.
   const int drawn = std::max(level - detail_, 0);
   const glm::ivec2 size = levelSize_[drawn];
@@ -128,6 +130,7 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
   glProgramUniform2f(program, uniformLocation(program, "u_viewport"), float(size.x), float(size.y));
   glProgramUniform2f(program, uniformLocation(program, "u_regionOrigin"), float(origin.x),
                      float(origin.y));
+  setUpDraw(program, drawn);
   glUseProgram(program);
   const glm::ivec2 cells = levelSize_[level];
   draw.draw(cells.x * cells.y * kinds);

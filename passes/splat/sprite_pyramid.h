@@ -7,6 +7,7 @@
 // limit · 2^detail texels wide), integrating the PSF over that level's texels so it still
 // weighs one, and the levels are added into the image upsampled. A source pixel of level L
 // costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
+#include <algorithm>
 #include <functional>
 #include <glm/glm.hpp>
 
@@ -30,9 +31,11 @@ class SpritePyramid {
   // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
   // cells level by level into the sums (far row; near row where `nearLayer`, else all in the far
   // row). `setUpGather` sets what else the gather's program reads (which splats it leaves out).
-  // `largestCoc`: the list's, which bounds the merged sprites' sizes.
+  // `largestCoc`: the list's, which bounds the merged sprites' sizes. `setUpDraw` sets what else
+  // a level's sprite program reads, given the level it draws on.
   void splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
-             const std::function<void(GLuint)>& setUpGather);
+             const std::function<void(GLuint)>& setUpGather,
+             const std::function<void(GLuint, int)>& setUpDraw);
   // Adds the far (row 0) or near (row 1) sums of every coarse level into `target`.
   void addInto(PassContext& ctx, GLuint target, int row) const;
 
@@ -40,13 +43,16 @@ class SpritePyramid {
   // up to `largestCoc`: each level holds CoCs up to the limit · 2^level, the coarsest any.
   float widestTexels(int level, float largestCoc) const;
   int levels() const { return levels_; }
+  // Levels that sprites are drawn on (level 0 included), and the size of one in texels.
+  int drawnLevels() const { return std::max(levels_ - detail_, 1); }
+  glm::ivec2 levelSize(int level) const { return levelSize_[size_t(level)]; }
   size_t bytes() const;
 
  private:
   void gatherSources(PassContext& ctx, uint32_t splatCount,
                      const std::function<void(GLuint)>& setUp);
-  void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind,
-                  int kinds) const;
+  void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind, int kinds,
+                  const std::function<void(GLuint, int)>& setUpDraw) const;
 
   float limit_;
   int detail_;

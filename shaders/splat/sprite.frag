@@ -11,6 +11,11 @@ flat in int v_fold;
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
 uniform vec2 u_viewport;      // the image, or the pyramid level drawn, in its texels
 uniform vec2 u_regionOrigin;  // where that lies in the target (a level's region of an atlas)
+// Behind the focus plane, how far each texel of the level drawn sees past its nearest surface:
+// that surface's CoC in pixels (passes/splat/splat_receivers.h).
+layout(binding = 1) uniform usampler2D u_receivers;
+uniform bool u_limitReach;
+uniform float u_receiverTexelPx;
 layout(location = 0) out vec4 o_accum;
 
 vec4 sat(vec2 uv) {
@@ -50,6 +55,25 @@ vec4 foldedIntegral(vec2 pixel) {
   return w;
 }
 
+// The receiver's nearest surface in CoC pixels (behind the focus plane; no limit elsewhere).
+float receiverCoc(vec2 texel) {
+  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), textureSize(u_receivers, 0) - 1);
+  return uintBitsToFloat(texelFetch(u_receivers, t, 0).r);
+}
+
+// Whether the pixel's own nearest surface hides this splat from it. The ray from the pixel
+// through the lens point that sees the splat crosses depth z at Δ · c(z) / c_s of the way to
+// the splat's centre (thin lens, behind the focus plane): at the surface's depth it is at q, and
+// the surface hides the splat where it lies at q too (or something nearer does).
+bool hiddenByReceiver(vec2 pixel) {
+  vec2 centre = v_origin + 0.5 * v_size;
+  float cs = v_size * u_receiverTexelPx, cp = receiverCoc(pixel);
+  float depthSlack = 1.0 + 0.1 * cp;  // one surface's CoC from pixel to pixel
+  if (cs <= cp + depthSlack) return false;  // the pixel's surface is not in front of the splat
+  vec2 q = pixel + 0.5 + (centre - pixel - 0.5) * (cp / cs);
+  return receiverCoc(q) <= cp + depthSlack;
+}
+
 void main() {
   vec2 pixel = floor(gl_FragCoord.xy) - u_regionOrigin;
 #ifdef LAYER_NEAR
@@ -59,5 +83,6 @@ void main() {
 #endif
   // Where the PSF is zero the four corners cancel to ±1 ulp: never let that be a negative weight.
   w = max(w, vec4(0.0)) * v_colorWeight.a;
+  if (u_limitReach && v_mirror < 0.5 && hiddenByReceiver(pixel)) w = vec4(0.0);
   o_accum = vec4(v_colorWeight.rgb * w.rgb, w.a);
 }

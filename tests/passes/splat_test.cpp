@@ -16,11 +16,16 @@ constexpr int kSize = 64;
 
 struct Splat {
   int x, y;
-  float coc;  // signed: negative in front of the focus plane
+  float coc;            // signed: negative in front of the focus plane
+  bool hidden = false;  // not its pixel's nearest node
+  float red = 1.0f;     // white unless said: red and blue
+  float blue = 1.0f;
+  float weight = 1.0f;
 };
 
-// Runs the splat pass on the given splats (white, weight one) over `sharp` (empty where not
-// given). The list's header gives their largest |CoC|, or `listedLargest` where that is set.
+// Runs the splat pass on the given splats (white, weight one unless said) over `sharp` (empty
+// where not given). The list's header gives their largest |CoC|, or `listedLargest` where that is
+// set.
 void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
               const ImageF& sharp = {}, int size = kSize, float listedLargest = 0.0f) {
   float largest = listedLargest;
@@ -29,11 +34,12 @@ void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec
   uint32_t largestBits;
   std::memcpy(&largestBits, &largest, 4);
   std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
-  const uint32_t ones = floatToHalf(1.0f) | uint32_t(floatToHalf(1.0f)) << 16;  // two halves
+  auto halves = [](float a, float b) { return floatToHalf(a) | uint32_t(floatToHalf(b)) << 16; };
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);
-    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16, ones, ones, coc});
+    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16 | (s.hidden ? 1u << 31 : 0u),
+                             halves(s.red, 1.0f), halves(s.blue, s.weight), coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
   pass.setTexture("sharp",
@@ -56,8 +62,10 @@ void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec
 // All that was splatted: behind the focus plane (accum) and in front of it (near_accum).
 // `spread` exact unless asked: the sprite's own geometry, pixel for pixel.
 ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
-             const char* format = "rgba32f", const char* spread = "exact", int size = kSize) {
-  PassHarness pass("splat", {{"format", format}, {"spread", spread}}, {size, size});
+             const char* format = "rgba32f", const char* spread = "exact", int size = kSize,
+             const char* behindReach = "receiver") {
+  PassHarness pass("splat", {{"format", format}, {"spread", spread}, {"behind_reach", behindReach}},
+                   {size, size});
   runSplat(pass, splats, spec, {}, size);
   ImageF sum = pass.texture("accum");
   const ImageF near = pass.texture("near_accum");
@@ -254,8 +262,9 @@ TEST(SplatPass, PyramidMergesABlockOfSplatsIntoSpritesOfTheSameSum) {
       const bool inner = x >= 52 && x < 76 && y >= 52 && y < 76;
       splats.push_back({x, y, inner ? 40.0f : 20.0f});
     }
-  const ImageF exact = splat(splats, {}, "rgba32f", "exact", 128);
-  const ImageF pyramid = splat(splats, {}, "rgba32f", "pyramid", 128);
+  // The whole sprite reaches every pixel, here where the ring is nearer than the square.
+  const ImageF exact = splat(splats, {}, "rgba32f", "exact", 128, "sprite");
+  const ImageF pyramid = splat(splats, {}, "rgba32f", "pyramid", 128, "sprite");
   EXPECT_NEAR(energy(pyramid), double(splats.size()), 1e-3 * double(splats.size()));
   EXPECT_LT(misplaced(pyramid, exact) / double(splats.size()), 0.01);
   const Moments e = moments(exact), p = moments(pyramid);
@@ -341,7 +350,10 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
   float* g = sharp.at(10, kSize - 1 - 10);
   g[1] = g[3] = 1.0f;
   for (const char* inFocus : {"layer", "mixed"}) {
-    PassHarness pass("splat", {{"spread", "exact"}, {"in_focus", inFocus}}, {kSize, kSize});
+    // The whole sprite: an in-focus node covering its pixel would hide it (behind_reach).
+    PassHarness pass("splat",
+                     {{"spread", "exact"}, {"in_focus", inFocus}, {"behind_reach", "sprite"}},
+                     {kSize, kSize});
     runSplat(pass, {{12, 10, 6.0f}}, {}, sharp);
     const ImageF accum = pass.texture("accum"), focus = pass.texture("focus_accum");
     const bool layer = std::string(inFocus) == "layer";
@@ -369,7 +381,9 @@ TEST(SplatPass, AFlatBackgroundsSplatsAreLeftOutWhereNothingElseReaches) {
   const Background white{.color = {1, 1, 1}};
   ImageF accum[2];
   for (bool flat : {false, true}) {
-    PassHarness pass("splat", {{"flat_background", flat}}, {kSize, kSize}, {}, white);
+    // The whole sprite: the in-focus pixel would hide the field's (behind_reach).
+    PassHarness pass("splat", {{"flat_background", flat}, {"behind_reach", "sprite"}},
+                     {kSize, kSize}, {}, white);
     runSplat(pass, field, {}, sharp);
     EXPECT_EQ(pass.report("flat_background_tiles"), flat ? 55.0 : 0.0);
     accum[flat] = pass.texture("accum");
@@ -385,6 +399,88 @@ TEST(SplatPass, AFlatBackgroundsSplatsAreLeftOutWhereNothingElseReaches) {
         for (int c = 0; c < 4; ++c) EXPECT_NEAR(left[c], all[c], 1e-5f) << x << ", " << y;
       }
     }
+}
+
+// A red square of CoC 3 (24 px from x, y = 21: its edges between texels of level 1), nearest at
+// its pixels, before a blue background of CoC 24: nearest everywhere else, hidden behind the
+// square. In the background two in-focus pixels, one covered wholly, one half, and a translucent
+// blue nearest splat of CoC 3 (weight a half).
+struct ReachScene {
+  std::vector<Splat> splats;
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize* kSize * 4, 0.0f)};
+};
+
+bool inReachSquare(int x, int y) {
+  return x >= 21 && x < 45 && y >= 21 && y < 45;
+}
+
+ReachScene reachScene() {
+  ReachScene scene;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const bool square = inReachSquare(x, y);
+      if (square) scene.splats.push_back({x, y, 3.0f, false, 1.0f, 0.0f});
+      if ((x == 6 && y == 6) || (x == 6 && y == 12)) continue;  // in focus
+      if (x == 12 && y == 6) {
+        scene.splats.push_back({x, y, 3.0f, false, 0.0f, 1.0f, 0.5f});
+        scene.splats.push_back({x, y, 24.0f, true, 0.0f, 1.0f, 0.5f});
+        continue;
+      }
+      scene.splats.push_back({x, y, 24.0f, square, 0.0f, 1.0f});
+    }
+  scene.sharp.at(6, kSize - 1 - 6)[3] = 1.0f;
+  scene.sharp.at(6, kSize - 1 - 12)[3] = 0.5f;
+  return scene;
+}
+
+ImageF reachSplat(const char* spread, const char* behindReach) {
+  const ReachScene scene = reachScene();
+  PassHarness pass("splat", {{"spread", spread}, {"behind_reach", behindReach}}, {kSize, kSize});
+  runSplat(pass, scene.splats, {}, scene.sharp);
+  return pass.texture("accum");
+}
+
+TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
+  for (const char* spread : {"exact", "pyramid"}) {
+    SCOPED_TRACE(spread);
+    const bool exact = std::string(spread) == "exact";
+    const ImageF limited = reachSplat(spread, "receiver"), whole = reachSplat(spread, "sprite");
+    // Inside the square the blue comes from the hidden splats behind it and the background
+    // beside it, up to 12 px away: seen through the square's own blur (1.5 px) it lies on the
+    // square wherever the pixel is 2 px in, and none of it arrives. Merged, drawn on level 1
+    // (2 px texels, each seeing as far as the farthest of its pixels) and upsampled: 4 px in.
+    // The whole sprites bring it.
+    const int in = exact ? 2 : 4;
+    for (int y = 21 + in; y < 45 - in; ++y)
+      for (int x = 21 + in; x < 45 - in; ++x) {
+        const float* p = glPixel(limited, x, y);
+        ASSERT_EQ(p[2], 0.0f) << x << ", " << y;
+        ASSERT_NEAR(p[0], p[3], 1e-5f) << x << ", " << y;  // the square alone
+      }
+    EXPECT_GT(glPixel(whole, 33, 33)[2], 0.5f);
+    // The edge column (44, its centre 0.5 px in): the blue that the square's blur lets past
+    // its edge, from the sources 4 px or more to the right: the disc of radius 12 past the
+    // chord 4 from its centre, (acos(1/3) − (1/3)·√(8/9)) / π = 0.2918 of its weight.
+    if (exact) {
+      EXPECT_NEAR(glPixel(limited, 44, 33)[2], 0.2918, 0.04);
+    }
+    // Outside the square every pixel's nearest surface is the background itself: nothing is
+    // hidden from it, the sums are the whole sprites' (the hidden splats behind the square among
+    // them); where in focus wholly, no blue but its own pixel's (none); half in focus, or with a
+    // translucent nearest splat, all of it. On level 1 the in-focus pixel's texel sees as far as
+    // its neighbour does.
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        if (inReachSquare(x, y)) continue;
+        const float *l = glPixel(limited, x, y), *w = glPixel(whole, x, y);
+        if (exact && x == 6 && y == 6) {
+          EXPECT_EQ(l[3], 0.0f);
+          EXPECT_GT(w[3], 0.5f);  // the whole sprites around it (6 px from two edges)
+          continue;
+        }
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(l[c], w[c]) << x << ", " << y << " channel " << c;
+      }
+  }
 }
 
 TEST(SplatPass, APyramidSpriteAtTheCornerKeepsItsEnergy) {
