@@ -212,10 +212,11 @@ PassType makeSplatPassType() {
                       .type = ParamType::Enum,
                       .defaultValue = "receiver",
                       .choices = {"receiver", "sprite"},
-                      .doc = "receiver: a splat behind the focus plane reaches a pixel only within "
-                             "the CoC of that pixel's nearest surface (zero where it is in focus, "
-                             "no limit in front of the focus plane), as the lens sees past that "
-                             "surface; sprite: its whole sprite (the thesis)"}},
+                      .doc = "receiver: a splat behind the focus plane does not reach a pixel "
+                             "whose own nearer surface hides it (the ray from the pixel through "
+                             "the lens point that sees the splat meets that surface: "
+                             "docs/behind_reach.md); sprite: its whole sprite reaches every pixel "
+                             "(the thesis)"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

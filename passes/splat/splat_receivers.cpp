@@ -19,8 +19,8 @@ void SplatReceivers::prepare(const SpritePyramid& pyramid, glm::ivec2 image) {
 void SplatReceivers::build(PassContext& ctx, const SpritePyramid& pyramid, uint32_t splatCount,
                            GLuint sharp) {
   prepare(pyramid, ctx.outputSize());
-  const GLuint unlimited = ctx.program({"splat/receivers_sharp.comp"});
-  glUseProgram(unlimited);
+  const GLuint sharpSurfaces = ctx.program({"splat/receivers_sharp.comp"});
+  glUseProgram(sharpSurfaces);
   glBindTextureUnit(0, sharp);
   glBindImageTexture(0, levels_[0].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
   dispatchPerPixel(image_);
@@ -31,8 +31,8 @@ void SplatReceivers::build(PassContext& ctx, const SpritePyramid& pyramid, uint3
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindImageTexture(0, levels_[0].id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glDispatchCompute((splatCount + 63) / 64, 1, 1);
-  const GLuint widest = ctx.program({"splat/receivers_widest.comp"});
-  glUseProgram(widest);
+  const GLuint farthest = ctx.program({"splat/receivers_farthest.comp"});
+  glUseProgram(farthest);
   for (size_t level = 1; level < levels_.size(); ++level) {
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     glBindImageTexture(0, levels_[level - 1].id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);

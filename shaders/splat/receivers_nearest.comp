@@ -1,13 +1,14 @@
 #version 450 core
-// splat (receivers), second: a pixel whose nearest node lies behind the focus plane and covers
-// it wholly hides what is farther back beyond that node's CoC. Nodes hidden behind it, a nearest
-// node in front of the focus plane (the near field, a layer over the rest), a translucent one
-// (weight its opacity) and one that shares its pixel with an in-focus part limit nothing.
+// splat (receivers), second: a pixel's nearest node, where it lies behind the focus plane and
+// covers the pixel wholly, is the surface that may hide farther splats from it: its CoC. Nodes
+// hidden behind it, a nearest node in front of the focus plane (the near field, a layer over the
+// rest), a translucent one (weight its opacity) and one that shares its pixel with an in-focus
+// part hide nothing.
 #include "include/splat_list.glsl"
 
 layout(local_size_x = 64) in;
 const float kWhole = 0.999;  // a coverage of one, to rounding
-layout(r32ui, binding = 0) uniform uimage2D u_reach;
+layout(r32ui, binding = 0) uniform uimage2D u_surface;
 uniform uint u_splatCount;
 
 void main() {
@@ -16,5 +17,5 @@ void main() {
   uvec4 s = splats[i];
   float coc = splatCoc(s);
   if (splatBehind(s) || coc < 0.0 || splatColorWeight(s).a < kWhole) return;
-  imageAtomicMin(u_reach, splatPixel(s), floatBitsToUint(coc));
+  imageAtomicMin(u_surface, splatPixel(s), floatBitsToUint(coc));
 }

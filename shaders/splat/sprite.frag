@@ -11,8 +11,8 @@ flat in int v_fold;
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
 uniform vec2 u_viewport;      // the image, or the pyramid level drawn, in its texels
 uniform vec2 u_regionOrigin;  // where that lies in the target (a level's region of an atlas)
-// Behind the focus plane, how far each texel of the level drawn sees past its nearest surface:
-// that surface's CoC in pixels (passes/splat/splat_receivers.h).
+// The CoC in pixels of each texel's nearest surface on the level drawn, behind the focus plane
+// (passes/splat/splat_receivers.h).
 layout(binding = 1) uniform usampler2D u_receivers;
 uniform bool u_limitReach;
 uniform float u_receiverTexelPx;
