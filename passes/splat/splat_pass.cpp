@@ -66,8 +66,8 @@ class SplatPass : public Pass {
     // An empty list has nothing to limit (and no sprite to draw).
     limitingReach_ = limitReach_ && list.count > 0;
     if (limitingReach_) receivers_.build(ctx, pyramid_, list.count, ctx.resource("sharp").id());
-    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes() +
-                                           (limitingReach_ ? receivers_.bytes() : 0)));
+    // Held once built, frames with nothing to limit included.
+    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes() + receivers_.bytes()));
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).

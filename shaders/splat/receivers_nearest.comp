@@ -5,9 +5,9 @@
 // rest), a translucent one (weight its opacity) and one that shares its pixel with an in-focus
 // part hide nothing.
 #include "include/splat_list.glsl"
+#include "splat/receivers.glsl"
 
 layout(local_size_x = 64) in;
-const float kWhole = 0.999;  // a coverage of one, to rounding
 layout(r32ui, binding = 0) uniform uimage2D u_surface;
 uniform uint u_splatCount;
 
@@ -16,6 +16,6 @@ void main() {
   if (i >= u_splatCount) return;
   uvec4 s = splats[i];
   float coc = splatCoc(s);
-  if (splatBehind(s) || coc < 0.0 || splatColorWeight(s).a < kWhole) return;
+  if (splatBehind(s) || coc < 0.0 || splatColorWeight(s).a < kWholeCoverage) return;
   imageAtomicMin(u_surface, splatPixel(s), floatBitsToUint(coc));
 }

@@ -5,14 +5,15 @@
 // (receivers_nearest.comp): a pixel with no node has nothing in front of the background, and one
 // partly in focus sees past the edge in it (the in-focus layer lies over the rest by its
 // coverage).
+#include "splat/receivers.glsl"
+
 layout(local_size_x = 8, local_size_y = 8) in;
-const float kWhole = 0.999;  // a coverage of one, to rounding
 layout(binding = 0) uniform sampler2D u_sharp;
 layout(r32ui, binding = 0) uniform writeonly uimage2D u_surface;
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, imageSize(u_surface)))) return;
-  float coc = texelFetch(u_sharp, p, 0).a >= kWhole ? 0.0 : uintBitsToFloat(0x7F7FFFFFu);
+  float coc = texelFetch(u_sharp, p, 0).a >= kWholeCoverage ? 0.0 : uintBitsToFloat(0x7F7FFFFFu);
   imageStore(u_surface, p, uvec4(floatBitsToUint(coc)));
 }
