@@ -51,7 +51,9 @@ class SplatPass : public Pass {
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
     const SplatListStats list = readSplatStats(ctx.resource("splats").buffer.id());
-    pyramid_.prepare(size, pyramid_.levelsFor(list.maxCoc, size));
+    // An empty list has nothing to limit (and no sprite to draw).
+    limitingReach_ = limitReach_ && list.count > 0;
+    pyramid_.prepare(size, pyramid_.levelsFor(list.maxCoc, size), limitingReach_);
     ctx.report("pyramid_levels", pyramid_.levels());
     // An environment is no one colour: every splat of it is drawn.
     if (flatBackground_ && list.count > 0 && !ctx.scene().hasEnvironment())
@@ -63,8 +65,6 @@ class SplatPass : public Pass {
                       .sharp = ctx.resource("sharp").id()});
     else
       flat_.disable();
-    // An empty list has nothing to limit (and no sprite to draw).
-    limitingReach_ = limitReach_ && list.count > 0;
     if (limitingReach_) receivers_.build(ctx, pyramid_, list.count, ctx.resource("sharp").id());
     // Held once built, frames with nothing to limit included.
     ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes() + receivers_.bytes()));
@@ -97,8 +97,9 @@ class SplatPass : public Pass {
     pyramid_.splat(
         ctx, list.count, list.maxCoc, nearLayer_, [&](GLuint gather) { flat_.bind(gather); },
         [&](GLuint program, int level) { bindReceivers(program, level); });
-    pyramid_.addInto(ctx, ctx.resource("accum").id(), 0);
-    if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), 1);
+    pyramid_.addInto(ctx, ctx.resource("accum").id(), false,
+                     limitingReach_ ? receivers_.pixels() : 0);
+    if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), true);
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
   }
 

@@ -25,6 +25,8 @@ class SplatReceivers {
   void build(PassContext& ctx, const SpritePyramid& pyramid, uint32_t splatCount, GLuint sharp);
   // Binds those of level `level` for shaders/splat/sprite.frag's `program`.
   void bind(GLuint program, int level) const;
+  // Those of the pixels (level 0).
+  GLuint pixels() const { return levels_.front().id(); }
   size_t bytes() const;
 
  private:

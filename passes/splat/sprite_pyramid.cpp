@@ -11,8 +11,9 @@ namespace {
 
 constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
 constexpr int kSourceKinds = 3;
-constexpr int kSumRows = 2;  // far, near
+constexpr int kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
+constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
 constexpr size_t kCellBytes = 32;  // cellOffset in shaders/splat/pyramid.glsl
 
 }  // namespace
@@ -25,10 +26,13 @@ int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
   return std::min({wanted, coarsest, kMaxLevels - 1}) + 1;
 }
 
-void SpritePyramid::prepare(glm::ivec2 image, int levels) {
-  if (image == image_ && levels == levels_ && !levelX_.empty()) return;
+void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
+  // Far and near; and behind the focus plane apart from the far row's hidden front.
+  const int sumRows = splitBehind ? 3 : 2;
+  if (image == image_ && levels == levels_ && sumRows == sumRows_ && !levelX_.empty()) return;
   image_ = image;
   levels_ = levels;
+  sumRows_ = sumRows;
   levelX_.assign(kMaxLevels, 0);
   levelSize_.assign(kMaxLevels, image);
   int x = 0;
@@ -46,7 +50,11 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels) {
     return;
   }
   cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
-  sums_ = createTexture2D(GL_RGBA32F, x, kSumRows * rowHeight_);
+  // Sprites merged on level 1 and drawn a level finer go straight into the image.
+  if (drawnLevels() > 1)
+    sums_ = createTexture2D(GL_RGBA32F, x, sumRows_ * rowHeight_);
+  else
+    sums_.reset();
 }
 
 float SpritePyramid::widestTexels(int level, float largestCoc) const {
@@ -57,7 +65,8 @@ float SpritePyramid::widestTexels(int level, float largestCoc) const {
 
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
-  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + 16 * kSumRows);
+  const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows_) : 0;
+  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + sums);
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -78,15 +87,22 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
-  glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  if (drawnLevels() > 1) glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
+  const int farKinds = nearLayer ? kKindNear : kSourceKinds;
   for (int level = 1; level < levels_; ++level) {
-    splatLevel(ctx, level, largestCoc, 0, 0, nearLayer ? kKindNear : kSourceKinds, setUpDraw);
-    if (nearLayer) splatLevel(ctx, level, largestCoc, 1, kKindNear, 1, setUpDraw);
+    if (sumRows_ == 3) {
+      splatLevel(ctx, level, largestCoc, kRowBehind, 0, 1, setUpDraw);
+      splatLevel(ctx, level, largestCoc, kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront,
+                 setUpDraw);
+    } else {
+      splatLevel(ctx, level, largestCoc, kRowFar, 0, farKinds, setUpDraw);
+    }
+    if (nearLayer) splatLevel(ctx, level, largestCoc, kRowNear, kKindNear, 1, setUpDraw);
   }
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
@@ -115,15 +131,15 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
   const glm::ivec2 origin =
       drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
   const GLuint texture =
-      drawn > 0 ? sums_.id() : ctx.resource(row == 1 ? "near_accum" : "accum").id();
-  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, kSumRows * rowHeight_) : image_;
+      drawn > 0 ? sums_.id() : ctx.resource(row == kRowNear ? "near_accum" : "accum").id();
+  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, sumRows_ * rowHeight_) : image_;
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
   const SpriteDraw draw = spriteDrawFor(widestTexels(level, largestCoc));
-  const GLuint program =
-      ctx.program({"splat/level_sprite.vert", "splat/sprite.frag"},
-                  (row == 1 ? "#define LAYER_NEAR\n" : "#define LAYER_FAR\n") + draw.define());
+  const GLuint program = ctx.program(
+      {"splat/level_sprite.vert", "splat/sprite.frag"},
+      (row == kRowNear ? "#define LAYER_NEAR\n" : "#define LAYER_FAR\n") + draw.define());
   setLayout(program);
   glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
   glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
@@ -136,12 +152,18 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
   draw.draw(cells.x * cells.y * kinds);
 }
 
-void SpritePyramid::addInto(PassContext& ctx, GLuint target, int row) const {
-  if (levels_ == 1) return;
+void SpritePyramid::addInto(PassContext& ctx, GLuint target, bool nearRow, GLuint receivers) const {
+  if (drawnLevels() == 1) return;
   const RenderTarget framebuffer({target}, 0, image_.x, image_.y);
-  const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"});
+  const bool behindApart = !nearRow && sumRows_ == 3;
+  const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"},
+                                     behindApart ? "#define BEHIND_APART\n" : "");
   setLayout(program);
-  glProgramUniform1i(program, uniformLocation(program, "u_row"), row);
+  glProgramUniform1i(program, uniformLocation(program, "u_row"), nearRow ? kRowNear : kRowFar);
+  if (behindApart) {
+    glProgramUniform1i(program, uniformLocation(program, "u_behindRow"), kRowBehind);
+    glBindTextureUnit(1, receivers);
+  }
   glUseProgram(program);
   glBindTextureUnit(0, sums_.id());
   enableAdditiveBlending();

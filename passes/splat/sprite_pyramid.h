@@ -24,20 +24,25 @@ class SpritePyramid {
 
   // Levels (level 0, the image, included) that splats up to `largestCoc` need on `image`.
   int levelsFor(float largestCoc, glm::ivec2 image) const;
-  // Allocates the atlases for `levels` levels on `image` (nothing for one level).
-  void prepare(glm::ivec2 image, int levels);
+  // Allocates the atlases for `levels` levels on `image` (nothing for one level). With
+  // `splitBehind` the far sums behind the focus plane are kept apart from the hidden front's, so
+  // that addInto can leave them out where a pixel's own surface hides them.
+  void prepare(glm::ivec2 image, int levels, bool splitBehind);
   // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
   void setLayout(GLuint program) const;
   // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
-  // cells level by level into the sums (far row; near row where `nearLayer`, else all in the far
-  // row). `setUpGather` sets what else the gather's program reads (which splats it leaves out).
-  // `largestCoc`: the list's, which bounds the merged sprites' sizes. `setUpDraw` sets what else
-  // a level's sprite program reads, given the level it draws on.
+  // cells level by level into the sums (far row, its splats behind the focus plane in a row of
+  // their own where split; near row where `nearLayer`, else all in the far rows). `setUpGather`
+  // sets what else the gather's program reads (which splats it leaves out). `largestCoc`: the
+  // list's, which bounds the merged sprites' sizes. `setUpDraw` sets what else a level's sprite
+  // program reads, given the level it draws on.
   void splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
              const std::function<void(GLuint)>& setUpGather,
              const std::function<void(GLuint, int)>& setUpDraw);
-  // Adds the far (row 0) or near (row 1) sums of every coarse level into `target`.
-  void addInto(PassContext& ctx, GLuint target, int row) const;
+  // Adds the far or near sums of every coarse level into `target`. Where the far sums behind
+  // the focus plane are apart, `receivers` (each pixel's nearest surface, SplatReceivers) keeps
+  // them from the pixels whose surface hides them (shaders/splat/add_levels.frag).
+  void addInto(PassContext& ctx, GLuint target, bool nearRow, GLuint receivers = 0) const;
 
   // The widest sprite square of `level`, in the texels of the level it is drawn on, for splats
   // up to `largestCoc`: each level holds CoCs up to the limit · 2^level, the coarsest any.
@@ -60,6 +65,7 @@ class SpritePyramid {
   glm::ivec2 image_{0, 0};
   glm::ivec2 atlas_{0, 0};
   int rowHeight_ = 0;
+  int sumRows_ = 2;
   std::vector<int> levelX_;
   std::vector<glm::ivec2> levelSize_;
   GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas

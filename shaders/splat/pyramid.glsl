@@ -31,3 +31,7 @@ ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_r
 // Where a cell of the merged sources starts: eight floats a cell (weight-summed colour and
 // weight, position and |CoC|), cells row by row of the source atlas.
 uint cellOffset(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x) * 8u; }
+
+// The narrowest CoC of the sprites drawn on `drawnLevel`: they merged u_detail levels coarser,
+// from CoCs wider than this.
+float narrowestCoc(int drawnLevel) { return u_spriteLimitPx * float(1 << (drawnLevel + u_detail - 1)); }

@@ -1,4 +1,14 @@
-// What the receivers' shaders share (passes/splat/splat_receivers.h): a weight or an in-focus
-// coverage this close to one covers its pixel wholly, and so is a surface that hides what lies
-// behind it.
+// What the receivers' shaders and their readers share (passes/splat/splat_receivers.h): a
+// weight or an in-focus coverage this close to one covers its pixel wholly, and so is a surface
+// that hides what lies behind it.
 const float kWholeCoverage = 0.999;  // one, to rounding
+
+// How much farther than a pixel's surface of CoC `cp` a splat must lie to be behind it, not on
+// it: one surface's CoC changes this much from pixel to pixel where it is tilted.
+float depthSlack(float cp) { return 1.0 + 0.1 * cp; }
+
+// A receiver's surface as stored: the CoC in pixels, its float bits (ordered as uints).
+float receiverCocAt(usampler2D receivers, ivec2 texel) {
+  ivec2 t = clamp(texel, ivec2(0), textureSize(receivers, 0) - 1);
+  return uintBitsToFloat(texelFetch(receivers, t, 0).r);
+}

@@ -18,6 +18,8 @@ uniform bool u_limitReach;
 uniform float u_receiverTexelPx;
 layout(location = 0) out vec4 o_accum;
 
+#include "splat/receivers.glsl"
+
 vec4 sat(vec2 uv) {
   if (v_mirror > 0.5) uv = 1.0 - uv;
   float n = float(textureSize(u_psfSat, 0).x - 1);
@@ -56,10 +58,7 @@ vec4 foldedIntegral(vec2 pixel) {
 }
 
 // The receiver's nearest surface in CoC pixels (behind the focus plane; no limit elsewhere).
-float receiverCoc(vec2 texel) {
-  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), textureSize(u_receivers, 0) - 1);
-  return uintBitsToFloat(texelFetch(u_receivers, t, 0).r);
-}
+float receiverCoc(vec2 texel) { return receiverCocAt(u_receivers, ivec2(floor(texel))); }
 
 // Whether the pixel's own nearest surface hides this splat from it. The ray from the pixel
 // through the lens point that sees the splat crosses depth z at Δ · c(z) / c_s of the way to
@@ -68,10 +67,10 @@ float receiverCoc(vec2 texel) {
 bool hiddenByReceiver(vec2 pixel) {
   vec2 centre = v_origin + 0.5 * v_size;
   float cs = v_size * u_receiverTexelPx, cp = receiverCoc(pixel);
-  float depthSlack = 1.0 + 0.1 * cp;  // one surface's CoC from pixel to pixel
-  if (cs <= cp + depthSlack) return false;  // the pixel's surface is not in front of the splat
+  float surface = cp + depthSlack(cp);
+  if (cs <= surface) return false;  // the pixel's surface is not in front of the splat
   vec2 q = pixel + 0.5 + (centre - pixel - 0.5) * (cp / cs);
-  return receiverCoc(q) <= cp + depthSlack;
+  return receiverCoc(q) <= surface;
 }
 
 void main() {

@@ -443,16 +443,14 @@ ImageF reachSplat(const char* spread, const char* behindReach) {
 TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
   for (const char* spread : {"exact", "pyramid"}) {
     SCOPED_TRACE(spread);
-    const bool exact = std::string(spread) == "exact";
     const ImageF limited = reachSplat(spread, "receiver"), whole = reachSplat(spread, "sprite");
     // Inside the square the blue comes from the hidden splats behind it and the background
     // beside it, up to 12 px away: seen through the square's own blur (1.5 px) it lies on the
-    // square wherever the pixel is 2 px in, and none of it arrives. Merged, drawn on level 1
-    // (2 px texels, each seeing as far as the farthest of its pixels) and upsampled: 4 px in.
-    // The whole sprites bring it.
-    const int in = exact ? 2 : 4;
-    for (int y = 21 + in; y < 45 - in; ++y)
-      for (int x = 21 + in; x < 45 - in; ++x) {
+    // square wherever the pixel is 2 px in, and none of it arrives. Merged, drawn whole on level 1
+    // and upsampled, the same: each pixel keeps the share of its square's small disc (radius 1.5)
+    // off the square, none 2 px in. The whole sprites bring it.
+    for (int y = 23; y < 43; ++y)
+      for (int x = 23; x < 43; ++x) {
         const float* p = glPixel(limited, x, y);
         ASSERT_EQ(p[2], 0.0f) << x << ", " << y;
         ASSERT_NEAR(p[0], p[3], 1e-5f) << x << ", " << y;  // the square alone
@@ -460,20 +458,19 @@ TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
     EXPECT_GT(glPixel(whole, 33, 33)[2], 0.5f);
     // The edge column (44, its centre 0.5 px in): the blue that the square's blur lets past
     // its edge, from the sources 4 px or more to the right: the disc of radius 12 past the
-    // chord 4 from its centre, (acos(1/3) − (1/3)·√(8/9)) / π = 0.2918 of its weight.
-    if (exact) {
-      EXPECT_NEAR(glPixel(limited, 44, 33)[2], 0.2918, 0.04);
-    }
+    // chord 4 from its centre, (acos(1/3) − (1/3)·√(8/9)) / π = 0.2918 of its weight (the
+    // pyramid's 32 taps of the small disc: 10 off the square, 0.3125).
+    EXPECT_NEAR(glPixel(limited, 44, 33)[2], 0.2918, 0.03);
     // Outside the square every pixel's nearest surface is the background itself: nothing is
     // hidden from it, the sums are the whole sprites' (the hidden splats behind the square among
     // them); where in focus wholly, no blue but its own pixel's (none); half in focus, or with a
     // translucent nearest splat, all of it. On level 1 the in-focus pixel's texel sees as far as
-    // its neighbour does.
+    // its neighbour does, but the pixel itself leaves the level out.
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
         if (inReachSquare(x, y)) continue;
         const float *l = glPixel(limited, x, y), *w = glPixel(whole, x, y);
-        if (exact && x == 6 && y == 6) {
+        if (x == 6 && y == 6) {
           EXPECT_EQ(l[3], 0.0f);
           EXPECT_GT(w[3], 0.5f);  // the whole sprites around it (6 px from two edges)
           continue;
