@@ -27,12 +27,11 @@ int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
 }
 
 void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
-  // Far and near; and behind the focus plane apart from the far row's hidden front.
-  const int sumRows = splitBehind ? 3 : 2;
-  if (image == image_ && levels == levels_ && sumRows == sumRows_ && !levelX_.empty()) return;
+  if (image == image_ && levels == levels_ && splitBehind == behindApart_ && !levelX_.empty())
+    return;
   image_ = image;
   levels_ = levels;
-  sumRows_ = sumRows;
+  behindApart_ = splitBehind;
   levelX_.assign(kMaxLevels, 0);
   levelSize_.assign(kMaxLevels, image);
   int x = 0;
@@ -52,7 +51,7 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
   cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
   if (drawnLevels() > 1)
-    sums_ = createTexture2D(GL_RGBA32F, x, sumRows_ * rowHeight_);
+    sums_ = createTexture2D(GL_RGBA32F, x, sumRows() * rowHeight_);
   else
     sums_.reset();
 }
@@ -65,7 +64,7 @@ float SpritePyramid::widestTexels(int level, float largestCoc) const {
 
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
-  const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows_) : 0;
+  const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
   return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + sums);
 }
 
@@ -95,7 +94,8 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   glEnable(GL_SCISSOR_TEST);
   const int farKinds = nearLayer ? kKindNear : kSourceKinds;
   for (int level = 1; level < levels_; ++level) {
-    if (sumRows_ == 3) {
+    // Drawn on the image itself, both far rows are the same target: one draw.
+    if (behindApart_ && level - detail_ > 0) {
       splatLevel(ctx, level, largestCoc, kRowBehind, 0, 1, setUpDraw);
       splatLevel(ctx, level, largestCoc, kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront,
                  setUpDraw);
@@ -132,7 +132,7 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
       drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
   const GLuint texture =
       drawn > 0 ? sums_.id() : ctx.resource(row == kRowNear ? "near_accum" : "accum").id();
-  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, sumRows_ * rowHeight_) : image_;
+  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, sumRows() * rowHeight_) : image_;
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
@@ -155,7 +155,7 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
 void SpritePyramid::addInto(PassContext& ctx, GLuint target, bool nearRow, GLuint receivers) const {
   if (drawnLevels() == 1) return;
   const RenderTarget framebuffer({target}, 0, image_.x, image_.y);
-  const bool behindApart = !nearRow && sumRows_ == 3;
+  const bool behindApart = !nearRow && behindApart_;
   const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"},
                                      behindApart ? "#define BEHIND_APART\n" : "");
   setLayout(program);

@@ -54,6 +54,8 @@ class SpritePyramid {
   size_t bytes() const;
 
  private:
+  // Rows of the sums atlas: far and near, and the far sums behind the focus plane where apart.
+  int sumRows() const { return behindApart_ ? 3 : 2; }
   void gatherSources(PassContext& ctx, uint32_t splatCount,
                      const std::function<void(GLuint)>& setUp);
   void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind, int kinds,
@@ -65,7 +67,8 @@ class SpritePyramid {
   glm::ivec2 image_{0, 0};
   glm::ivec2 atlas_{0, 0};
   int rowHeight_ = 0;
-  int sumRows_ = 2;
+  // The far sums behind the focus plane in a row of their own (prepare's splitBehind).
+  bool behindApart_ = false;
   std::vector<int> levelX_;
   std::vector<glm::ivec2> levelSize_;
   GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas

@@ -446,9 +446,10 @@ TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
     const ImageF limited = reachSplat(spread, "receiver"), whole = reachSplat(spread, "sprite");
     // Inside the square the blue comes from the hidden splats behind it and the background
     // beside it, up to 12 px away: seen through the square's own blur (1.5 px) it lies on the
-    // square wherever the pixel is 2 px in, and none of it arrives. Merged, drawn whole on level 1
-    // and upsampled, the same: each pixel keeps the share of its square's small disc (radius 1.5)
-    // off the square, none 2 px in. The whole sprites bring it.
+    // square wherever the pixel is 2 px in, and none of it arrives. Merged, drawn on level 1
+    // (2 px texels, each seeing as far as the farthest of its pixels) and upsampled, the same:
+    // each pixel keeps no more than the share of its square's small disc (radius 1.5) off the
+    // square, none 2 px in. The whole sprites bring it.
     for (int y = 23; y < 43; ++y)
       for (int x = 23; x < 43; ++x) {
         const float* p = glPixel(limited, x, y);
