@@ -148,7 +148,8 @@ int printLens(const LensOptions& options) {
             << "horizontal fov      " << lens.horizontalFovRad() * 180.0 / 3.14159265358979
             << " deg\n"
             << "focus distance      " << metres(lens.zf) << "\n"
-            << "coc model           " << cocModelName(camera.cocModel) << "\n";
+            << "coc model           " << cocModelName(camera.cocModel) << "\n"
+            << "overscan            " << camera.overscanPx << " px each side\n";
   if (camera.cocModel == CocModel::Linear) {
     const LinearCoc& l = camera.linearCoc;
     std::cout << "near blur full at   " << metres(l.nearEndM) << " and nearer\n"

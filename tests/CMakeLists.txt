@@ -27,6 +27,7 @@ add_executable(dofgraph_tests
   graph_compiler_test.cpp
   graph_validation_test.cpp
   lens_test.cpp
+  overscan_test.cpp
   pbr_shading_test.cpp
   metrics_test.cpp
   pinhole_render_test.cpp

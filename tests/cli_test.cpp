@@ -183,9 +183,11 @@ TEST_F(Cli, ValidateDotPassesLens) {
 
   const CommandResult l = dofgraph(
       "lens --set camera.focal_length_mm=50 --set camera.f_number=2 --set "
-      "camera.focus_distance_m=5 --width 1000 --depth 10");
+      "camera.focus_distance_m=5 --set camera.overscan_px=auto --width 1000 --depth 10");
   EXPECT_EQ(l.code, 0) << l.output;
   EXPECT_NE(l.output.find("hyperfocal distance 34.7722 m"), std::string::npos) << l.output;
+  // The sky's CoC of 6.94 px reaches 3 px past the edge: 4, even.
+  EXPECT_NE(l.output.find("overscan            4 px each side"), std::string::npos) << l.output;
   EXPECT_NE(l.output.find("coc at 10 m  3.47222 px"), std::string::npos) << l.output;
 
   // The linear model prints its distances and its largest CoC; the CoC in front is negative.

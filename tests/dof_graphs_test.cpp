@@ -79,7 +79,9 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   // In-focus pixels take no node; the others one at least, and a few more where the stems are
   // see-through: far under a worst-case pool of 16 a pixel.
   EXPECT_GT(inPlace, 0.0);
-  EXPECT_EQ(listed + inPlace, 256.0 * 256.0);
+  // Every pixel rendered, the overscan's too.
+  EXPECT_EQ(listed + inPlace, double(ppll.graph().size.x) * ppll.graph().size.y);
+  EXPECT_GT(ppll.graph().size.x, 256);
   EXPECT_GT(needed, listed);
   EXPECT_LT(needed, listed * 4.0);
   EXPECT_EQ(pool, needed * 16.0);

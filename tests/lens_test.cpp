@@ -6,6 +6,7 @@
 
 #include "input_error.h"
 #include "lens/lens.h"
+#include "scene/scene.h"
 #include "scene/view_settings.h"
 
 namespace dof {
@@ -32,6 +33,52 @@ TEST(Lens, CircleOfConfusion) {
   EXPECT_NEAR(lens.cocPixelsAtInfinity(), 6.944444, 1e-5);
   EXPECT_NEAR(lens.cocPixels(kInfinity), 6.944444, 1e-5);
   EXPECT_NEAR(lens.cocPixels(1e12), 6.944444, 1e-5);
+}
+
+TEST(Lens, OverscanWidensTheSensorNotThePixel) {
+  Camera c;
+  c.focalLengthMm = 50;
+  c.fNumber = 2;
+  c.focusDistanceM = 5;
+  c.overscanPx = 100;
+  const Camera wide = overscanned(c, {1000, 500});
+  EXPECT_EQ(overscannedSize(c, {1000, 500}), glm::ivec2(1200, 700));
+  EXPECT_DOUBLE_EQ(wide.sensorWidthMm, 36.0 * 1.2);
+  EXPECT_EQ(wide.overscanPx, 0);
+  // A CoC is as many pixels on the widened image as on the frame (hand lens: 3.47222 at 10 m) …
+  EXPECT_NEAR(Lens::of(wide, 1200).cocPixels(10.0), 3.472222, 1e-5);
+  // … the linear model's full blur too, a share of the frame's width (2.5 % of 1000 px).
+  c.cocModel = CocModel::Linear;
+  EXPECT_DOUBLE_EQ(Lens::of(overscanned(c, {1000, 500}), 1200).linearMaxCocPixels(), 25.0);
+  // The frame's corner pixel looks where it did: the projection is the frame's, scaled.
+  const glm::dmat4 frame = projectionMatrix(c, 2.0),
+                   widened = projectionMatrix(wide, 1200.0 / 700.0);
+  EXPECT_NEAR(widened[0][0] * 1200.0, frame[0][0] * 1000.0, 1e-9);
+  EXPECT_NEAR(widened[1][1] * 700.0, frame[1][1] * 500.0, 1e-9);
+}
+
+TEST(Lens, AutomaticOverscanCoversTheSplatsThatReachTheFrameUpToA32ndOfTheWidthEven) {
+  Scene none;  // nothing but the background: its CoC at infinity is the largest
+  auto overscan = [&](const char* f, Scene& scene) {
+    const std::string block =
+        std::string(R"({"position": [0, 0, 5], "target": [0, 0, 0], "focal_length_mm": 50, )") +
+        R"("focus_distance_m": 5, "overscan_px": "auto", "f_number": )" + f + "}";
+    return resolveCamera(nlohmann::json::parse(block), scene, {1000, 500}, {}).overscanPx;
+  };
+  // A splat of radius R centred k + ½ px past the edge reaches the frame where R > k + ½; the
+  // margin rounded up to even.
+  EXPECT_EQ(overscan("2", none), 4);     // CoC at infinity 6.944 px: R 3.47, k up to 2: 3
+  EXPECT_EQ(overscan("0.5", none), 14);  // 27.78 px: R 13.89
+  EXPECT_EQ(overscan("0.1", none), 32);  // 138.9 px: held to 1000 / 32 = 31.25: 32
+  EXPECT_EQ(overscan("1.9", none), 4);   // 7.31 px: R 3.65: 4
+  EXPECT_EQ(overscan("1e6", none), 0);   // 1.4e-5 px reaches nothing
+  // A triangle 1 m from the lens at f/2: its CoC, 0.025 · 0.05 · 4 / 5 m · 1000 / 0.036 px.
+  Scene near;
+  for (glm::vec3 p : {glm::vec3(0, 0, 4), glm::vec3(1, 0, 4), glm::vec3(0, 1, 4)})
+    near.vertices.push_back({.position = p, .normal = {}, .uv = {}, .tangent = {}});
+  near.indices = {0, 1, 2};
+  near.computeBounds();
+  EXPECT_EQ(overscan("2", near), 14);  // 27.78 px
 }
 
 TEST(Lens, ThesisModelIsLargerByZfOverZfMinusF) {
@@ -90,6 +137,11 @@ TEST(Lens, CameraBlockValidation) {
   EXPECT_NE(error(R"({"focal_length_mm": -5})").find("field 'camera.focal_length_mm': must be > 0"),
             std::string::npos);
   EXPECT_NE(error(R"({"aperture_blades": 2})").find("field 'camera.aperture_blades'"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"overscan_px": 2.5})")
+                .find("field 'camera.overscan_px': must be \"auto\" or a whole number of pixels"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"overscan_px": -1})").find("field 'camera.overscan_px': must be >= 0"),
             std::string::npos);
   EXPECT_NE(error(R"({"fnumber": 2})").find("unknown field (did you mean 'f_number'?)"),
             std::string::npos);

@@ -99,7 +99,7 @@ TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
   const CompiledGraph& g = headless.graph();
   const Resource& depthTexture =
       headless.executor().resource(g.resourceOf({"depth", "linear_depth"}));
-  const ImageF depth = readTexture(depthTexture);
+  const ImageF depth = headless.cropped(readTexture(depthTexture));
   glm::ivec2 nearest{0};
   float z = 1e30f;
   for (int y = 24; y < 104; ++y)
@@ -156,7 +156,8 @@ TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
   const CompiledGraph& g = headless.graph();
   auto expected = [&](const char* pass, const char* slot) {
     const Resource& r = headless.executor().resource(g.resourceOf({pass, slot}));
-    return fromImage(viewer::displayTexture(readTexture(r), r.format, false).image);
+    return fromImage(
+        viewer::displayTexture(headless.cropped(readTexture(r)), r.format, false).image);
   };
   const Png depth = readPng(path("depth.png"));
   EXPECT_LE(largestStep(depth, expected("depth", "linear_depth")), 1);

@@ -30,7 +30,7 @@ void Viewer::showResource(size_t index) {
 void Viewer::refreshDisplay() {
   const ViewableTexture& view = views_[shown_];
   const Resource& texture = renderer_->executor().resource(view.resource);
-  show(displayTexture(readTexture(texture), texture.format, view.output));
+  show(displayTexture(renderer_->cropped(readTexture(texture)), texture.format, view.output));
 }
 
 void Viewer::show(TextureDisplay display) {

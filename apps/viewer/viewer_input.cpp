@@ -128,10 +128,13 @@ void Viewer::focusAt(glm::dvec2 cursor) {
   }
   const int index = static_cast<int>(source - graph.resources.data());
   const Resource& texture = renderer_->executor().resource(index);
-  const glm::ivec2 p = pixelUnder(cursor, {texture.width, texture.height});
+  // The picture shown is the frame: its pixel, past the overscan in the texture.
+  const int margin = renderer_->overscanAt(texture.width);
+  const glm::ivec2 frame = renderer_->frameAt({texture.width, texture.height});
+  const glm::ivec2 p = pixelUnder(cursor, frame);
   float value = 0.0f;
-  glGetTextureSubImage(texture.texture.id(), 0, p.x, texture.height - 1 - p.y, 0, 1, 1, 1,
-                       source == linear ? GL_RED : GL_DEPTH_COMPONENT, GL_FLOAT, sizeof(value),
+  glGetTextureSubImage(texture.texture.id(), 0, margin + p.x, margin + frame.y - 1 - p.y, 0, 1, 1,
+                       1, source == linear ? GL_RED : GL_DEPTH_COMPONENT, GL_FLOAT, sizeof(value),
                        &value);
   const Camera& rendered = renderer_->camera();
   const bool sky = source == linear ? !(value < kSkyDepth) : value <= 0.0f;

@@ -35,12 +35,24 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   void render(bool timed = false, RunKind kind = RunKind::Complete);
-  ImageF output(size_t index = 0) { return executor_->readOutput(index); }
+  // The output as asked for: the image, its overscan cropped.
+  ImageF output(size_t index = 0);
+  // Any of the graph's images (read from its resources) with the overscan cropped.
+  ImageF cropped(ImageF rendered) const;
+  // The overscan of a resource `width` texels wide: a pass at a scale has it at that scale.
+  int overscanAt(int width) const;
+  // The frame's size in a resource of `size` texels.
+  glm::ivec2 frameAt(glm::ivec2 size) const;
 
   const CompiledGraph& graph() const { return graph_; }
   GraphExecutor& executor() { return *executor_; }
   const Camera& camera() const { return camera_; }
-  void setCamera(const Camera& camera) { camera_ = camera; }
+  // The overscan stays the graph's: the resources were sized for it.
+  void setCamera(const Camera& camera) {
+    const int overscan = camera_.overscanPx;
+    camera_ = camera;
+    camera_.overscanPx = overscan;
+  }
   const Scene& scene() const { return *scene_; }
   // The scene as named: --scene, else the graph's, else builtin:cubes.
   const std::string& sceneSpec() const { return sceneSpec_; }
@@ -53,6 +65,8 @@ class Renderer {
   std::string sceneSpec_;
   std::shared_ptr<const Scene> scene_;
   Camera camera_;
+  glm::ivec2 image_{0};
+  Camera renderedCamera_;  // camera_ with its overscan, as the graph last ran
   ShaderLibrary shaders_;
   std::unique_ptr<GpuScene> gpuScene_;
   std::unique_ptr<GraphExecutor> executor_;

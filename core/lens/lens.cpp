@@ -94,6 +94,19 @@ glm::dmat4 reversedZFrustum(double l, double r, double b, double t, double n, do
 }
 }  // namespace
 
+glm::ivec2 overscannedSize(const Camera& camera, glm::ivec2 image) {
+  return image + 2 * camera.overscanPx;
+}
+
+Camera overscanned(const Camera& camera, glm::ivec2 image) {
+  Camera c = camera;
+  const double widening = double(overscannedSize(camera, image).x) / image.x;
+  c.sensorWidthMm *= widening;
+  c.linearCoc.maxCocPercent /= widening;  // a share of the frame's width, not the widened one's
+  c.overscanPx = 0;
+  return c;
+}
+
 glm::dmat4 projectionMatrix(const Camera& camera, double aspect) {
   return shearedProjectionMatrix(camera, aspect, glm::dvec2(0.0));
 }

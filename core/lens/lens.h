@@ -41,6 +41,9 @@ struct Camera {
   CocModel cocModel = CocModel::Physical;
   LinearCoc linearCoc;
   double exposureEv = 0.0;  // linear radiance is scaled by 2^exposure before output
+  // Pixels rendered past each edge of the image and cropped from the output: what lies outside
+  // the frame but blurs into it (a foreground running off the frame's edge), as the lens sees it.
+  int overscanPx = 0;
 
   double exposureScale() const { return std::exp2(exposureEv); }
 };
@@ -78,6 +81,11 @@ struct Lens {
   // lens gives a large finite CoC instead of a division by zero.
   double cocDenominator() const;
 };
+
+// The camera rendering `image` with its overscan: the sensor as much wider as the image, so a
+// pixel (and a CoC in pixels) stays the same size.
+Camera overscanned(const Camera& camera, glm::ivec2 image);
+glm::ivec2 overscannedSize(const Camera& camera, glm::ivec2 image);
 
 glm::dmat4 viewMatrix(const Camera& camera);
 // Reversed-Z perspective for glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE): depth 1 at the near

@@ -26,6 +26,7 @@ const std::vector<std::string> kCameraFields = {"position",
                                                 "aperture_rotation_deg",
                                                 "coc_model",
                                                 "exposure_ev",
+                                                "overscan_px",
                                                 "near_blur_end_m",
                                                 "near_blur_start_m",
                                                 "far_blur_start_m",
@@ -128,6 +129,40 @@ double resolveFocus(const BlockReader& r, const nlohmann::json& block, const Sce
   return targetDistance;
 }
 
+// The largest CoC of anything the lens may see past the frame's edge: the background's at
+// infinity, or the nearest geometry's where it lies before the focus.
+double largestCoc(const Scene& scene, const Camera& c, int width) {
+  const Lens lens = Lens::of(c, width);
+  double largest = lens.cocPixelsAtInfinity();
+  if (scene.vertices.empty()) return largest;
+  const glm::dvec3 forward = glm::normalize(c.target - c.position);
+  double nearest = kInfinity;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p((corner & 1) ? scene.boundsMax.x : scene.boundsMin.x,
+                       (corner & 2) ? scene.boundsMax.y : scene.boundsMin.y,
+                       (corner & 4) ? scene.boundsMax.z : scene.boundsMin.z);
+    nearest = std::min(nearest, glm::dot(p - c.position, forward));
+  }
+  return std::max(largest, lens.cocPixels(std::max(nearest, c.nearM)));
+}
+
+// overscan_px: a number, or "auto": the pixels past the edge whose splats can reach the frame
+// (a splat of radius R centred k + ½ px outside reaches the first pixel where R > k + ½), at
+// most a 32nd of the width, where the measured gain levels off (docs/benchmark.md, "The
+// frame's edge"), rounded up to even.
+int resolveOverscan(const BlockReader& r, const nlohmann::json& block, const Scene& scene,
+                    const Camera& c, glm::ivec2 size) {
+  if (r.has("overscan_px") && block["overscan_px"] == "auto") {
+    const double reach = std::ceil(std::max(largestCoc(scene, c, size.x) / 2.0 - 0.5, 0.0));
+    const int overscan = static_cast<int>(std::min(reach, std::ceil(size.x / 32.0)));
+    return overscan + overscan % 2;  // even, so a half-resolution pass crops whole texels
+  }
+  const double overscan = r.number("overscan_px", 0.0, 0.0, false);
+  if (overscan != std::floor(overscan) || overscan > 4096)
+    fail(r.at("overscan_px"), "must be \"auto\" or a whole number of pixels from 0 to 4096");
+  return static_cast<int>(overscan);
+}
+
 }  // namespace
 
 Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2 size,
@@ -208,6 +243,7 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
     }
   }
   c.linearCoc = resolveLinearCoc(r, c.focusDistanceM);
+  c.overscanPx = resolveOverscan(r, block, scene, c, size);
   return c;
 }
 

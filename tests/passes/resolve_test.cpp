@@ -43,14 +43,16 @@ TEST(ResolvePass, TheSupersampledGraphRendersEveryPassAtTwiceTheSize) {
   renderer.render();
   const CompiledGraph& g = renderer.graph();
   const VirtualResource& depth = g.resources[g.resourceOf({"depth", "linear_depth"})];
-  EXPECT_EQ(depth.width, 96);
-  EXPECT_EQ(depth.height, 64);
+  EXPECT_EQ(g.size, glm::ivec2(48, 32) + 2 * renderer.camera().overscanPx);
+  EXPECT_EQ(depth.width, 2 * g.size.x);
+  EXPECT_EQ(depth.height, 2 * g.size.y);
   const ImageF out = renderer.output();
   EXPECT_EQ(out.width, 48);
   EXPECT_EQ(out.height, 32);
   // The resolved image is the 2×2 mean of the supersampled one.
-  const ImageF full =
-      readTexture(renderer.executor().resource(g.resourceOf({"normalize", "color"})));
+  const ImageF full = renderer.cropped(
+      readTexture(renderer.executor().resource(g.resourceOf({"normalize", "color"}))));
+  ASSERT_EQ(full.width, 96);
   for (const auto& [x, y] : {std::pair{10, 10}, {24, 16}, {40, 5}})
     for (int c = 0; c < 3; ++c) {
       const float mean = (full.at(2 * x, 2 * y)[c] + full.at(2 * x + 1, 2 * y)[c] +
