@@ -88,8 +88,8 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
 }
 
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
-// 192²; the floors sit about 1 dB under what it measures (glass: 29.47 dB, its panes through
-// tint nodes).
+// 192², each graph with its margin past the frame; the floors sit about 1 dB under what it
+// measures (cubes 34.41, plant 35.84, glass 38.91 dB, its panes through tint nodes).
 struct Floor {
   const char* scene;
   double floorDb;
@@ -117,8 +117,8 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
-                         ::testing::Values(Floor{"cubes", 29.0}, Floor{"plant", 27.8},
-                                           Floor{"glass", 28.4}),
+                         ::testing::Values(Floor{"cubes", 33.4}, Floor{"plant", 34.8},
+                                           Floor{"glass", 37.9}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
@@ -127,15 +127,15 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
   const double ppll = compareImages(renderAt("ppll_dof.json", "builtin:plant"), reference).psnr;
   const double single =
       compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
-  EXPECT_GT(ppll, single + 0.8);  // measured 28.83 against 27.65 dB (anti-aliased reference)
+  EXPECT_GT(ppll, single + 5.0);  // measured 35.84 against 28.88 dB (anti-aliased reference)
 }
 
 // gather_dof, sayg_dof and layered_dof against the same reference; floors about 1 dB under
-// what each measures at 192² (gather: cubes 30.3, plant 32.5, fence 28.9, foreground 30.1 dB;
-// sayg: 26.5, 31.3, 28.8, 30.1; layered: 30.1, 31.9, 28.2, 30.7; glass 30.0, 30.0, 29.9: the panes'
-// light over the opaque depth behind them). Everything in front of the focus
-// (foreground) is where the near field's own coverage matters most, the fence where what the bars
-// hide has to be guessed.
+// what each measures at 192² with its margin past the frame (gather: cubes 30.3, plant 33.5,
+// fence 29.6, foreground 31.7 dB; sayg: 26.5, 32.3, 29.3, 31.7; layered: 30.2, 32.8, 28.9, 32.0;
+// glass 35.4, 35.5, 35.1: the panes' light over the opaque depth behind them). Everything in front
+// of the focus (foreground) is where the near field's own coverage matters most, the fence where
+// what the bars hide has to be guessed.
 struct GatherFloors {
   const char* scene;
   double gatherDb;
@@ -162,11 +162,11 @@ TEST_P(GatherMethodsAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, GatherMethodsAgainstReference,
-                         ::testing::Values(GatherFloors{"cubes", 29.3, 25.5, 29.1},
-                                           GatherFloors{"plant", 31.4, 30.3, 30.9},
-                                           GatherFloors{"fence", 27.8, 27.8, 27.2},
-                                           GatherFloors{"foreground", 29.0, 29.1, 29.7},
-                                           GatherFloors{"glass", 29.0, 29.0, 28.9}),
+                         ::testing::Values(GatherFloors{"cubes", 29.3, 25.5, 29.2},
+                                           GatherFloors{"plant", 32.5, 31.3, 31.8},
+                                           GatherFloors{"fence", 28.6, 28.3, 27.9},
+                                           GatherFloors{"foreground", 30.7, 30.7, 31.0},
+                                           GatherFloors{"glass", 34.4, 34.5, 34.1}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 }  // namespace

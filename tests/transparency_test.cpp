@@ -120,7 +120,8 @@ TEST(Transparency, ASharpPaneShowsWhatIsBehindItBlurred) {
   const ImageF reference = glassRender("accumulation.json", focus);
   const ImageF ppll = glassRender("ppll_dof.json", focus);
   expectPixelsAgree(ppll, reference, {{150, 60}, {170, 90}, {130, 50}}, 0.04f, "rear pane");
-  EXPECT_GT(compareImages(ppll, reference).psnr, 28.0);
+  // Measured 39.69 dB (34.04 without the margin past the frame, where the blurred wall runs off).
+  EXPECT_GT(compareImages(ppll, reference).psnr, 38.7);
   // Through it the checker shows (an opaque pane would be one flat amber): the green channel's
   // spread over a 40² block inside it, 0.27 in both.
   auto spread = [](const ImageF& image) {

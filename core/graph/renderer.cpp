@@ -35,8 +35,7 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
 }
 
 void Renderer::render(bool timed, RunKind kind) {
-  renderedCamera_ = overscanned(camera_, image_);
-  executor_->execute(renderedCamera_, timed, kind);
+  executor_->execute(overscanned(camera_, image_), timed, kind);
 }
 
 ImageF Renderer::output(size_t index) {

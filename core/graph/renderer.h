@@ -66,7 +66,6 @@ class Renderer {
   std::shared_ptr<const Scene> scene_;
   Camera camera_;
   glm::ivec2 image_{0};
-  Camera renderedCamera_;  // camera_ with its overscan, as the graph last ran
   ShaderLibrary shaders_;
   std::unique_ptr<GpuScene> gpuScene_;
   std::unique_ptr<GraphExecutor> executor_;
