@@ -58,7 +58,8 @@ struct Result {
   std::map<std::string, double> passMs;  // median per pass
   size_t memoryBytes = 0;
   ImageMetrics metrics;
-  double largestCoc = 0;  // the largest CoC a pass reported (max_coc_px), 0 if none did
+  // The largest CoC a pass reported (max_coc_px: of the pixels it splatted), −1 if none did.
+  double largestCoc = -1;
 };
 
 std::vector<std::string> stringList(const nlohmann::json& j, const Where& at) {
@@ -271,12 +272,30 @@ std::string fileSafe(std::string name) {
   return name;
 }
 
-// A scene's largest CoC: the camera's, so the same for every configuration that reports one.
+// A scene's largest CoC, the same for every configuration that reports one; −1 if none does.
 double sceneLargestCoc(const std::vector<Result>& results, const std::string& scene) {
-  double largest = 0;
+  double largest = -1;
   for (const auto& r : results)
     if (r.scene == scene) largest = std::max(largest, r.largestCoc);
   return largest;
+}
+
+// Empty where no configuration reports one.
+std::string csvLargestCoc(const std::vector<Result>& results, const std::string& scene) {
+  const double largest = sceneLargestCoc(results, scene);
+  if (largest < 0) return "";
+  std::ostringstream s;
+  s << largest;
+  return s.str();
+}
+
+// The passes report the CoC of what they splat: none where every pixel resolved in place.
+std::string largestCocSentence(double largest) {
+  if (largest < 0) return "";
+  if (largest == 0) return " Largest CoC: nothing splatted (every pixel resolved in place).";
+  std::ostringstream s;
+  s << " Largest CoC: " << std::fixed << std::setprecision(1) << largest << " px.";
+  return s.str();
 }
 
 // For each sweep, frame time against the scene's largest CoC (log-log), a curve a configuration.
@@ -316,7 +335,7 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
         << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
-        << referenceNoise.at(r.scene).psnr << "," << sceneLargestCoc(results, r.scene) << "\n";
+        << referenceNoise.at(r.scene).psnr << "," << csvLargestCoc(results, r.scene) << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
@@ -335,9 +354,9 @@ void writeOutputs(const BenchFile& b, const std::vector<Result>& results,
   for (const auto& scene : b.scenes) {
     md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
        << "\n\nReference noise (seed 0 against seed 1): "
-       << formatMetrics(referenceNoise.at(scene.name)) << ". Largest CoC: " << std::fixed
-       << std::setprecision(1) << sceneLargestCoc(results, scene.name)
-       << " px.\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
+       << formatMetrics(referenceNoise.at(scene.name)) << "."
+       << largestCocSentence(sceneLargestCoc(results, scene.name))
+       << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
           "| "
           "per pass (median ms) |\n"
        << "|---|---|---:|---:|---:|---:|---:|---|\n";

@@ -242,7 +242,8 @@ TEST_F(Cli, CompareAndBench) {
     "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
                                                    graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]},
-    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]}],
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]},
+               {"name": "sharp", "scene": "builtin:cubes", "set": ["camera.f_number=16"]}],
     "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
                                                    graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
@@ -253,8 +254,9 @@ TEST_F(Cli, CompareAndBench) {
   ASSERT_EQ(run.code, 0) << run.output;
   for (const char* f : {"results.md", "results.csv", "plot_cubes.png"})
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
-  // The reference and the same with another seed, which measures the reference's own noise.
-  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 2);
+  // Each scene's reference and the same with another seed, which measures the reference's own
+  // noise.
+  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 4);
   const size_t noise = run.output.find("cubes: reference noise (seed 0 against seed 1): psnr=");
   ASSERT_NE(noise, std::string::npos) << run.output;
   const double noisePsnr = std::stod(run.output.substr(run.output.find("psnr=", noise) + 5));
@@ -277,6 +279,19 @@ TEST_F(Cli, CompareAndBench) {
   const double largest = std::stod(ppll.substr(ppll.rfind(',') + 1));
   EXPECT_GT(largest, 1.0);
   EXPECT_EQ(std::stod(acc.substr(acc.rfind(',') + 1)), largest);
+  // At f/16 on 32² no pixel is blurred by a pixel: nothing is splatted, and the page says so.
+  std::string sharpPpll;
+  std::getline(csv, sharpPpll);
+  EXPECT_EQ(sharpPpll.rfind("sharp,ppll,", 0), 0u) << sharpPpll;
+  EXPECT_EQ(sharpPpll.substr(sharpPpll.rfind(',') + 1), "0") << sharpPpll;
+  std::ostringstream page;
+  page << std::ifstream(out + "/results.md").rdbuf();
+  char cubesCoc[64];
+  std::snprintf(cubesCoc, sizeof cubesCoc, "Largest CoC: %.1f px.", largest);
+  EXPECT_NE(page.str().find(cubesCoc), std::string::npos) << page.str();
+  EXPECT_NE(page.str().find("Largest CoC: nothing splatted (every pixel resolved in place)."),
+            std::string::npos)
+      << page.str();
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)

@@ -141,6 +141,9 @@ TEST(Lens, CameraBlockValidation) {
   EXPECT_NE(error(R"({"overscan_px": 2.5})")
                 .find("field 'camera.overscan_px': must be \"auto\" or a whole number of pixels"),
             std::string::npos);
+  EXPECT_NE(error(R"({"overscan_px": "foo"})")
+                .find("field 'camera.overscan_px': must be \"auto\" or a whole number of pixels"),
+            std::string::npos);
   EXPECT_NE(error(R"({"overscan_px": -1})").find("field 'camera.overscan_px': must be >= 0"),
             std::string::npos);
   EXPECT_NE(error(R"({"fnumber": 2})").find("unknown field (did you mean 'f_number'?)"),

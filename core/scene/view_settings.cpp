@@ -152,14 +152,15 @@ double largestCoc(const Scene& scene, const Camera& c, int width) {
 // frame's edge"), rounded up to even.
 int resolveOverscan(const BlockReader& r, const nlohmann::json& block, const Scene& scene,
                     const Camera& c, glm::ivec2 size) {
-  if (r.has("overscan_px") && block["overscan_px"] == "auto") {
+  constexpr const char* kExpected = "must be \"auto\" or a whole number of pixels from 0 to 4096";
+  if (r.has("overscan_px") && block["overscan_px"].is_string()) {
+    if (block["overscan_px"] != "auto") fail(r.at("overscan_px"), kExpected);
     const double reach = std::ceil(std::max(largestCoc(scene, c, size.x) / 2.0 - 0.5, 0.0));
     const int overscan = static_cast<int>(std::min(reach, std::ceil(size.x / 32.0)));
     return overscan + overscan % 2;  // even, so a half-resolution pass crops whole texels
   }
   const double overscan = r.number("overscan_px", 0.0, 0.0, false);
-  if (overscan != std::floor(overscan) || overscan > 4096)
-    fail(r.at("overscan_px"), "must be \"auto\" or a whole number of pixels from 0 to 4096");
+  if (overscan != std::floor(overscan) || overscan > 4096) fail(r.at("overscan_px"), kExpected);
   return static_cast<int>(overscan);
 }
 
