@@ -1,0 +1,88 @@
+#include "bench_file.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "base/text.h"
+#include "scene/scene.h"
+
+namespace dof {
+namespace {
+namespace fs = std::filesystem;
+
+std::vector<std::string> stringList(const nlohmann::json& j, const Where& at) {
+  std::vector<std::string> out;
+  if (j.is_null()) return out;
+  if (!j.is_array()) fail(at, "expected an array of strings");
+  for (const auto& s : j) {
+    if (!s.is_string()) fail(at, "expected a string, got " + s.dump());
+    out.push_back(s.get<std::string>());
+  }
+  return out;
+}
+
+std::string resolve(const std::string& file, const std::string& relative) {
+  if (isBuiltinSceneSpec(relative) || fs::path(relative).is_absolute()) return relative;
+  return (fs::path(file).parent_path() / relative).lexically_normal().string();
+}
+
+BenchConfig parseConfig(const nlohmann::json& j, const std::string& path, const Where& at) {
+  if (!j.is_object()) fail(at, "expected an object with graph, method, label and set");
+  for (const char* key : {"graph", "method", "label"})
+    if (!j.contains(key) || !j[key].is_string()) fail(at.withField(key), "missing or not a string");
+  BenchConfig c{j["method"], j["label"], resolve(path, j["graph"]),
+                stringList(j.value("set", nlohmann::json()), at.withField("set"))};
+  if (j.contains("repeats")) {
+    if (!j["repeats"].is_number_integer() || j["repeats"].get<int>() < 1)
+      fail(at.withField("repeats"), "expected a whole number of at least 1");
+    c.repeats = j["repeats"].get<int>();
+    c.label += " (" + std::to_string(c.repeats) + (c.repeats == 1 ? " frame)" : " frames)");
+  }
+  return c;
+}
+
+}  // namespace
+
+BenchFile parseBenchFile(const std::string& path) {
+  const std::string text = readTextFile(path);
+  const Where where{path, "", ""};
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) fail(where, "malformed JSON (a bench file is an object)");
+  BenchFile b;
+  b.path = path;
+  b.name = j.value("name", fs::path(path).stem().string());
+  b.description = j.value("description", "");
+  if (j.contains("size")) {
+    const auto& s = j["size"];
+    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer() ||
+        s[0].get<int>() < 1 || s[1].get<int>() < 1)
+      fail(where.withField("size"), "expected [width, height]");
+    b.size = {s[0].get<int>(), s[1].get<int>()};
+  }
+  b.repeats = j.value("repeats", 3);
+  if (b.repeats < 1) fail(where.withField("repeats"), "must be at least 1");
+  if (!j.contains("reference")) fail(where.withField("reference"), "missing");
+  b.reference = parseConfig(j["reference"], path, where.withField("reference"));
+  if (!j.contains("scenes") || !j["scenes"].is_array() || j["scenes"].empty())
+    fail(where.withField("scenes"), "missing or empty");
+  for (size_t i = 0; i < j["scenes"].size(); ++i) {
+    const auto& s = j["scenes"][i];
+    const Where at = where.withField("scenes[" + std::to_string(i) + "]");
+    if (!s.is_object() || !s.contains("scene") || !s["scene"].is_string())
+      fail(at, "expected {\"scene\": …}");
+    if (s.contains("sweep") && !s["sweep"].is_string())
+      fail(at.withField("sweep"), "expected the sweep's name");
+    b.scenes.push_back({s.value("name", s["scene"].get<std::string>()), resolve(path, s["scene"]),
+                        stringList(s.value("set", nlohmann::json()), at.withField("set")),
+                        s.value("sweep", "")});
+  }
+  if (!j.contains("configs") || !j["configs"].is_array() || j["configs"].empty())
+    fail(where.withField("configs"), "missing or empty");
+  for (size_t i = 0; i < j["configs"].size(); ++i)
+    b.configs.push_back(
+        parseConfig(j["configs"][i], path, where.withField("configs[" + std::to_string(i) + "]")));
+  return b;
+}
+
+}  // namespace dof

@@ -1,0 +1,39 @@
+#pragma once
+// A bench file (bench/*.json): its scenes, the configurations timed on each and the reference
+// they are measured against.
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace dof {
+
+struct BenchScene {
+  std::string name;
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string sweep;  // scenes of one sweep share a plot of frame time against largest CoC
+};
+
+struct BenchConfig {
+  std::string method;
+  std::string label;
+  std::string graph;
+  std::vector<std::string> overrides;
+  int repeats = 0;  // frames timed; 0: the file's
+};
+
+struct BenchFile {
+  std::string path;
+  std::string name;
+  std::string description;
+  glm::ivec2 size{512, 512};
+  int repeats = 3;
+  BenchConfig reference;
+  std::vector<BenchScene> scenes;
+  std::vector<BenchConfig> configs;
+};
+
+// Reads and checks `path`; bad input fails with the file and the field named.
+BenchFile parseBenchFile(const std::string& path);
+
+}  // namespace dof

@@ -1,0 +1,155 @@
+#include "bench_report.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "base/text.h"
+#include "image/image_io.h"
+#include "plot.h"
+
+namespace dof {
+namespace {
+namespace fs = std::filesystem;
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+std::string passList(const BenchResult& r) {
+  std::vector<std::string> parts;
+  for (const auto& [pass, ms] : r.passMs) {
+    std::ostringstream s;
+    s << pass << " " << std::fixed << std::setprecision(1) << ms;
+    parts.push_back(s.str());
+  }
+  return join(parts, ", ");
+}
+
+// A name as a file name: what is not a letter, digit, '.', '-' or '_' becomes '_' ("cubes f/2").
+std::string fileSafe(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+  return name;
+}
+
+// A scene's largest CoC, the same for every configuration that reports one; −1 if none does.
+double sceneLargestCoc(const std::vector<BenchResult>& results, const std::string& scene) {
+  double largest = -1;
+  for (const auto& r : results)
+    if (r.scene == scene) largest = std::max(largest, r.largestCoc);
+  return largest;
+}
+
+// Empty where no configuration reports one.
+std::string csvLargestCoc(const std::vector<BenchResult>& results, const std::string& scene) {
+  const double largest = sceneLargestCoc(results, scene);
+  if (largest < 0) return "";
+  std::ostringstream s;
+  s << largest;
+  return s.str();
+}
+
+// The passes report the CoC of what they splat: none where every pixel resolved in place.
+std::string largestCocSentence(double largest) {
+  if (largest < 0) return "";
+  if (largest == 0) return " Largest CoC: nothing splatted (every pixel resolved in place).";
+  std::ostringstream s;
+  s << " Largest CoC: " << std::fixed << std::setprecision(1) << largest << " px.";
+  return s.str();
+}
+
+// For each sweep, frame time against the scene's largest CoC (log-log), a curve a configuration.
+void writeSweepPlots(const BenchFile& b, const std::vector<BenchResult>& results,
+                     const std::string& dir, const GlInfo& gl, std::ostream& md) {
+  std::map<std::string, std::vector<PlotCurve>> sweeps;
+  for (const auto& scene : b.scenes) {
+    const double coc = sceneLargestCoc(results, scene.name);
+    if (scene.sweep.empty() || !(coc > 0)) continue;
+    auto& curves = sweeps[scene.sweep];
+    for (const auto& r : results) {
+      if (r.scene != scene.name) continue;
+      const std::string name = r.method + " " + r.label;
+      auto it = std::find_if(curves.begin(), curves.end(),
+                             [&](const PlotCurve& c) { return c.name == name; });
+      if (it == curves.end()) it = curves.insert(curves.end(), {name, {}});
+      it->points.push_back({coc, r.medianMs, ""});
+    }
+  }
+  for (const auto& [sweep, curves] : sweeps) {
+    const std::string plot = "sweep_" + fileSafe(sweep) + ".png";
+    writeImage(dir + "/" + plot, plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")",
+                                            "largest CoC, px (log)", "median frame ms (log)",
+                                            curves, 900, 600, true));
+    md << "## Sweep: " << sweep << "\n\n![frame time against largest CoC](" << plot << ")\n\n";
+  }
+}
+
+}  // namespace
+
+void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& results,
+                       const std::map<std::string, ImageMetrics>& referenceNoise,
+                       const std::string& dir, const GlInfo& gl, const std::string& command) {
+  fs::create_directories(dir);
+  std::ofstream csv(dir + "/results.csv");
+  csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
+         "ms,reference_seed_psnr_db,largest_coc_px\n";
+  for (const auto& r : results)
+    csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
+        << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
+        << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
+        << referenceNoise.at(r.scene).psnr << "," << csvLargestCoc(results, r.scene) << "\n";
+
+  std::ofstream md(dir + "/results.md");
+  md << "# Benchmark: " << b.name << "\n\n"
+     << b.description << (b.description.empty() ? "" : "\n\n") << "Measured on `" << gl.renderer
+     << "` (" << gl.version << "), " << cpuModel() << ", " << b.size.x << "x" << b.size.y
+     << ", median of " << b.repeats
+     << " frames after a warm-up. PSNR and SSIM are on sRGB-encoded values against the "
+        "accumulation-buffer reference (`"
+     << fs::path(b.reference.graph).filename().string() << "` with "
+     << join(b.reference.overrides, " ")
+     << "). The reference's own noise is that reference against the same one with another seed "
+        "of its sample set (`accumulation.seed=1`): a method scoring near it is as close as the "
+        "reference can tell.\n\nReproduce: `"
+     << command << "`\n\n";
+  std::map<std::string, std::vector<PlotCurve>> plots;
+  for (const auto& scene : b.scenes) {
+    md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
+       << "\n\nReference noise (seed 0 against seed 1): "
+       << formatMetrics(referenceNoise.at(scene.name)) << "."
+       << largestCocSentence(sceneLargestCoc(results, scene.name))
+       << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
+          "| "
+          "per pass (median ms) |\n"
+       << "|---|---|---:|---:|---:|---:|---:|---|\n";
+    std::vector<PlotCurve> curves;
+    for (const auto& r : results) {
+      if (r.scene != scene.name) continue;
+      md << "| " << r.method << " | " << r.label << " | " << std::fixed << std::setprecision(1)
+         << r.medianMs << " | " << r.minMs << "–" << r.maxMs << " | " << std::setprecision(2)
+         << r.memoryBytes / 1048576.0 << " | " << r.metrics.psnr << " | " << std::setprecision(4)
+         << r.metrics.ssim << " | " << passList(r) << " |\n";
+      auto it = std::find_if(curves.begin(), curves.end(),
+                             [&](const PlotCurve& c) { return c.name == r.method; });
+      if (it == curves.end()) {
+        curves.push_back({r.method, {}});
+        it = curves.end() - 1;
+      }
+      it->points.push_back({r.medianMs, r.metrics.psnr, r.label});
+    }
+    const std::string plot = "plot_" + fileSafe(scene.name) + ".png";
+    writeImage(dir + "/" + plot, plotCurves(b.name + " / " + scene.name + " (" + gl.renderer + ")",
+                                            "median frame time, ms (log)", "PSNR dB", curves));
+    md << "\n![time against PSNR](" << plot << ")\n\n";
+  }
+  writeSweepPlots(b, results, dir, gl, md);
+}
+
+}  // namespace dof
