@@ -39,17 +39,20 @@ std::string fileSafe(std::string name) {
   return name;
 }
 
-// A scene's largest CoC, the same for every configuration that reports one; −1 if none does.
-double sceneLargestCoc(const std::vector<BenchResult>& results, const std::string& scene) {
-  double largest = -1;
-  for (const auto& r : results)
-    if (r.scene == scene) largest = std::max(largest, r.largestCoc);
+// Each scene's largest CoC, the same for every configuration that reports one; −1 where none
+// does.
+using LargestCocs = std::map<std::string, double>;
+LargestCocs largestCocsOf(const std::vector<BenchResult>& results) {
+  LargestCocs largest;
+  for (const auto& r : results) {
+    const auto [it, added] = largest.emplace(r.scene, r.largestCoc);
+    if (!added) it->second = std::max(it->second, r.largestCoc);
+  }
   return largest;
 }
 
 // Empty where no configuration reports one.
-std::string csvLargestCoc(const std::vector<BenchResult>& results, const std::string& scene) {
-  const double largest = sceneLargestCoc(results, scene);
+std::string csvLargestCoc(double largest) {
   if (largest < 0) return "";
   std::ostringstream s;
   s << largest;
@@ -67,10 +70,11 @@ std::string largestCocSentence(double largest) {
 
 // For each sweep, frame time against the scene's largest CoC (log-log), a curve a configuration.
 void writeSweepPlots(const BenchFile& b, const std::vector<BenchResult>& results,
-                     const std::string& dir, const GlInfo& gl, std::ostream& md) {
+                     const LargestCocs& largestCocs, const std::string& dir, const GlInfo& gl,
+                     std::ostream& md) {
   std::map<std::string, std::vector<PlotCurve>> sweeps;
   for (const auto& scene : b.scenes) {
-    const double coc = sceneLargestCoc(results, scene.name);
+    const double coc = largestCocs.at(scene.name);
     if (scene.sweep.empty() || !(coc > 0)) continue;
     auto& curves = sweeps[scene.sweep];
     for (const auto& r : results) {
@@ -97,6 +101,7 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
                        const std::map<std::string, ImageMetrics>& referenceNoise,
                        const std::string& dir, const GlInfo& gl, const std::string& command) {
   fs::create_directories(dir);
+  const LargestCocs largestCocs = largestCocsOf(results);
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
          "ms,reference_seed_psnr_db,largest_coc_px\n";
@@ -104,7 +109,7 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
         << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
-        << referenceNoise.at(r.scene).psnr << "," << csvLargestCoc(results, r.scene) << "\n";
+        << referenceNoise.at(r.scene).psnr << "," << csvLargestCoc(largestCocs.at(r.scene)) << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
@@ -124,7 +129,7 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
     md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
        << "\n\nReference noise (seed 0 against seed 1): "
        << formatMetrics(referenceNoise.at(scene.name)) << "."
-       << largestCocSentence(sceneLargestCoc(results, scene.name))
+       << largestCocSentence(largestCocs.at(scene.name))
        << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
           "| "
           "per pass (median ms) |\n"
@@ -149,7 +154,7 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
                                             "median frame time, ms (log)", "PSNR dB", curves));
     md << "\n![time against PSNR](" << plot << ")\n\n";
   }
-  writeSweepPlots(b, results, dir, gl, md);
+  writeSweepPlots(b, results, largestCocs, dir, gl, md);
 }
 
 }  // namespace dof
