@@ -14,7 +14,8 @@ constexpr int kSourceKinds = 3;
 constexpr int kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
 constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
-constexpr size_t kCellBytes = 32;  // cellOffset in shaders/splat/pyramid.glsl
+constexpr size_t kCellBytes = 32;      // cellOffset in shaders/splat/pyramid.glsl
+constexpr size_t kPsfSpreadBytes = 4;  // shaders/splat/psf_spread.comp
 
 }  // namespace
 
@@ -46,9 +47,11 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
   if (levels == 1) {
     cells_.reset();
     sums_.reset();
+    psfSpread_.reset();
     return;
   }
   cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
+  psfSpread_ = createBuffer(kPsfSpreadBytes);
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
   if (drawnLevels() > 1)
     sums_ = createTexture2D(GL_RGBA32F, x, sumRows() * rowHeight_);
@@ -65,7 +68,8 @@ float SpritePyramid::widestTexels(int level, float largestCoc) const {
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
   const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
-  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + sums);
+  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + sums) +
+         kPsfSpreadBytes;
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -88,8 +92,10 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   const float zero[4] = {0, 0, 0, 0};
   if (drawnLevels() > 1) glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
+  measurePsfSpread(ctx);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, psfSpread_.id());
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   const int farKinds = nearLayer ? kKindNear : kSourceKinds;
@@ -120,6 +126,14 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
   glUseProgram(program);
   glDispatchCompute((splatCount + 63) / 64, 1, 1);
+}
+
+void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
+  // Every frame: the PSF's table may change with the camera's aperture, and reading it is 2n
+  // texels.
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, psfSpread_.id());
+  glUseProgram(ctx.program({"splat/psf_spread.comp"}));
+  glDispatchCompute(1, 1, 1);
 }
 
 void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row,

@@ -5,7 +5,8 @@
 // field) into one sprite with their summed weight and their weighted mean colour, position and
 // CoC. The merged sprite is drawn `detail` levels finer than it was merged (at most
 // limit · 2^detail texels wide), integrating the PSF over that level's texels so it still
-// weighs one, and the levels are added into the image upsampled. A source pixel of level L
+// weighs one, and narrowed by the blur of those texels and of the upsampling so it spreads as
+// far as the exact sprite; the levels are added into the image upsampled. A source pixel of level L
 // costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
 #include <algorithm>
 #include <functional>
@@ -58,6 +59,9 @@ class SpritePyramid {
   int sumRows() const { return behindApart_ ? 3 : 2; }
   void gatherSources(PassContext& ctx, uint32_t splatCount,
                      const std::function<void(GLuint)>& setUp);
+  // The PSF's variance (psf_sat bound on unit 0) into psfSpread_, which the merged sprites are
+  // drawn narrower by.
+  void measurePsfSpread(PassContext& ctx) const;
   void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind, int kinds,
                   const std::function<void(GLuint, int)>& setUpDraw) const;
 
@@ -72,6 +76,7 @@ class SpritePyramid {
   std::vector<int> levelX_;
   std::vector<glm::ivec2> levelSize_;
   GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas
+  GlBuffer psfSpread_;
   GlTexture sums_;
 };
 

@@ -1,7 +1,7 @@
 #version 450 core
 // splat (pyramid): one sprite (a point or a quad: passes/splat/sprite_draw.h) a merged source of
-// level u_level, in the texels of the level it is drawn on: its weighted mean position and CoC,
-// its mean colour and summed weight. Drawn with the viewport and scissor on that level's region
+// level u_level, in the texels of the level it is drawn on: its weighted mean position and CoC
+// (drawn narrower by the level's blur), its mean colour and summed weight. Drawn with the viewport and scissor on that level's region
 // of the sum atlas (or on the image), so the sprite is clipped to the level. Its centre, the
 // mean of its sources', lies in its own cell, inside the level (a point there is not dropped).
 #include "splat/pyramid.glsl"
@@ -10,6 +10,20 @@
 layout(std430, binding = 2) readonly buffer Cells { float cells[]; };  // gather_sources.comp
 uniform int u_level;
 uniform int u_firstKind;
+
+layout(std430, binding = 4) readonly buffer PsfSpread { float psfVariance; };  // psf_spread.comp
+
+// The diameter (texels of the level drawn) a merged sprite of CoC `coc` (those texels) is drawn
+// with so that it spreads as far as the exact sprite. Drawn on a coarser level than the image it
+// is blurred by the level's texel (a box: a variance of 1/12 texel² along each axis) and by the
+// bilinear upsampling (a tent: 1/6), where the exact sprite has only its pixel's box (1/12 px²);
+// the PSF spreads psfVariance × its diameter². Drawn that much narrower, the blurred sprite
+// keeps the exact one's variance (on the image itself nothing is added, and nothing taken).
+float drawnDiameter(float coc, int drawn) {
+  if (drawn == 0) return coc;
+  float added = 0.25 - 1.0 / (12.0 * float(1 << (2 * drawn)));
+  return sqrt(max(coc * coc - added / psfVariance, 1.0));
+}
 
 void main() {
   ivec2 size = u_levelSize[u_level];
@@ -28,5 +42,6 @@ void main() {
   float scale = 1.0 / float(1 << drawn);
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
   v_mirror = kind == kKindBehind ? 0.0 : 1.0;
-  emitSprite(m.xy / cw.a * scale, m.z / cw.a * scale, vec2(u_levelSize[drawn]));
+  float diameter = drawnDiameter(m.z / cw.a * scale, drawn);
+  emitSprite(m.xy / cw.a * scale, diameter, vec2(u_levelSize[drawn]));
 }

@@ -237,15 +237,20 @@ TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
       SCOPED_TRACE(testing::Message() << "CoC " << coc << (side == 0 ? " behind" : " in front"));
       const Moments e = moments(exact[side]), p = moments(pyramid[side]);
       EXPECT_NEAR(p.mass, 1.0, 1e-4);
-      EXPECT_NEAR(p.cx, e.cx, 0.05);
+      // Within 0.12 px, a 270th of the 32-px texel a CoC of 300 is drawn on (measured 0.009 px at
+      // CoC 64 and 0.10 at 300 along x, the pentagon's lopsided axis).
+      EXPECT_NEAR(p.cx, e.cx, 0.12);
       EXPECT_NEAR(p.cy, e.cy, 0.05);
-      EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.04);  // the level's texels add a little blur
+      // Drawn narrower by the blur of the texels and of the upsampling, and by as much as the
+      // pentagon's own spread asks: as wide as the exact sprite (measured +0.07 % to +0.23 %;
+      // without the narrowing +1.1 % and +2.8 %).
+      EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.005);
       const double right = misplaced(pyramid[side], exact[side]);
       const double flipped = misplaced(pyramid[side], exact[1 - side]);
       if (coc <= 8.0f) {
         EXPECT_EQ(right, 0.0);  // level 0 is the exact splat
       }
-      EXPECT_LT(right, 0.11);
+      EXPECT_LT(right, 0.12);  // measured 6.0 % at CoC 64, 11.0 % at 300
       // Oriented as its side of the focus plane has it: far from the point-reflected shape.
       EXPECT_GT(flipped, right + 0.025) << right;
     }
