@@ -1,9 +1,10 @@
 #version 450 core
 // splat (pyramid): one sprite (a point or a quad: passes/splat/sprite_draw.h) a merged source of
 // level u_level, in the texels of the level it is drawn on: its weighted mean position and CoC
-// (drawn narrower by the level's blur), its mean colour and summed weight. Drawn with the viewport and scissor on that level's region
-// of the sum atlas (or on the image), so the sprite is clipped to the level. Its centre, the
-// mean of its sources', lies in its own cell, inside the level (a point there is not dropped).
+// (drawn narrower by the level's blur), its mean colour and summed weight. Drawn with the
+// viewport and scissor on that level's region of the sum atlas (or on the image), so the sprite
+// is clipped to the level. Its centre, the mean of its sources', lies in its own cell, inside
+// the level (a point there is not dropped).
 #include "splat/pyramid.glsl"
 #include "splat/sprite_quad.glsl"
 
@@ -42,6 +43,7 @@ void main() {
   float scale = 1.0 / float(1 << drawn);
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
   v_mirror = kind == kKindBehind ? 0.0 : 1.0;
-  float diameter = drawnDiameter(m.z / cw.a * scale, drawn);
-  emitSprite(m.xy / cw.a * scale, diameter, vec2(u_levelSize[drawn]));
+  float coc = m.z / cw.a * scale;
+  emitSprite(m.xy / cw.a * scale, drawnDiameter(coc, drawn), vec2(u_levelSize[drawn]));
+  v_coc = coc;
 }

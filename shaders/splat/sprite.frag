@@ -5,6 +5,7 @@
 flat in vec4 v_colorWeight;
 flat in vec2 v_origin;
 flat in float v_size;
+flat in float v_coc;
 flat in float v_mirror;
 flat in int v_fold;
 
@@ -66,7 +67,7 @@ float receiverCoc(vec2 texel) { return receiverCocAt(u_receivers, ivec2(floor(te
 // the surface hides the splat where it lies at q too (or something nearer does).
 bool hiddenByReceiver(vec2 pixel) {
   vec2 centre = v_origin + 0.5 * v_size;
-  float cs = v_size * u_receiverTexelPx, cp = receiverCoc(pixel);
+  float cs = v_coc * u_receiverTexelPx, cp = receiverCoc(pixel);
   float surface = cp + depthSlack(cp);
   if (cs <= surface) return false;  // the pixel's surface is not in front of the splat
   vec2 q = pixel + 0.5 + (centre - pixel - 0.5) * (cp / cs);

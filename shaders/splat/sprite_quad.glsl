@@ -5,6 +5,8 @@
 flat out vec4 v_colorWeight;
 flat out vec2 v_origin;   // sprite square's lower-left corner, texels of the level drawn
 flat out float v_size;    // its side, the CoC's diameter in those texels
+flat out float v_coc;     // the splat's CoC there, which says its depth (a merged sprite is drawn
+                          // narrower: level_sprite.vert)
 flat out float v_mirror;  // 1 in front of the focus plane: the bokeh is point-reflected
 flat out int v_fold;      // the level's edges the sprite crosses: 1 left, 2 right, 4 bottom, 8 top
 
@@ -17,11 +19,12 @@ const int kSpriteVertices = 6;
 // Which sprite this vertex is of.
 int spriteIndex() { return gl_VertexID / kSpriteVertices; }
 
-// Sets v_origin, v_size, v_fold and gl_Position (and gl_PointSize) for the square of side
+// Sets v_origin, v_size, v_coc, v_fold and gl_Position (and gl_PointSize) for the square of side
 // `size` at `center` on a target `extent` texels large.
 void emitSprite(vec2 center, float size, vec2 extent) {
   v_origin = center - 0.5 * size;
   v_size = size;
+  v_coc = size;
   vec2 lo = floor(v_origin), hi = ceil(v_origin + size);  // the texels it touches
 #ifdef SPRITE_POINTS
   // A point's square about the box's centre, as wide as its wider side: it covers the box's
