@@ -5,23 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <map>
-#include <sstream>
 
-#include "base/text.h"
 #include "bench_file.h"
 #include "bench_report.h"
-#include "gl/shader.h"
 #include "graph/renderer.h"
-#include "image/image_io.h"
 #include "image/metrics.h"
+#include "reference_cache.h"
 
 namespace dof {
 namespace {
-namespace fs = std::filesystem;
 
 RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchConfig& c) {
   RenderRequest r;
@@ -31,32 +25,6 @@ RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchCon
   r.overrides = s.overrides;
   r.overrides.insert(r.overrides.end(), c.overrides.begin(), c.overrides.end());
   return r;
-}
-
-// Raised when the C++ renders a reference differently (2: textures looked up at each jittered
-// sample's own footprint; 3: glTF PBR lights and translucent surfaces sorted object by object),
-// so cached references from before are not used.
-constexpr int kReferenceRevision = 3;
-
-// The reference is keyed by everything that makes it: graph text, scene, size, overrides, the
-// host's shaders and the reference revision.
-std::string referenceKey(const RenderRequest& r) {
-  std::string key = readTextFile(r.graphPath) + "\n" + r.scene.value_or("") + "\n" +
-                    std::to_string(r.size.x) + "x" + std::to_string(r.size.y) + "\n" +
-                    std::to_string(kReferenceRevision);
-  std::vector<fs::path> shaders;
-  for (const auto& f : fs::recursive_directory_iterator(ShaderLibrary::defaultDirectory()))
-    if (f.is_regular_file()) shaders.push_back(f.path());
-  std::sort(shaders.begin(), shaders.end());
-  for (const auto& f : shaders) key += "\n" + readTextFile(f.string());
-  for (const auto& o : r.overrides) key += "\n" + o;
-  if (r.scene && fs::is_regular_file(*r.scene))
-    key += "\n" + std::to_string(fs::last_write_time(*r.scene).time_since_epoch().count());
-  uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
-  std::ostringstream s;
-  s << std::hex << std::setw(16) << std::setfill('0') << h;
-  return s.str();
 }
 
 class Progress {
@@ -123,18 +91,6 @@ BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& 
     r.largestCoc = std::max(r.largestCoc, report.value / scale);
   }
   return r;
-}
-
-// A render through the cache, keyed by everything that makes it.
-ImageF cachedRender(const RenderRequest& request, const std::string& cacheDir,
-                    const GlContext& gl) {
-  const std::string cached = cacheDir + "/" + referenceKey(request) + ".exr";
-  if (fs::is_regular_file(cached)) return readImage(cached);
-  Renderer renderer(request, gl);
-  renderer.render(false);
-  ImageF image = renderer.output();
-  writeImage(cached, image);
-  return image;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "base/text.h"
@@ -255,8 +256,14 @@ TEST_F(Cli, CompareAndBench) {
   for (const char* f : {"results.md", "results.csv", "plot_cubes.png"})
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
   // Each scene's reference and the same with another seed, which measures the reference's own
-  // noise.
-  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 4);
+  // noise, each with the list of the shaders it read.
+  int images = 0, lists = 0;
+  for (const auto& f : fs::directory_iterator(cache)) {
+    images += f.path().extension() == ".exr";
+    lists += f.path().extension() == ".shaders";
+  }
+  EXPECT_EQ(images, 4);
+  EXPECT_EQ(lists, 4);
   const size_t noise = run.output.find("cubes: reference noise (seed 0 against seed 1): psnr=");
   ASSERT_NE(noise, std::string::npos) << run.output;
   const double noisePsnr = std::stod(run.output.substr(run.output.find("psnr=", noise) + 5));
@@ -296,6 +303,47 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)
       << bad.output;
+}
+
+TEST_F(Cli, BenchReferencesOutliveEditsToShadersTheyDoNotRead) {
+  // A copy of the shaders, which the test edits.
+  const std::string shaders = dir_ + "/shaders", cache = dir_ + "/cache";
+  fs::copy(sourceDir() + "/shaders", shaders, fs::copy_options::recursive);
+  const std::string env = "DOFGRAPH_SHADER_DIR=" + shaders;
+  const std::string bench = write("cache.json", R"({"name": "cache", "size": [32, 32], "repeats": 1,
+    "reference": {"method": "accumulation", "label": "N=4", "graph": ")" +
+                                                    graphFile("accumulation.json") +
+                                                    R"(", "set": ["accumulation.samples=4"]},
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.5"]}],
+    "configs": [{"method": "ppll", "label": "default", "graph": ")" +
+                                                    graphFile("ppll_dof.json") + R"("}]})");
+  const std::string args = "bench " + bench + " --out-dir " + dir_ + "/out --cache " + cache;
+  // When each cached reference was written.
+  auto written = [&] {
+    std::map<std::string, fs::file_time_type> at;
+    for (const auto& f : fs::directory_iterator(cache))
+      if (f.path().extension() == ".exr") at[f.path().string()] = fs::last_write_time(f);
+    return at;
+  };
+  ASSERT_EQ(dofgraph(args, env).code, 0);
+  const auto first = written();
+  ASSERT_EQ(first.size(), 2u);  // the reference and the same with another seed
+  // Beside each, the shaders it read, by their names in the shader folder.
+  const std::string list =
+      readTextFile(first.begin()->first.substr(0, first.begin()->first.size() - 4) + ".shaders");
+  EXPECT_NE(list.find(" accumulation/accumulate.frag\n"), std::string::npos) << list;
+  EXPECT_EQ(list.find(dir_), std::string::npos) << list;
+  EXPECT_EQ(list.find("splat/"), std::string::npos) << list;
+  // The DOF method's shader edited: the references stay.
+  std::ofstream(shaders + "/splat/sprite.frag", std::ios::app) << "// edited\n";
+  ASSERT_EQ(dofgraph(args, env).code, 0);
+  EXPECT_EQ(written(), first);
+  // One the accumulation buffer reads edited: both are rendered again.
+  std::ofstream(shaders + "/accumulation/accumulate.frag", std::ios::app) << "// edited\n";
+  ASSERT_EQ(dofgraph(args, env).code, 0);
+  const auto again = written();
+  ASSERT_EQ(again.size(), 2u);
+  for (const auto& [file, at] : first) EXPECT_NE(again.at(file), at) << file;
 }
 
 }  // namespace
