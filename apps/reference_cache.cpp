@@ -1,9 +1,12 @@
 #include "reference_cache.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
+#include <string>
 
 #include "base/text.h"
 #include "gl/shader.h"
