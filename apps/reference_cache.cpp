@@ -38,23 +38,22 @@ std::string referenceKey(const RenderRequest& r) {
   return hashOf(key);
 }
 
-// A shader as the list names it: under the host's shader folder relative to it, so a copy of
-// the folder (DOFGRAPH_SHADER_DIR) finds the same references; a plugin's by its own path.
-std::string listedName(const fs::path& file) {
-  const fs::path host = fs::weakly_canonical(ShaderLibrary::defaultDirectory());
-  const fs::path relative = fs::weakly_canonical(file).lexically_relative(host);
-  return !relative.empty() && *relative.begin() != ".." ? relative.string() : file.string();
-}
-
-fs::path listedPath(const std::string& name) {
-  const fs::path p(name);
-  return p.is_absolute() ? p : fs::path(ShaderLibrary::defaultDirectory()) / p;
+// The host's shader folder, which the list names its shaders relative to, so that a copy of the
+// folder (DOFGRAPH_SHADER_DIR) finds the same references; a plugin's shaders go by their own
+// path.
+fs::path hostShaders() {
+  return fs::weakly_canonical(ShaderLibrary::defaultDirectory());
 }
 
 // One line a shader the render read: the hash of its text, then its name.
 std::string shaderList(const std::set<std::string>& files) {
+  const fs::path host = hostShaders();
   std::string list;
-  for (const auto& f : files) list += hashOf(readTextFile(f)) + " " + listedName(f) + "\n";
+  for (const auto& f : files) {
+    const fs::path relative = fs::weakly_canonical(f).lexically_relative(host);
+    const bool under = !relative.empty() && *relative.begin() != "..";
+    list += hashOf(readTextFile(f)) + " " + (under ? relative.string() : f) + "\n";
+  }
   return list;
 }
 
@@ -62,12 +61,14 @@ std::string shaderList(const std::set<std::string>& files) {
 bool shadersUnchanged(const std::string& listFile) {
   std::ifstream in(listFile);
   if (!in) return false;
+  const fs::path host = hostShaders();
   std::string line;
   int shaders = 0;
   while (std::getline(in, line)) {
     const size_t space = line.find(' ');
     if (space == std::string::npos) return false;
-    const fs::path file = listedPath(line.substr(space + 1));
+    const fs::path name(line.substr(space + 1));
+    const fs::path file = name.is_absolute() ? name : host / name;
     if (!fs::is_regular_file(file) || hashOf(readTextFile(file.string())) != line.substr(0, space))
       return false;
     ++shaders;

@@ -330,7 +330,7 @@ TEST_F(Cli, BenchReferencesOutliveEditsToShadersTheyDoNotRead) {
   ASSERT_EQ(first.size(), 2u);  // the reference and the same with another seed
   // Beside each, the shaders it read, by their names in the shader folder.
   const std::string list =
-      readTextFile(first.begin()->first.substr(0, first.begin()->first.size() - 4) + ".shaders");
+      readTextFile(fs::path(first.begin()->first).replace_extension(".shaders").string());
   EXPECT_NE(list.find(" accumulation/accumulate.frag\n"), std::string::npos) << list;
   EXPECT_EQ(list.find(dir_), std::string::npos) << list;
   EXPECT_EQ(list.find("splat/"), std::string::npos) << list;

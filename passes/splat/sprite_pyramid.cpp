@@ -95,7 +95,6 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   measurePsfSpread(ctx);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, psfSpread_.id());
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   const int farKinds = nearLayer ? kKindNear : kSourceKinds;
@@ -130,7 +129,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
 
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
   // Every frame: the PSF's table may change with the camera's aperture, and reading it is 2n
-  // texels.
+  // texels. The buffer stays bound for the level sprites that read it.
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, psfSpread_.id());
   glUseProgram(ctx.program({"splat/psf_spread.comp"}));
   glDispatchCompute(1, 1, 1);
