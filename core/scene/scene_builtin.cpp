@@ -1,6 +1,6 @@
 // Procedural scenes that need no file: the thesis' cubes, partial-occlusion tests (a plant, a
-// fence), bokeh points, a foreground wholly in front of the focus and glass on both sides of it,
-// each with its own camera.
+// fence), bokeh points, lights behind a portrait, a foreground wholly in front of the focus and
+// glass on both sides of it, each with its own camera.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -20,6 +20,15 @@ class SceneBuilder {
     Material m;
     m.baseColor = glm::vec4(color, 1.0f);
     m.baseColorTexture.image = texture;
+    scene_.materials.push_back(m);
+    return static_cast<int>(scene_.materials.size()) - 1;
+  }
+
+  // A black surface that emits `radiance`: a light.
+  int emitter(glm::vec3 radiance) {
+    Material m;
+    m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.emissive = radiance;
     scene_.materials.push_back(m);
     return static_cast<int>(scene_.materials.size()) - 1;
   }
@@ -68,6 +77,19 @@ class SceneBuilder {
 
  private:
   Scene& scene_;
+};
+
+// A fixed linear congruential sequence in [0, 1): the same scene every run.
+class FixedRandom {
+ public:
+  explicit FixedRandom(uint32_t seed) : state_(seed) {}
+  float operator()() {
+    state_ = state_ * 1664525u + 1013904223u;
+    return static_cast<float>(state_ >> 8) / static_cast<float>(1u << 24);
+  }
+
+ private:
+  uint32_t state_;
 };
 
 glm::vec3 hueToRgb(float h) {
@@ -263,26 +285,47 @@ Scene bokeh() {
   Scene scene;
   scene.name = "builtin:bokeh";
   SceneBuilder b(scene);
-  uint32_t state = 12345u;
-  auto random = [&]() {  // a fixed LCG: the same scene every run
-    state = state * 1664525u + 1013904223u;
-    return static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
-  };
+  FixedRandom random(12345u);
   for (int i = 0; i < 60; ++i) {
     const float z = -3.0f - 9.0f * random();
     const float spread = 0.36f * -z;  // stay inside the 50 mm field of view
     const glm::vec3 center((random() * 2.0f - 1.0f) * spread, (random() * 2.0f - 1.0f) * spread, z);
-    Material m;
-    m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    m.emissive = 4.0f * (0.25f + 0.75f * hueToRgb(random()));
-    scene.materials.push_back(m);
     b.box(center, glm::vec3(0.03f * (0.6f - 0.1f * z)),
-          static_cast<int>(scene.materials.size()) - 1);
+          b.emitter(4.0f * (0.25f + 0.75f * hueToRgb(random()))));
   }
   scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
                              .target = {0.0, 0.0, -1.0},
                              .up = {0.0, 1.0, 0.0},
                              .focusDistanceM = 1.0};
+  scene.computeBounds();
+  return scene;
+}
+
+// Night lights behind a portrait: small bright emitters 6 to 10 m away, before a dim lit wall
+// at 12 m and behind a grey block in focus at 1.5 m, seen through an 85 mm lens. Each light is
+// a few pixels among dim ones, so its bokeh shows whether a splat keeps a highlight's own disc
+// where its neighbours are merged (the wall's), and a bladed aperture's shape on each.
+Scene lights() {
+  Scene scene;
+  scene.name = "builtin:lights";
+  scene.images.push_back(checkerImage(256, 24));
+  SceneBuilder b(scene);
+  b.quad({0.0f, 0.0f, -12.0f}, {3.0f, 0.0f, 0.0f}, {0.0f, 3.0f, 0.0f}, {0, 0, 1},
+         b.material(glm::vec3(0.06f), 0));
+  b.box({-0.08f, -0.05f, -1.5f}, {0.07f, 0.16f, 0.07f}, b.material(glm::vec3(0.5f)), 0.5f);
+  FixedRandom random(2024u);
+  for (int i = 0; i < 40; ++i) {
+    const float z = -6.0f - 4.0f * random();
+    const float spread = 0.2f * -z;  // inside the 85 mm field of view
+    const glm::vec3 center((random() * 2.0f - 1.0f) * spread, (random() * 2.0f - 1.0f) * spread, z);
+    b.box(center, glm::vec3(0.004f * -z), b.emitter(12.0f * (0.3f + 0.7f * hueToRgb(random()))));
+  }
+  b.directionalLight({0.2f, -0.3f, -1.0f}, glm::vec3(1.0f));
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .yfovRad = 2.0 * std::atan(18.0 / 85.0),  // 85 mm, 36 mm square
+                             .focusDistanceM = 1.5};
   scene.computeBounds();
   return scene;
 }
@@ -296,8 +339,8 @@ Scene empty() {
 
 const std::map<std::string, std::function<Scene()>>& builtins() {
   static const std::map<std::string, std::function<Scene()>> table = {
-      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty}, {"fence", fence},
-      {"glass", glass}, {"foreground", foreground}, {"plant", plant}};
+      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty},   {"fence", fence},
+      {"glass", glass}, {"foreground", foreground}, {"lights", lights}, {"plant", plant}};
   return table;
 }
 

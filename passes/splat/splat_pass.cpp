@@ -28,7 +28,9 @@ class SplatPass : public Pass {
         nearLayer_(p.getString("near_field") == "layer"),
         focusLayer_(nearLayer_ && p.getString("in_focus") == "layer"),
         pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
-                 p.getInt("detail")),
+                 p.getInt("detail"),
+                 {.contrast = float(p.getFloat("merge_contrast")),
+                  .unmergedPx = float(p.getFloat("unmerged_px"))}),
         flatBackground_(p.getBool("flat_background")),
         limitReach_(p.getString("behind_reach") == "receiver") {}
 
@@ -97,6 +99,7 @@ class SplatPass : public Pass {
     pyramid_.splat(
         ctx, list.count, list.maxCoc, nearLayer_, [&](GLuint gather) { flat_.bind(gather); },
         [&](GLuint program, int level) { bindReceivers(program, level); });
+    ctx.report("unmerged", pyramid_.unmerged());
     pyramid_.addInto(ctx, ctx.resource("accum").id(), false,
                      limitingReach_ ? receivers_.pixels() : 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), true);
@@ -202,6 +205,23 @@ PassType makeSplatPassType() {
                       .max = 4.0,
                       .doc = "with spread pyramid, how many levels finer than its merge level a "
                              "merged sprite is drawn (sprites up to sprite_px · 2^detail texels)"},
+                     {.name = "merge_contrast",
+                      .type = ParamType::Float,
+                      .defaultValue = 2.0,
+                      .min = 0.0,
+                      .max = 1e6,
+                      .doc = "with spread pyramid, a source brighter than this times its "
+                             "block's mean luminance (a highlight among dim neighbours) is not "
+                             "merged but drawn on its own, where it is (splat.unmerged); 0: "
+                             "every source merges"},
+                     {.name = "unmerged_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 32.0,
+                      .min = 2.0,
+                      .max = 252.0,
+                      .doc = "with spread pyramid, the widest a source that is not merged is "
+                             "drawn: at full resolution up to this CoC, on the first coarser "
+                             "level where it fits beyond (at most this² fragments a source)"},
                      {.name = "flat_background",
                       .type = ParamType::Bool,
                       .defaultValue = true,

@@ -14,8 +14,9 @@ constexpr int kSourceKinds = 3;
 constexpr int kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
 constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
-constexpr size_t kCellBytes = 32;      // cellOffset in shaders/splat/pyramid.glsl
-constexpr size_t kPsfSpreadBytes = 4;  // shaders/splat/psf_spread.comp
+constexpr size_t kCellBytes = 40;       // cellOffset in shaders/splat/pyramid.glsl
+constexpr size_t kPsfSpreadBytes = 4;   // shaders/splat/psf_spread.comp
+constexpr size_t kBlockStatsBytes = 8;  // shaders/splat/coarse_source.glsl
 
 }  // namespace
 
@@ -46,11 +47,16 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
   atlas_ = {x, rowHeight_};
   if (levels == 1) {
     cells_.reset();
+    blockStats_.reset();
+    unmerged_.reset();
+    unmergedCapacity_ = 0;
     sums_.reset();
     psfSpread_.reset();
     return;
   }
   cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
+  if (apart_.any())
+    blockStats_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kBlockStatsBytes);
   psfSpread_ = createBuffer(kPsfSpreadBytes);
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
   if (drawnLevels() > 1)
@@ -68,8 +74,9 @@ float SpritePyramid::widestTexels(int level, float largestCoc) const {
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
   const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
-  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + sums) +
-         kPsfSpreadBytes;
+  const size_t stats = apart_.any() ? kBlockStatsBytes * kSourceKinds : 0;
+  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + stats + sums) +
+         kPsfSpreadBytes + unmergedCapacity_;
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -82,11 +89,13 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_rowHeight"), rowHeight_);
   glProgramUniform1i(program, uniformLocation(program, "u_atlasWidth"), atlas_.x);
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
+  glProgramUniform1f(program, uniformLocation(program, "u_unmergedPx"), apart_.unmergedPx);
 }
 
 void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
                           const std::function<void(GLuint)>& setUpGather,
                           const std::function<void(GLuint, int)>& setUpDraw) {
+  unmergedCount_ = 0;
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
@@ -95,36 +104,70 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   measurePsfSpread(ctx);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
+  if (apart_.any()) {
+    glGetNamedBufferSubData(unmerged_.id(), 0, 4, &unmergedCount_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged_.id());
+  }
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
-  const int farKinds = nearLayer ? kKindNear : kSourceKinds;
-  for (int level = 1; level < levels_; ++level) {
-    // Drawn on the image itself, both far rows are the same target: one draw.
-    if (behindApart_ && level - detail_ > 0) {
-      splatLevel(ctx, level, largestCoc, kRowBehind, 0, 1, setUpDraw);
-      splatLevel(ctx, level, largestCoc, kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront,
-                 setUpDraw);
-    } else {
-      splatLevel(ctx, level, largestCoc, kRowFar, 0, farKinds, setUpDraw);
-    }
-    if (nearLayer) splatLevel(ctx, level, largestCoc, kRowNear, kKindNear, 1, setUpDraw);
-  }
+  for (int level = 1; level < levels_; ++level)
+    forEachRow(nearLayer, std::max(level - detail_, 0), [&](int row, int firstKind, int kinds) {
+      splatLevel(ctx, level, largestCoc, row, firstKind, kinds, setUpDraw);
+    });
+  if (unmergedCount_ > 0)
+    for (int drawn = 0; drawn < drawnLevels(); ++drawn)
+      forEachRow(nearLayer, drawn, [&](int row, int firstKind, int kinds) {
+        splatUnmerged(ctx, drawn, largestCoc, row, firstKind, kinds, setUpDraw);
+      });
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
+}
+
+void SpritePyramid::forEachRow(bool nearLayer, int drawn,
+                               const std::function<void(int, int, int)>& draw) const {
+  const int farKinds = nearLayer ? kKindNear : kSourceKinds;
+  // Drawn on the image itself, both far rows are the same target: one draw.
+  if (behindApart_ && drawn > 0) {
+    draw(kRowBehind, 0, 1);
+    draw(kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront);
+  } else {
+    draw(kRowFar, 0, farKinds);
+  }
+  if (nearLayer) draw(kRowNear, kKindNear, 1);
 }
 
 void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
                                   const std::function<void(GLuint)>& setUp) {
   const float zero = 0.0f;
   glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
-  const GLuint program = ctx.program({"splat/gather_sources.comp"});
-  setLayout(program);
-  setUp(program);
-  glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
-  glUseProgram(program);
-  glDispatchCompute((splatCount + 63) / 64, 1, 1);
+  auto dispatch = [&](GLuint program) {
+    setLayout(program);
+    setUp(program);
+    glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
+    glUseProgram(program);
+    glDispatchCompute((splatCount + 63) / 64, 1, 1);
+  };
+  if (apart_.any()) {
+    // Room for every splat of the list; the count first, then the indices.
+    const size_t needed = 16 + 4 * size_t(splatCount);
+    if (needed > unmergedCapacity_) {
+      unmerged_ = createBuffer(needed);
+      unmergedCapacity_ = needed;
+    }
+    glClearNamedBufferSubData(unmerged_.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT, &zero);
+    glClearNamedBufferData(blockStats_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, blockStats_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged_.id());
+    dispatch(ctx.program({"splat/block_stats.comp"}));
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
+  const GLuint program =
+      ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
+  glProgramUniform1f(program, uniformLocation(program, "u_mergeContrast"), apart_.contrast);
+  dispatch(program);
 }
 
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
@@ -138,8 +181,39 @@ void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
 void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row,
                                int firstKind, int kinds,
                                const std::function<void(GLuint, int)>& setUpDraw) const {
+  const glm::ivec2 cells = levelSize_[level];
+  drawSprites(
+      ctx, std::max(level - detail_, 0), row, widestTexels(level, largestCoc),
+      cells.x * cells.y * kinds, "",
+      [&](GLuint program) {
+        glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
+        glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
+      },
+      setUpDraw);
+}
+
+void SpritePyramid::splatUnmerged(PassContext& ctx, int drawn, float largestCoc, int row,
+                                  int firstKind, int kinds,
+                                  const std::function<void(GLuint, int)>& setUpDraw) const {
+  // A level holds sources up to unmergedPx texels wide, the coarsest drawn any.
+  const float scale = float(1 << drawn);
+  const float widest = drawn == drawnLevels() - 1 ? largestCoc / scale
+                                                  : std::min(largestCoc / scale, apart_.unmergedPx);
+  drawSprites(
+      ctx, drawn, row, widest, GLsizei(unmergedCount_), "#define UNMERGED\n",
+      [&](GLuint program) {
+        glProgramUniform1i(program, uniformLocation(program, "u_drawnLevel"), drawn);
+        glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
+        glProgramUniform1i(program, uniformLocation(program, "u_kinds"), kinds);
+      },
+      setUpDraw);
+}
+
+void SpritePyramid::drawSprites(PassContext& ctx, int drawn, int row, float widestTexels,
+                                GLsizei sprites, const std::string& defines,
+                                const std::function<void(GLuint)>& setUp,
+                                const std::function<void(GLuint, int)>& setUpDraw) const {
   // Drawn on level 0 the sprites go straight into the image's sums.
-  const int drawn = std::max(level - detail_, 0);
   const glm::ivec2 size = levelSize_[drawn];
   const glm::ivec2 origin =
       drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
@@ -149,20 +223,18 @@ void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, in
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
-  const SpriteDraw draw = spriteDrawFor(widestTexels(level, largestCoc));
+  const SpriteDraw draw = spriteDrawFor(widestTexels);
   const GLuint program = ctx.program(
       {"splat/level_sprite.vert", "splat/sprite.frag"},
-      (row == kRowNear ? "#define LAYER_NEAR\n" : "#define LAYER_FAR\n") + draw.define());
+      (row == kRowNear ? "#define LAYER_NEAR\n" : "#define LAYER_FAR\n") + defines + draw.define());
   setLayout(program);
-  glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
-  glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
+  setUp(program);
   glProgramUniform2f(program, uniformLocation(program, "u_viewport"), float(size.x), float(size.y));
   glProgramUniform2f(program, uniformLocation(program, "u_regionOrigin"), float(origin.x),
                      float(origin.y));
   setUpDraw(program, drawn);
   glUseProgram(program);
-  const glm::ivec2 cells = levelSize_[level];
-  draw.draw(cells.x * cells.y * kinds);
+  draw.draw(sprites);
 }
 
 void SpritePyramid::addInto(PassContext& ctx, GLuint target, bool nearRow, GLuint receivers) const {

@@ -8,6 +8,11 @@
 // weighs one, and narrowed by the blur of those texels and of the upsampling so it spreads as
 // far as the exact sprite; the levels are added into the image upsampled. A source pixel of level L
 // costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
+// A merged sprite stands where its block's light is, as wide as the light's CoC, and drawn on
+// the image it spreads over the box the light fills. A source much brighter than its block's
+// mean (a highlight among dim neighbours) is kept apart and drawn unmerged at its own position,
+// on the first level where it is at most `unmergedPx` texels wide: at most unmergedPx²
+// fragments, whatever the CoC.
 #include <algorithm>
 #include <functional>
 #include <glm/glm.hpp>
@@ -17,11 +22,21 @@
 
 namespace dof {
 
+// Which coarse sources stay out of their block's merged sprite (gather_sources.comp).
+struct KeepApart {
+  // A source brighter than this times its block's mean luminance; 0: none.
+  float contrast = 0.0f;
+  // The widest a source kept apart is drawn, texels of the level it is drawn on.
+  float unmergedPx = 32.0f;
+  bool any() const { return contrast > 0.0f; }
+};
+
 class SpritePyramid {
  public:
   // `spriteLimitPx`: the widest CoC splatted unmerged, pixels; 0 splats every sprite exactly (one
   // level). `detail`: how many levels finer than its merge level a merged sprite is drawn.
-  SpritePyramid(float spriteLimitPx, int detail) : limit_(spriteLimitPx), detail_(detail) {}
+  SpritePyramid(float spriteLimitPx, int detail, KeepApart apart = {})
+      : limit_(spriteLimitPx), detail_(detail), apart_(apart) {}
 
   // Levels (level 0, the image, included) that splats up to `largestCoc` need on `image`.
   int levelsFor(float largestCoc, glm::ivec2 image) const;
@@ -31,8 +46,9 @@ class SpritePyramid {
   void prepare(glm::ivec2 image, int levels, bool splitBehind);
   // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
   void setLayout(GLuint program) const;
-  // Merges the coarse splats of the list (`splatCount` long) into their cells, then splats the
-  // cells level by level into the sums (far row, its splats behind the focus plane in a row of
+  // Merges the coarse splats of the list (`splatCount` long) into their cells (keeping apart
+  // those their block does not stand for), then splats the cells and the sources kept apart
+  // level by level into the sums (far row, its splats behind the focus plane in a row of
   // their own where split; near row where `nearLayer`, else all in the far rows). `setUpGather`
   // sets what else the gather's program reads (which splats it leaves out). `largestCoc`: the
   // list's, which bounds the merged sprites' sizes. `setUpDraw` sets what else a level's sprite
@@ -49,6 +65,8 @@ class SpritePyramid {
   // up to `largestCoc`: each level holds CoCs up to the limit · 2^level, the coarsest any.
   float widestTexels(int level, float largestCoc) const;
   int levels() const { return levels_; }
+  // The sources the last splat kept apart from their blocks.
+  uint32_t unmerged() const { return unmergedCount_; }
   // Levels that sprites are drawn on (level 0 included), and the size of one in texels.
   int drawnLevels() const { return std::max(levels_ - detail_, 1); }
   glm::ivec2 levelSize(int level) const { return levelSize_[size_t(level)]; }
@@ -64,9 +82,21 @@ class SpritePyramid {
   void measurePsfSpread(PassContext& ctx) const;
   void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind, int kinds,
                   const std::function<void(GLuint, int)>& setUpDraw) const;
+  // The sources kept apart that are drawn on level `drawn`, of `kinds` kinds from `firstKind`.
+  void splatUnmerged(PassContext& ctx, int drawn, float largestCoc, int row, int firstKind,
+                     int kinds, const std::function<void(GLuint, int)>& setUpDraw) const;
+  // Draws `sprites` sprites of up to `widestTexels` with level_sprite.vert (and `defines`) into
+  // `row`'s region of level `drawn` (the image where 0), viewport and scissor on it; `setUp`
+  // sets the program's own uniforms.
+  void drawSprites(PassContext& ctx, int drawn, int row, float widestTexels, GLsizei sprites,
+                   const std::string& defines, const std::function<void(GLuint)>& setUp,
+                   const std::function<void(GLuint, int)>& setUpDraw) const;
+  // Calls `draw(row, firstKind, kinds)` for each row of sums drawn on level `drawn` takes.
+  void forEachRow(bool nearLayer, int drawn, const std::function<void(int, int, int)>& draw) const;
 
   float limit_;
   int detail_;
+  KeepApart apart_;
   int levels_ = 1;
   glm::ivec2 image_{0, 0};
   glm::ivec2 atlas_{0, 0};
@@ -77,6 +107,10 @@ class SpritePyramid {
   std::vector<glm::ivec2> levelSize_;
   GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas
   GlBuffer psfSpread_;
+  GlBuffer blockStats_;  // per cell: Σ weight, Σ luminance × weight (block_stats.comp)
+  GlBuffer unmerged_;    // the sources kept apart: a count, then splat indices
+  size_t unmergedCapacity_ = 0;
+  uint32_t unmergedCount_ = 0;
   GlTexture sums_;
 };
 

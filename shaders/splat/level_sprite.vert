@@ -4,9 +4,18 @@
 // (drawn narrower by the level's blur), its mean colour and summed weight. Drawn with the
 // viewport and scissor on that level's region of the sum atlas (or on the image), so the sprite
 // is clipped to the level. Its centre, the mean of its sources', lies in its own cell, inside
-// the level (a point there is not dropped).
+// the level (a point there is not dropped). With UNMERGED, one sprite a source kept apart from
+// its block, drawn where it is drawn on u_drawnLevel and of the kinds u_firstKind on, u_kinds
+// of them: its own pixel's centre, CoC, colour and weight.
 #include "splat/pyramid.glsl"
 #include "splat/sprite_quad.glsl"
+#ifdef UNMERGED
+#include "include/splat_list.glsl"
+#include "splat/flat_background.glsl"
+#include "splat/coarse_source.glsl"
+uniform int u_drawnLevel;
+uniform int u_kinds;
+#endif
 
 layout(std430, binding = 2) readonly buffer Cells { float cells[]; };  // gather_sources.comp
 uniform int u_level;
@@ -26,6 +35,23 @@ float drawnDiameter(float coc, int drawn) {
   return sqrt(max(coc * coc - added / psfVariance, 1.0));
 }
 
+#ifdef UNMERGED
+void main() {
+  CoarseSource c;
+  coarseSource(splats[unmerged[spriteIndex()]], c);
+  int drawn = unmergedLevel(c.absCoc, c.level);
+  if (drawn != u_drawnLevel || c.kind < u_firstKind || c.kind >= u_firstKind + u_kinds) {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // drawn by another draw
+    return;
+  }
+  float scale = 1.0 / float(1 << drawn);
+  v_colorWeight = c.colorWeight;
+  v_mirror = c.kind == kKindBehind ? 0.0 : 1.0;
+  float coc = c.absCoc * scale;
+  // At its own diameter: a highlight's rim is what it is kept apart for.
+  emitSprite((vec2(c.pixel) + 0.5) * scale, coc, vec2(u_levelSize[drawn]));
+}
+#else
 void main() {
   ivec2 size = u_levelSize[u_level];
   int cellCount = size.x * size.y;
@@ -43,7 +69,18 @@ void main() {
   float scale = 1.0 / float(1 << drawn);
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
   v_mirror = kind == kKindBehind ? 0.0 : 1.0;
-  float coc = m.z / cw.a * scale;
-  emitSprite(m.xy / cw.a * scale, drawnDiameter(coc, drawn), vec2(u_levelSize[drawn]));
+  float placing = cells[at + 7u];
+  float coc = m.z / placing * scale;
+  vec2 center = m.xy / placing;
+  // Drawn on the image its sources fill a box, as wide along each axis as their light spreads
+  // (a variance of (n² − 1) / 12 over n pixels), that no texel blurs for them; on a coarser
+  // level the texel and the upsampling spread it instead.
+  vec2 footprint = vec2(1.0);
+  if (drawn == 0) {
+    vec2 variance = vec2(cells[at + 8u], cells[at + 9u]) / placing - center * center;
+    footprint = sqrt(12.0 * max(variance, vec2(0.0)) + 1.0);
+  }
+  emitSprite(center * scale, drawnDiameter(coc, drawn), vec2(u_levelSize[drawn]), footprint);
   v_coc = coc;
 }
+#endif

@@ -12,6 +12,7 @@ uniform ivec2 u_levelSize[kMaxLevels];
 uniform int u_rowHeight;
 uniform int u_atlasWidth;
 uniform int u_detail;
+uniform float u_unmergedPx;  // the widest an unmerged source's sprite is drawn, texels
 
 // Source kinds: behind the focus plane; in front but hidden (far sum, point-reflected); the
 // near field (a pixel's nearest node in front of the focus plane).
@@ -26,11 +27,20 @@ int pyramidLevel(float absCoc) {
 
 int drawLevel(int mergeLevel) { return max(mergeLevel - u_detail, 0); }
 
+// The level a source kept apart from its block is drawn on, unmerged: the first where its CoC
+// is at most u_unmergedPx texels, never coarser than its block's sprite would be drawn.
+int unmergedLevel(float absCoc, int mergeLevel) {
+  int level = absCoc <= u_unmergedPx ? 0 : int(ceil(log2(absCoc / u_unmergedPx)));
+  return min(level, drawLevel(mergeLevel));
+}
+
 ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_rowHeight); }
 
-// Where a cell of the merged sources starts: eight floats a cell (weight-summed colour and
-// weight, position and |CoC|), cells row by row of the source atlas.
-uint cellOffset(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x) * 8u; }
+// Where a cell of the merged sources starts: ten floats a cell (weight-summed colour and
+// weight; position and |CoC| summed by light, the light that placed them, x² and y² summed by
+// light), cells row by row of the source atlas.
+uint cellIndex(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x); }
+uint cellOffset(ivec2 texel) { return cellIndex(texel) * 10u; }
 
 // The narrowest CoC of the sprites drawn on `drawnLevel`: they merged u_detail levels coarser,
 // from CoCs wider than this.

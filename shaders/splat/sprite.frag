@@ -1,13 +1,16 @@
 #version 450 core
 // splat: each pixel gets the PSF integrated over its own square, from the PSF's summed-area
 // table. The integrals of neighbouring pixels share corners exactly, so a sprite's weights sum
-// to the PSF's whole integral, one, for any sub-pixel size and position.
+// to the PSF's whole integral, one, for any sub-pixel size and position. A merged sprite whose
+// sources fill a box wider than a texel (v_footprint) takes the PSF's mean over that box about
+// the pixel: the sum of its sources' own sprites where they fill it evenly.
 flat in vec4 v_colorWeight;
 flat in vec2 v_origin;
 flat in float v_size;
 flat in float v_coc;
 flat in float v_mirror;
 flat in int v_fold;
+flat in vec2 v_footprint;
 
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
 uniform vec2 u_viewport;      // the image, or the pyramid level drawn, in its texels
@@ -27,12 +30,15 @@ vec4 sat(vec2 uv) {
   return texture(u_psfSat, (clamp(uv, 0.0, 1.0) * n + 0.5) / (n + 1.0));
 }
 
-// The PSF integrated over the pixel square [lo, hi] (pixels), by its four corners.
+// The PSF integrated over the pixel square [lo, hi] (pixels), by its four corners; with a
+// footprint, its mean over the square widened to the footprint, times the pixel's area.
 vec4 integral(vec2 lo, vec2 hi) {
-  vec2 a = (lo - v_origin) / v_size, b = (hi - v_origin) / v_size;
+  vec2 past = 0.5 * (v_footprint - 1.0);
+  vec2 a = (lo - past - v_origin) / v_size, b = (hi + past - v_origin) / v_size;
   // Mirrored, the square [a, b] maps to [1 − b, 1 − a]; the four-corner sum has the same signs
   // at the same corners, so one formula serves both.
-  return sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a);
+  return (sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a)) /
+         (v_footprint.x * v_footprint.y);
 }
 
 // The near field's coverage must reach one over a foreground that runs past the image's edge,
@@ -52,7 +58,10 @@ vec4 foldedIntegral(vec2 pixel) {
       if (i == 2) { lo.x = 2.0 * u_viewport.x - pixel.x - 1.0; hi.x = 2.0 * u_viewport.x - pixel.x; }
       if (j == 1) { lo.y = -pixel.y - 1.0; hi.y = -pixel.y; }
       if (j == 2) { lo.y = 2.0 * u_viewport.y - pixel.y - 1.0; hi.y = 2.0 * u_viewport.y - pixel.y; }
-      if (any(greaterThanEqual(lo, v_origin + v_size)) || any(lessThanEqual(hi, v_origin))) continue;
+      vec2 past = 0.5 * (v_footprint - 1.0);
+      if (any(greaterThanEqual(lo - past, v_origin + v_size)) ||
+          any(lessThanEqual(hi + past, v_origin)))
+        continue;
       w += integral(lo, hi);
     }
   return w;

@@ -9,6 +9,7 @@ flat out float v_coc;     // the splat's CoC there, which says its depth (a merg
                           // narrower: level_sprite.vert)
 flat out float v_mirror;  // 1 in front of the focus plane: the bokeh is point-reflected
 flat out int v_fold;      // the level's edges the sprite crosses: 1 left, 2 right, 4 bottom, 8 top
+flat out vec2 v_footprint;  // the sides of the box its sources fill, texels (one source: 1)
 
 #ifdef SPRITE_POINTS
 const int kSpriteVertices = 1;
@@ -19,13 +20,17 @@ const int kSpriteVertices = 6;
 // Which sprite this vertex is of.
 int spriteIndex() { return gl_VertexID / kSpriteVertices; }
 
-// Sets v_origin, v_size, v_coc, v_fold and gl_Position (and gl_PointSize) for the square of side
-// `size` at `center` on a target `extent` texels large.
-void emitSprite(vec2 center, float size, vec2 extent) {
+// Sets v_origin, v_size, v_coc, v_fold, v_footprint and gl_Position (and gl_PointSize) for the
+// square of side `size` at `center` on a target `extent` texels large, its sources filling a box
+// `footprint` texels wide along each axis about its centre (the square reaches half of that
+// further).
+void emitSprite(vec2 center, float size, vec2 extent, vec2 footprint) {
   v_origin = center - 0.5 * size;
   v_size = size;
   v_coc = size;
-  vec2 lo = floor(v_origin), hi = ceil(v_origin + size);  // the texels it touches
+  v_footprint = footprint;
+  vec2 past = 0.5 * (footprint - 1.0);
+  vec2 lo = floor(v_origin - past), hi = ceil(v_origin + size + past);  // the texels it touches
 #ifdef SPRITE_POINTS
   // A point's square about the box's centre, as wide as its wider side: it covers the box's
   // texels (the narrower side's one more row, where the PSF gives nothing, or not: its centres
@@ -46,6 +51,8 @@ void emitSprite(vec2 center, float size, vec2 extent) {
   vec2 c = vec2((corner & 1) != 0 ? hi.x : lo.x, (corner & 2) != 0 ? hi.y : lo.y);
   gl_Position = vec4(c / extent * 2.0 - 1.0, 0.0, 1.0);
 #endif
-  v_fold = (v_origin.x < 0.0 ? 1 : 0) | (v_origin.x + size > extent.x ? 2 : 0) |
-           (v_origin.y < 0.0 ? 4 : 0) | (v_origin.y + size > extent.y ? 8 : 0);
+  v_fold = (lo.x < 0.0 ? 1 : 0) | (hi.x > extent.x ? 2 : 0) | (lo.y < 0.0 ? 4 : 0) |
+           (hi.y > extent.y ? 8 : 0);
 }
+
+void emitSprite(vec2 center, float size, vec2 extent) { emitSprite(center, size, extent, vec2(1.0)); }

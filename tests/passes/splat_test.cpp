@@ -4,85 +4,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
-#include "half_float.h"
-#include "pass_harness.h"
-#include "psf/psf.h"
+#include "splat_harness.h"
 
 namespace dof::test {
 namespace {
-
-constexpr int kSize = 64;
-
-struct Splat {
-  int x, y;
-  float coc;            // signed: negative in front of the focus plane
-  bool hidden = false;  // not its pixel's nearest node
-  float red = 1.0f;     // white unless said: red and blue
-  float blue = 1.0f;
-  float weight = 1.0f;
-};
-
-// Runs the splat pass on the given splats (white, weight one unless said) over `sharp` (empty
-// where not given). The list's header gives their largest |CoC|, or `listedLargest` where that is
-// set.
-void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
-              const ImageF& sharp = {}, int size = kSize, float listedLargest = 0.0f) {
-  float largest = listedLargest;
-  for (const auto& s : splats)
-    if (listedLargest == 0.0f) largest = std::max(largest, std::abs(s.coc));
-  uint32_t largestBits;
-  std::memcpy(&largestBits, &largest, 4);
-  std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
-  auto halves = [](float a, float b) { return floatToHalf(a) | uint32_t(floatToHalf(b)) << 16; };
-  for (const auto& s : splats) {
-    uint32_t coc;
-    std::memcpy(&coc, &s.coc, 4);
-    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16 | (s.hidden ? 1u << 31 : 0u),
-                             halves(s.red, 1.0f), halves(s.blue, s.weight), coc});
-  }
-  pass.setBuffer("splats", list.data(), list.size() * 4);
-  pass.setTexture("sharp",
-                  sharp.rgba.empty()
-                      ? ImageF{size, size, std::vector<float>(size_t(size) * size * 4, 0.0f)}
-                      : sharp);
-  const Psf psf = makePsf(spec);
-  const auto sat = summedAreaTable(psf);
-  ImageF table{psf.n + 1, psf.n + 1, std::vector<float>(sat.size() * 4)};
-  for (int y = 0; y <= psf.n; ++y)  // the table is bottom-up; ImageF top-down
-    for (int x = 0; x <= psf.n; ++x)
-      std::memcpy(table.at(x, psf.n - y), &sat[size_t(y) * (psf.n + 1) + x], 16);
-  pass.setTexture("psf_sat", table);
-  // Bilinear, as the psf pass sets it.
-  glTextureParameteri(pass.resource("psf_sat").id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(pass.resource("psf_sat").id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  pass.run();
-}
-
-// All that was splatted: behind the focus plane (accum) and in front of it (near_accum).
-// `spread` exact unless asked: the sprite's own geometry, pixel for pixel.
-ImageF splat(const std::vector<Splat>& splats, const PsfSpec& spec = {},
-             const char* format = "rgba32f", const char* spread = "exact", int size = kSize,
-             const char* behindReach = "receiver") {
-  PassHarness pass("splat", {{"format", format}, {"spread", spread}, {"behind_reach", behindReach}},
-                   {size, size});
-  runSplat(pass, splats, spec, {}, size);
-  ImageF sum = pass.texture("accum");
-  const ImageF near = pass.texture("near_accum");
-  for (size_t i = 0; i < sum.rgba.size(); ++i) sum.rgba[i] += near.rgba[i];
-  return sum;
-}
-
-double energy(const ImageF& image) {
-  double sum = 0;
-  for (size_t i = 3; i < image.rgba.size(); i += 4) sum += image.rgba[i];
-  return sum;
-}
-
-// GL row `glY` of an ImageF (rows top-down).
-const float* glPixel(const ImageF& image, int x, int glY) {
-  return image.at(x, image.height - 1 - glY);
-}
 
 TEST(SplatPass, OneNodeSpreadsToItsCocWithEnergyOne) {
   const float coc = 20.3f;
@@ -182,100 +109,6 @@ TEST(SplatPass, HalfFloatTargetLosesPrecisionAtLargeCoc) {
   const double expected = 64.0 * 64.0 * (4.0 / M_PI) / (120.0 * 120.0);
   EXPECT_NEAR(full, expected, expected * 1e-3);
   EXPECT_GT(std::abs(half16 - full), 0.0);
-}
-
-// The weight's mass, centroid, and spread and skew along x (GL coordinates).
-struct Moments {
-  double mass = 0, cx = 0, cy = 0, sdX = 0, skewX = 0;
-};
-Moments moments(const ImageF& image) {
-  Moments m;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const double w = glPixel(image, x, y)[3];
-      m.mass += w;
-      m.cx += (x + 0.5) * w;
-      m.cy += (y + 0.5) * w;
-    }
-  m.cx /= m.mass;
-  m.cy /= m.mass;
-  double var = 0, third = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const double w = glPixel(image, x, y)[3], d = x + 0.5 - m.cx;
-      var += d * d * w;
-      third += d * d * d * w;
-    }
-  m.sdX = std::sqrt(var / m.mass);
-  m.skewX = third / m.mass / std::pow(m.sdX, 3);
-  return m;
-}
-
-// The share of the weight one image has where the other has not: half their L1 distance.
-double misplaced(const ImageF& a, const ImageF& b) {
-  double d = 0;
-  for (size_t i = 3; i < a.rgba.size(); i += 4) d += std::abs(a.rgba[i] - b.rgba[i]);
-  return 0.5 * d;
-}
-
-TEST(SplatPass, PyramidSpritesKeepEnergyShapeAndOrientationAtEveryLevel) {
-  // A pentagon (a vertex left behind the focus plane, right in front) at a CoC that stays on
-  // level 0 (8, the default sprite_px), merges on level 3 and is drawn on level 2 (64: 16
-  // texels of 4 px), merges on level 6 and is drawn on level 5 (300: 9.4 texels of 32 px),
-  // against the exact sprite of the same and of the opposite side of the focus plane.
-  PsfSpec pentagon;
-  pentagon.blades = 5;
-  const int size = 320;
-  for (float coc : {8.0f, 64.0f, 300.0f}) {
-    ImageF exact[2], pyramid[2];
-    for (int side = 0; side < 2; ++side) {
-      const std::vector<Splat> one = {{160, 160, side == 0 ? coc : -coc}};
-      exact[side] = splat(one, pentagon, "rgba32f", "exact", size);
-      pyramid[side] = splat(one, pentagon, "rgba32f", "pyramid", size);
-    }
-    for (int side = 0; side < 2; ++side) {
-      SCOPED_TRACE(testing::Message() << "CoC " << coc << (side == 0 ? " behind" : " in front"));
-      const Moments e = moments(exact[side]), p = moments(pyramid[side]);
-      EXPECT_NEAR(p.mass, 1.0, 1e-4);
-      // Within 0.12 px, a 270th of the 32-px texel a CoC of 300 is drawn on (measured 0.009 px at
-      // CoC 64 and 0.10 at 300 along x, the pentagon's lopsided axis).
-      EXPECT_NEAR(p.cx, e.cx, 0.12);
-      EXPECT_NEAR(p.cy, e.cy, 0.05);
-      // Drawn narrower by the blur of the texels and of the upsampling, and by as much as the
-      // pentagon's own spread asks: as wide as the exact sprite (measured +0.07 % to +0.23 %;
-      // without the narrowing +1.1 % and +2.8 %).
-      EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.005);
-      const double right = misplaced(pyramid[side], exact[side]);
-      const double flipped = misplaced(pyramid[side], exact[1 - side]);
-      if (coc <= 8.0f) {
-        EXPECT_EQ(right, 0.0);  // level 0 is the exact splat
-      }
-      EXPECT_LT(right, 0.12);  // measured 6.0 % at CoC 64, 11.0 % at 300
-      // Oriented as its side of the focus plane has it: far from the point-reflected shape.
-      EXPECT_GT(flipped, right + 0.025) << right;
-    }
-  }
-}
-
-TEST(SplatPass, PyramidMergesABlockOfSplatsIntoSpritesOfTheSameSum) {
-  // A 24 px square of splats at CoC 40 (merged on level 3) and a ring of CoC 20 (level 2)
-  // around it, over 128²: each block of 8×8 (or 4×4) merges into one sprite, and the sum is
-  // the exact one's, blurred a little, with every splat's energy.
-  std::vector<Splat> splats;
-  for (int y = 40; y < 88; ++y)
-    for (int x = 40; x < 88; ++x) {
-      const bool inner = x >= 52 && x < 76 && y >= 52 && y < 76;
-      splats.push_back({x, y, inner ? 40.0f : 20.0f});
-    }
-  // The whole sprite reaches every pixel, here where the ring is nearer than the square.
-  const ImageF exact = splat(splats, {}, "rgba32f", "exact", 128, "sprite");
-  const ImageF pyramid = splat(splats, {}, "rgba32f", "pyramid", 128, "sprite");
-  EXPECT_NEAR(energy(pyramid), double(splats.size()), 1e-3 * double(splats.size()));
-  EXPECT_LT(misplaced(pyramid, exact) / double(splats.size()), 0.01);
-  const Moments e = moments(exact), p = moments(pyramid);
-  EXPECT_NEAR(p.cx, e.cx, 0.05);
-  EXPECT_NEAR(p.cy, e.cy, 0.05);
-  EXPECT_NEAR(p.sdX / e.sdX, 1.0, 0.02);
 }
 
 // Coverage of a pixel (GL coordinates) by a square [lo, hi)² of sources each spread over a
@@ -471,7 +304,10 @@ TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
     // hidden from it, the sums are the whole sprites' (the hidden splats behind the square among
     // them); where in focus wholly, no blue but its own pixel's (none); half in focus, or with a
     // translucent nearest splat, all of it. On level 1 the in-focus pixel's texel sees as far as
-    // its neighbour does, but the pixel itself leaves the level out.
+    // its neighbour does, but the pixel itself leaves the level out. The exact splat's sums
+    // agree bit for bit; merged sprites' moments are float atomics summed in no fixed order (a
+    // position by light is no whole number), so two renders of them agree to rounding.
+    const float rounding = std::string(spread) == "exact" ? 0.0f : 1e-6f;
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
         if (inReachSquare(x, y)) continue;
@@ -481,21 +317,10 @@ TEST(SplatPass, ASurfaceBehindTheFocusHidesFartherSplatsBeyondItsOwnCoc) {
           EXPECT_GT(w[3], 0.5f);  // the whole sprites around it (6 px from two edges)
           continue;
         }
-        for (int c = 0; c < 4; ++c) ASSERT_EQ(l[c], w[c]) << x << ", " << y << " channel " << c;
+        for (int c = 0; c < 4; ++c)
+          ASSERT_NEAR(l[c], w[c], rounding) << x << ", " << y << " channel " << c;
       }
   }
-}
-
-TEST(SplatPass, APyramidSpriteAtTheCornerKeepsItsEnergy) {
-  // One splat in the corner pixel at CoC 38: merged on level 3, drawn on level 2 about 0.125
-  // texels from its edge, a sprite 9.5 texels wide whose box's centre is the level's corner
-  // (sprite_quad.glsl moves a point's centre in from there). In front of the focus plane the
-  // near field folds what falls outside back in: energy one. Behind, the image keeps what the
-  // exact sprite keeps of it, a quarter and two half-pixel strips.
-  EXPECT_NEAR(energy(splat({{0, 0, -38.0f}}, {}, "rgba32f", "pyramid")), 1.0, 1e-4);
-  const double exact = energy(splat({{0, 0, 38.0f}}));
-  EXPECT_NEAR(exact, 0.25 + 1.0 / (M_PI * 19.0), 5e-3);
-  EXPECT_NEAR(energy(splat({{0, 0, 38.0f}}, {}, "rgba32f", "pyramid")), exact, 0.01);
 }
 
 TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {

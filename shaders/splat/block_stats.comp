@@ -1,0 +1,22 @@
+#version 450 core
+// splat (pyramid): each coarse splat adds its weight and luminance × weight into its block's
+// cell, so gather_sources.comp can tell the sources that do not agree with their block.
+#extension GL_NV_shader_atomic_float : require
+#include "include/splat_list.glsl"
+#include "splat/pyramid.glsl"
+#include "splat/flat_background.glsl"
+#include "splat/coarse_source.glsl"
+
+layout(local_size_x = 64) in;
+uniform uint u_splatCount;
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= u_splatCount) return;
+  CoarseSource c;
+  if (!coarseSource(splats[i], c)) return;
+  uint at = cellIndex(c.texel) * 2u;
+  float w = c.colorWeight.a;
+  atomicAdd(blockStats[at], w);
+  atomicAdd(blockStats[at + 1u], luminance(c.colorWeight.rgb) * w);
+}

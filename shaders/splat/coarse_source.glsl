@@ -1,0 +1,38 @@
+// A splat too wide for level 0, as the sprite pyramid sees it: the level it merges on, its
+// kind, its cell (source atlas texel), colour and weight. Needs include/splat_list.glsl,
+// splat/pyramid.glsl and splat/flat_background.glsl first.
+struct CoarseSource {
+  int level;
+  int kind;
+  ivec2 pixel;
+  ivec2 texel;
+  vec4 colorWeight;
+  float absCoc;
+};
+
+// False where the splat is drawn exactly at level 0, left out with the flat background, or
+// weighs nothing.
+bool coarseSource(uvec4 s, out CoarseSource c) {
+  float coc = splatCoc(s);
+  c.absCoc = abs(coc);
+  c.level = pyramidLevel(c.absCoc);
+  c.kind = coc >= 0.0 ? kKindBehind : (splatBehind(s) ? kKindHiddenFront : kKindNear);
+  c.pixel = splatPixel(s);
+  c.texel = regionOrigin(c.level, c.kind) + (c.pixel >> c.level);
+  c.colorWeight = splatColorWeight(s);
+  return c.level != 0 && !flatLeftOut(s) && c.colorWeight.a > 0.0;
+}
+
+// What a block's sources agree on: per cell, their summed weight and luminance × weight
+// (block_stats.comp).
+layout(std430, binding = 5) buffer BlockStats { float blockStats[]; };
+
+float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
+
+// The sources kept out of their block's merged sprite, drawn each on its own
+// (gather_sources.comp appends, level_sprite.vert with UNMERGED draws).
+layout(std430, binding = 6) buffer Unmerged {
+  uint unmergedCount;
+  uint unmergedPad[3];
+  uint unmerged[];  // indices into the splat list
+};
