@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "lens/lens.h"
 #include "scene/scene.h"
@@ -45,6 +46,32 @@ TEST(BuiltinScenes, TheFenceBarsBlurPastTheirWidthOverAWallInFocus) {
   const Lens lens = Lens::of(camera, 512);
   EXPECT_NEAR(lens.cocPixels(0.6), 28.0, 0.05);
   EXPECT_LT(lens.cocPixels(4.0), 1e-9);
+}
+
+TEST(BuiltinScenes, TheLightsLieFarBehindAPortraitsFocus) {
+  const Scene scene = makeBuiltinScene("lights");
+  const Camera camera = resolveCamera(nlohmann::json{{"f_number", 1.4}}, scene, {256, 256}, {});
+  EXPECT_NEAR(camera.focalLengthMm, 85.0, 1e-9);  // from the scene's field of view
+  EXPECT_EQ(camera.focusDistanceM, 1.5);
+  const auto [nearest, farthest] = depthRange(scene);
+  EXPECT_NEAR(nearest, 1.5 - 0.035 * (std::cos(0.5) + std::sin(0.5)), 1e-4);  // the block's edge
+  EXPECT_NEAR(farthest, 12.0, 1e-4);                                          // the wall
+  // Every light (an emitter) lies 6 to 10 m away, give or take its own size (4 cm at 10 m).
+  for (const DrawRange& draw : scene.draws) {
+    if (scene.materials[size_t(draw.material)].emissive == glm::vec3(0.0f)) continue;
+    for (uint32_t i = draw.firstIndex; i < draw.firstIndex + draw.indexCount; ++i) {
+      const double z = -double(scene.vertices[scene.indices[i]].position.z);
+      EXPECT_GT(z, 5.98);
+      EXPECT_LT(z, 10.03);
+    }
+  }
+  // 85 mm f/1.4 on 36 mm at 256 px, focused at 1.5 m: A·f/Zf·W/S·|z − Zf|/z =
+  // 0.06071·0.085/1.5·7111·|z − 1.5|/z: the lights 18.35 px (6 m) to 20.80 (10 m), the wall
+  // behind them 21.41: the portrait case, a background blurred past 20 px.
+  const Lens lens = Lens::of(camera, 256);
+  EXPECT_NEAR(lens.cocPixels(6.0), 18.35, 0.01);
+  EXPECT_NEAR(lens.cocPixels(10.0), 20.80, 0.01);
+  EXPECT_NEAR(lens.cocPixels(12.0), 21.41, 0.01);
 }
 
 }  // namespace
