@@ -74,5 +74,23 @@ TEST(BuiltinScenes, TheLightsLieFarBehindAPortraitsFocus) {
   EXPECT_NEAR(lens.cocPixels(12.0), 21.41, 0.01);
 }
 
+TEST(BuiltinScenes, TheRowsStandAcrossTheFocusZone) {
+  const Scene scene = makeBuiltinScene("rows");
+  const Camera camera = resolveCamera(nlohmann::json{{"f_number", 1.4}}, scene, {256, 256}, {});
+  EXPECT_EQ(camera.focusDistanceM, 2.0);
+  const auto [nearest, farthest] = depthRange(scene);
+  // The nearest row's cubes at 1.5 m (half a side 0.0105 m, turned), the farthest's at 8 m.
+  EXPECT_GT(nearest, 1.5 - 0.0105 * std::sqrt(2.0) - 1e-4);
+  EXPECT_LT(nearest, 1.5 - 0.0105 + 1e-4);
+  EXPECT_GT(farthest, 8.0 + 0.056 - 1e-4);
+  EXPECT_LT(farthest, 8.0 + 0.056 * std::sqrt(2.0) + 1e-4);
+  // 50 mm f/1.4 on 36 mm at 256 px, focused at 2 m: A·f/Zf·W/S·|z − Zf|/z =
+  // 0.03571·0.05/2·7111·|z − 2|/z: 2.116 px at 1.5 m, 4.762 at 8 m, the sky 6.349.
+  const Lens lens = Lens::of(camera, 256);
+  EXPECT_NEAR(lens.cocPixels(1.5), 2.116, 0.001);
+  EXPECT_NEAR(lens.cocPixels(8.0), 4.762, 0.001);
+  EXPECT_NEAR(lens.cocPixels(1e30), 6.349, 0.001);
+}
+
 }  // namespace
 }  // namespace dof::test

@@ -1,6 +1,7 @@
 // Procedural scenes that need no file: the thesis' cubes, partial-occlusion tests (a plant, a
-// fence), bokeh points, lights behind a portrait, a foreground wholly in front of the focus and
-// glass on both sides of it, each with its own camera.
+// fence), bokeh points, lights behind a portrait, rows of small cubes across the focus, a
+// foreground wholly in front of the focus and glass on both sides of it, each with its own
+// camera.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -330,6 +331,35 @@ Scene lights() {
   return scene;
 }
 
+// Rows of small turned cubes from 1.5 to 8 m before a black sky, focused at 2 m: every row
+// nearly sharp (50 mm at f/1.4 on 256 px: CoC 2.1 px at 1.5 m to 4.8 px at 8 m, the sky 6.3),
+// each cube a few pixels wide, so an edge pixel is part cube, part sky, and each part must
+// blur by its own CoC (the zone around the focus, where one sample a pixel is not enough).
+Scene rows() {
+  Scene scene;
+  scene.name = "builtin:rows";
+  SceneBuilder b(scene);
+  const float depths[7] = {1.5f, 1.75f, 2.0f, 2.5f, 3.5f, 5.0f, 8.0f};
+  for (int row = 0; row < 7; ++row) {
+    const float z = depths[row];
+    for (int col = 0; col < 9; ++col) {
+      const int i = row * 9 + col;
+      const glm::vec3 color = 0.2f + 0.8f * hueToRgb(static_cast<float>(i) * 0.137f);
+      // Spread across the 50 mm view, each row at its own height; a cube 5 px wide anywhere.
+      const glm::vec3 center((static_cast<float>(col) - 4.0f) * 0.08f * z,
+                             (static_cast<float>(row) - 3.0f) * 0.07f * z, -z);
+      b.box(center, glm::vec3(0.014f * z), b.material(color), 0.6f + 0.9f * static_cast<float>(i));
+    }
+  }
+  b.directionalLight({-0.3f, -0.5f, -1.0f}, glm::vec3(1.2f));
+  scene.camera = SceneCamera{.position = {0.0, 0.0, 0.0},
+                             .target = {0.0, 0.0, -1.0},
+                             .up = {0.0, 1.0, 0.0},
+                             .focusDistanceM = 2.0};
+  scene.computeBounds();
+  return scene;
+}
+
 // Nothing at all: for tests of an empty picture.
 Scene empty() {
   Scene scene;
@@ -339,8 +369,9 @@ Scene empty() {
 
 const std::map<std::string, std::function<Scene()>>& builtins() {
   static const std::map<std::string, std::function<Scene()>> table = {
-      {"bokeh", bokeh}, {"cubes", cubes},           {"empty", empty},   {"fence", fence},
-      {"glass", glass}, {"foreground", foreground}, {"lights", lights}, {"plant", plant}};
+      {"bokeh", bokeh},   {"cubes", cubes}, {"empty", empty},
+      {"fence", fence},   {"glass", glass}, {"foreground", foreground},
+      {"lights", lights}, {"plant", plant}, {"rows", rows}};
   return table;
 }
 
