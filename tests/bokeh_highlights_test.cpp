@@ -31,7 +31,7 @@ struct Highlights {
 class HighlightsAgainstReference : public ::testing::TestWithParam<Highlights> {};
 
 // builtin:lights (85 mm, f/1.4, lights before a dim wall: CoC up to 21 px) and builtin:bokeh
-// (the default graph's f/1: up to 18 px). Measured 33.02 and 35.09 dB, the exact splat 33.05
+// (the default graph's f/1: up to 18 px). Measured 33.00 and 35.09 dB, the exact splat 33.05
 // and 35.09; before highlights were kept apart and merged sprites placed by their light, 30.58
 // and 32.30. The floors sit half a dB under.
 TEST_P(HighlightsAgainstReference, TheDefaultGraphDrawsThemAsTheExactSplat) {
@@ -54,7 +54,7 @@ INSTANTIATE_TEST_SUITE_P(BuiltinScenes, HighlightsAgainstReference,
 
 TEST(BokehHighlights, ABladedAperturesLightsAreBladed) {
   // Six blades: the default graph's lights are nearer the six-bladed reference than the round
-  // one by more than 2 dB (measured 33.05 against 30.05; merged by block they were nearer the
+  // one by more than 2 dB (measured 33.05 against 30.35; merged by block they were nearer the
   // round one, 30.29 against 30.70).
   const std::vector<std::string> lens = {"camera.f_number=1.4", "camera.aperture_blades=6"};
   const ImageF bladed = reference("builtin:lights", lens);

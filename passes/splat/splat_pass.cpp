@@ -30,7 +30,8 @@ class SplatPass : public Pass {
         pyramid_(p.getString("spread") == "pyramid" ? float(p.getFloat("sprite_px")) : 0.0f,
                  p.getInt("detail"),
                  {.contrast = float(p.getFloat("merge_contrast")),
-                  .unmergedPx = float(p.getFloat("unmerged_px"))}),
+                  .unmergedPx = float(p.getFloat("unmerged_px")),
+                  .budget = float(p.getFloat("unmerged_budget"))}),
         flatBackground_(p.getBool("flat_background")),
         limitReach_(p.getString("behind_reach") == "receiver") {}
 
@@ -222,6 +223,15 @@ PassType makeSplatPassType() {
                       .doc = "with spread pyramid, the widest a source that is not merged is "
                              "drawn: at full resolution up to this CoC, on the first coarser "
                              "level where it fits beyond (at most this² fragments a source)"},
+                     {.name = "unmerged_budget",
+                      .type = ParamType::Float,
+                      .defaultValue = 1.0 / 64.0,
+                      .min = 0.0,
+                      .max = 1.0,
+                      .doc = "with spread pyramid, the most sources kept apart by "
+                             "merge_contrast, a share of the image's pixels: past it the "
+                             "contrast is raised, the brightest kept apart first (the sprites "
+                             "kept apart cost at most this × pixels × unmerged_px² fragments)"},
                      {.name = "flat_background",
                       .type = ParamType::Bool,
                       .defaultValue = true,

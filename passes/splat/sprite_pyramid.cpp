@@ -14,9 +14,10 @@ constexpr int kSourceKinds = 3;
 constexpr int kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
 constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
-constexpr size_t kCellBytes = 40;       // cellOffset in shaders/splat/pyramid.glsl
-constexpr size_t kPsfSpreadBytes = 4;   // shaders/splat/psf_spread.comp
-constexpr size_t kBlockStatsBytes = 8;  // shaders/splat/coarse_source.glsl
+constexpr size_t kCellBytes = 40;             // cellOffset in shaders/splat/pyramid.glsl
+constexpr size_t kPsfSpreadBytes = 4;         // shaders/splat/psf_spread.comp
+constexpr size_t kBlockStatsBytes = 8;        // shaders/splat/coarse_source.glsl
+constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
 
 }  // namespace
 
@@ -48,6 +49,7 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
   if (levels == 1) {
     cells_.reset();
     blockStats_.reset();
+    apartHistogram_.reset();
     unmerged_.reset();
     unmergedCapacity_ = 0;
     sums_.reset();
@@ -55,8 +57,10 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
     return;
   }
   cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
-  if (apart_.any())
+  if (apart_.any()) {
     blockStats_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kBlockStatsBytes);
+    apartHistogram_ = createBuffer(kApartHistogramBytes);
+  }
   psfSpread_ = createBuffer(kPsfSpreadBytes);
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
   if (drawnLevels() > 1)
@@ -76,7 +80,7 @@ size_t SpritePyramid::bytes() const {
   const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
   const size_t stats = apart_.any() ? kBlockStatsBytes * kSourceKinds : 0;
   return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + stats + sums) +
-         kPsfSpreadBytes + unmergedCapacity_;
+         kPsfSpreadBytes + unmergedCapacity_ + (apart_.any() ? kApartHistogramBytes : 0);
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -159,9 +163,21 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
     }
     glClearNamedBufferSubData(unmerged_.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT, &zero);
     glClearNamedBufferData(blockStats_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+    glClearNamedBufferData(apartHistogram_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, blockStats_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, apartHistogram_.id());
     dispatch(ctx.program({"splat/block_stats.comp"}));
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    const GLuint histogram = ctx.program({"splat/apart_histogram.comp"});
+    glProgramUniform1f(histogram, uniformLocation(histogram, "u_mergeContrast"), apart_.contrast);
+    dispatch(histogram);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
+    glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"),
+                        GLuint(double(apart_.budget) * image_.x * image_.y));
+    glUseProgram(threshold);
+    glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   }
   const GLuint program =

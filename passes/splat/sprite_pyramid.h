@@ -28,6 +28,9 @@ struct KeepApart {
   float contrast = 0.0f;
   // The widest a source kept apart is drawn, texels of the level it is drawn on.
   float unmergedPx = 32.0f;
+  // The most sources kept apart, a share of the image's pixels: past it the contrast is raised
+  // (the brightest kept first).
+  float budget = 1.0f / 64.0f;
   bool any() const { return contrast > 0.0f; }
 };
 
@@ -107,8 +110,9 @@ class SpritePyramid {
   std::vector<glm::ivec2> levelSize_;
   GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas
   GlBuffer psfSpread_;
-  GlBuffer blockStats_;  // per cell: Σ weight, Σ luminance × weight (block_stats.comp)
-  GlBuffer unmerged_;    // the sources kept apart: a count, then splat indices
+  GlBuffer blockStats_;      // per cell: Σ weight, Σ luminance × weight (block_stats.comp)
+  GlBuffer unmerged_;        // the sources kept apart: a count, then splat indices
+  GlBuffer apartHistogram_;  // contrast buckets, then the first one kept (coarse_source.glsl)
   size_t unmergedCapacity_ = 0;
   uint32_t unmergedCount_ = 0;
   GlTexture sums_;

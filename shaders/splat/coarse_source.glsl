@@ -29,6 +29,22 @@ layout(std430, binding = 5) buffer BlockStats { float blockStats[]; };
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
+// How far past `contrast` times its block's mean luminance the source is (1: at it).
+float contrastPast(CoarseSource c, float contrast) {
+  uint at = cellIndex(c.texel) * 2u;
+  float light = blockStats[at + 1u];
+  return light > 0.0 ? luminance(c.colorWeight.rgb) * blockStats[at] / (contrast * light) : 0.0;
+}
+
+// The histogram of contrastPast over the coarse sources past 1: quarter octaves, the last bucket
+// open (apart_histogram.comp), and the first bucket kept apart (apart_threshold.comp).
+const int kContrastBuckets = 32;
+layout(std430, binding = 7) buffer ApartHistogram {
+  uint apartHistogram[kContrastBuckets];
+  int apartFrom;
+};
+int contrastBucket(float past) { return min(int(4.0 * log2(past)), kContrastBuckets - 1); }
+
 // The sources kept out of their block's merged sprite, drawn each on its own
 // (gather_sources.comp appends, level_sprite.vert with UNMERGED draws).
 layout(std430, binding = 6) buffer Unmerged {

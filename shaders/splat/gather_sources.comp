@@ -4,8 +4,8 @@
 // one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
 // points blended into a float target cost llvmpipe ~0.6 µs each. With KEEP_APART a source
 // brighter than u_mergeContrast times its block's mean luminance (block_stats.comp's sums) is
-// listed to be drawn on its own: merged, a highlight would lose its position, shape and rim to
-// its dim neighbours.
+// listed to be drawn on its own, the brightest first as far as the budget goes: merged, a
+// highlight would lose its position, shape and rim to its dim neighbours.
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
 #include "splat/pyramid.glsl"
@@ -19,9 +19,10 @@ uniform uint u_splatCount;
 uniform float u_mergeContrast;
 const float kPlacingFloor = 1e-3;  // a luminance that counts as dark
 
+// Past the contrast, and in a bucket the budget keeps (apart_threshold.comp).
 bool keptApart(CoarseSource c) {
-  uint at = cellIndex(c.texel) * 2u;
-  return luminance(c.colorWeight.rgb) * blockStats[at] > u_mergeContrast * blockStats[at + 1u];
+  float past = contrastPast(c, u_mergeContrast);
+  return past > 1.0 && contrastBucket(past) >= apartFrom;
 }
 
 void main() {
@@ -37,10 +38,15 @@ void main() {
 #endif
   float w = c.colorWeight.a;
   // The sprite stands where the block's light is (its first moment: a light pixel beside a dark
-  // one moves no rim), not where its weight is, as wide as the light's CoC and spread as far as
-  // the light is (its second moments); a dark block by its weight.
+  // one moves no rim), not where its weight is, and spreads as far as the light does (its
+  // second moments); a dark block by its weight. Drawn on the image, where its rim is seen as
+  // it is, it is as wide as its light's CoC (the sky beside a light widened it); on a coarser
+  // level as its weight's, as a highlight's CoC stood for a whole block there.
   float placing = w * (luminance(c.colorWeight.rgb) + kPlacingFloor);
-  vec2 center = vec2(c.pixel) + 0.5;
+  float sizing = drawLevel(c.level) == 0 ? placing : w;
+  // From the block's corner: the squares' sums keep their precision (x² of a pixel 4000 px in
+  // would leave a block's variance of a quarter to rounding).
+  vec2 center = vec2(c.pixel - ((c.pixel >> c.level) << c.level)) + 0.5;
   uint at = cellOffset(c.texel);
   atomicAdd(cells[at + 0u], c.colorWeight.r * w);
   atomicAdd(cells[at + 1u], c.colorWeight.g * w);
@@ -48,7 +54,7 @@ void main() {
   atomicAdd(cells[at + 3u], w);
   atomicAdd(cells[at + 4u], center.x * placing);
   atomicAdd(cells[at + 5u], center.y * placing);
-  atomicAdd(cells[at + 6u], c.absCoc * placing);
+  atomicAdd(cells[at + 6u], c.absCoc * sizing);
   atomicAdd(cells[at + 7u], placing);
   atomicAdd(cells[at + 8u], center.x * center.x * placing);
   atomicAdd(cells[at + 9u], center.y * center.y * placing);

@@ -70,8 +70,8 @@ void main() {
   v_colorWeight = vec4(cw.rgb / cw.a, cw.a);
   v_mirror = kind == kKindBehind ? 0.0 : 1.0;
   float placing = cells[at + 7u];
-  float coc = m.z / placing * scale;
-  vec2 center = m.xy / placing;
+  float coc = m.z / (drawn == 0 ? placing : cw.a) * scale;  // gather_sources.comp's sizing
+  vec2 center = m.xy / placing;  // from the block's corner
   // Drawn on the image its sources fill a box, as wide along each axis as their light spreads
   // (a variance of (n² − 1) / 12 over n pixels), that no texel blurs for them; on a coarser
   // level the texel and the upsampling spread it instead.
@@ -80,7 +80,9 @@ void main() {
     vec2 variance = vec2(cells[at + 8u], cells[at + 9u]) / placing - center * center;
     footprint = sqrt(12.0 * max(variance, vec2(0.0)) + 1.0);
   }
-  emitSprite(center * scale, drawnDiameter(coc, drawn), vec2(u_levelSize[drawn]), footprint);
+  vec2 corner = vec2(ivec2(cell % size.x, cell / size.x) << u_level);
+  emitSprite((corner + center) * scale, drawnDiameter(coc, drawn), vec2(u_levelSize[drawn]),
+             footprint);
   v_coc = coc;
 }
 #endif

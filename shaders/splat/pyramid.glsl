@@ -37,8 +37,9 @@ int unmergedLevel(float absCoc, int mergeLevel) {
 ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_rowHeight); }
 
 // Where a cell of the merged sources starts: ten floats a cell (weight-summed colour and
-// weight; position and |CoC| summed by light, the light that placed them, x² and y² summed by
-// light), cells row by row of the source atlas.
+// weight; position from the block's corner summed by light; |CoC| summed by light where the cell is drawn on the image,
+// else by weight; the light that placed it; x² and y² summed by light), cells row by row of the
+// source atlas.
 uint cellIndex(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x); }
 uint cellOffset(ivec2 texel) { return cellIndex(texel) * 10u; }
 

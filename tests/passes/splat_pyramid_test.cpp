@@ -169,5 +169,31 @@ TEST(SplatPass, ABlockMergedOnTheImageSpreadsOverTheBoxItsSourcesFill) {
   EXPECT_NEAR(energy(pyramid), 9.0, 1e-4);
 }
 
+TEST(SplatPass, TheSourcesKeptApartAreTheBrightestTheBudgetAllows) {
+  // 64 bright (red and blue 40: luminance 12) and 64 brighter (80: 24) highlights at CoC 24,
+  // each in a 4×4 block of its own among dim green splats (0.72), on 128² whose budget of a
+  // 64th is 256 sources: all 128 kept apart. With a budget of 64 the contrast is raised past
+  // the bright ones (an octave below, the buckets a quarter octave wide): the brighter 64 alone;
+  // with 63 not even those.
+  std::vector<Splat> splats;
+  for (int by = 0; by < 16; ++by)
+    for (int bx = 0; bx < 16; ++bx)
+      for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+          const int block = by * 16 + bx;
+          const bool highlight = x == 1 && y == 2 && block % 2 == 0;
+          const float red = highlight ? (block % 4 == 0 ? 80.0f : 40.0f) : 0.0f;
+          splats.push_back({32 + bx * 4 + x, 32 + by * 4 + y, 24.0f, false, red, red});
+        }
+  auto kept = [&](double budget) {
+    PassHarness pass("splat", {{"spread", "pyramid"}, {"unmerged_budget", budget}}, {128, 128});
+    runSplat(pass, splats, {}, {}, 128);
+    return pass.report("unmerged");
+  };
+  EXPECT_EQ(kept(1.0 / 64.0), 128.0);
+  EXPECT_EQ(kept(64.0 / (128.0 * 128.0)), 64.0);
+  EXPECT_EQ(kept(63.0 / (128.0 * 128.0)), 0.0);  // not even the brighter ones all fit
+}
+
 }  // namespace
 }  // namespace dof::test

@@ -1,0 +1,22 @@
+#version 450 core
+// splat (pyramid): how many coarse splats each contrast would keep apart. A splat brighter than
+// u_mergeContrast times its block's mean luminance counts in the bucket of how far past it
+// (quarter octaves, the last one open), so apart_threshold.comp can raise the contrast until
+// those kept apart fit the budget.
+#include "include/splat_list.glsl"
+#include "splat/pyramid.glsl"
+#include "splat/flat_background.glsl"
+#include "splat/coarse_source.glsl"
+
+layout(local_size_x = 64) in;
+uniform uint u_splatCount;
+uniform float u_mergeContrast;
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= u_splatCount) return;
+  CoarseSource c;
+  if (!coarseSource(splats[i], c)) return;
+  float past = contrastPast(c, u_mergeContrast);
+  if (past > 1.0) atomicAdd(apartHistogram[contrastBucket(past)], 1u);
+}
