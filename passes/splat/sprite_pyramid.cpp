@@ -155,8 +155,10 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
     glDispatchCompute((splatCount + 63) / 64, 1, 1);
   };
   if (apart_.any()) {
-    // Room for every splat of the list; the count first, then the indices.
-    const size_t needed = 16 + 4 * size_t(splatCount);
+    // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp
+    // keeps no more; gather_sources.comp classifies from the same sums) or the list holds.
+    const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
+    const size_t needed = 16 + 4 * size_t(std::min(splatCount, budget));
     if (needed > unmergedCapacity_) {
       unmerged_ = createBuffer(needed);
       unmergedCapacity_ = needed;
@@ -174,8 +176,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
     dispatch(histogram);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
-    glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"),
-                        GLuint(double(apart_.budget) * image_.x * image_.y));
+    glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
     glUseProgram(threshold);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -32,7 +32,7 @@ void main() {
   if (!coarseSource(splats[i], c)) return;
 #ifdef KEEP_APART
   if (keptApart(c)) {
-    unmerged[atomicAdd(unmergedCount, 1u)] = i;  // room for every splat of the list
+    unmerged[atomicAdd(unmergedCount, 1u)] = i;  // room for the budget (apart_threshold.comp)
     return;
   }
 #endif
