@@ -78,9 +78,11 @@ float SpritePyramid::widestTexels(int level, float largestCoc) const {
 size_t SpritePyramid::bytes() const {
   if (levels_ == 1) return 0;
   const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
-  const size_t stats = apart_.any() ? kBlockStatsBytes * kSourceKinds : 0;
-  return size_t(atlas_.x) * size_t(rowHeight_) * (kCellBytes * kSourceKinds + stats + sums) +
-         kPsfSpreadBytes + unmergedCapacity_ + (apart_.any() ? kApartHistogramBytes : 0);
+  const size_t cells = size_t(atlas_.x) * size_t(rowHeight_) * kSourceKinds;
+  const size_t apart =
+      apart_.any() ? cells * kBlockStatsBytes + kApartHistogramBytes + unmergedCapacity_ : 0;
+  return cells * kCellBytes + size_t(atlas_.x) * size_t(rowHeight_) * sums + kPsfSpreadBytes +
+         apart;
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -107,12 +109,7 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   measurePsfSpread(ctx);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
-  if (apart_.any()) {
-    glGetNamedBufferSubData(unmerged_.id(), 0, 4, &unmergedCount_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged_.id());
-  }
+  if (apart_.any()) glGetNamedBufferSubData(unmerged_.id(), 0, 4, &unmergedCount_);
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int level = 1; level < levels_; ++level)
@@ -145,6 +142,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
                                   const std::function<void(GLuint)>& setUp) {
   const float zero = 0.0f;
   glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+  // Bound here for the level sprites too (the splats, the cells and the sources kept apart).
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
   auto dispatch = [&](GLuint program) {

@@ -8,8 +8,8 @@
 // weighs one, and narrowed by the blur of those texels and of the upsampling so it spreads as
 // far as the exact sprite; the levels are added into the image upsampled. A source pixel of level L
 // costs at most (limit · 2^detail)² / 4^L fragments: level 0's limit², whatever the CoC.
-// A merged sprite stands where its block's light is, as wide as the light's CoC, and drawn on
-// the image it spreads over the box the light fills. A source much brighter than its block's
+// A merged sprite stands where its block's light is, and drawn on the image it is as wide as
+// the light's CoC and spreads over the box the light fills. A source much brighter than its block's
 // mean (a highlight among dim neighbours) is kept apart and drawn unmerged at its own position,
 // on the first level where it is at most `unmergedPx` texels wide: at most unmergedPx²
 // fragments, whatever the CoC.
@@ -108,7 +108,7 @@ class SpritePyramid {
   bool behindApart_ = false;
   std::vector<int> levelX_;
   std::vector<glm::ivec2> levelSize_;
-  GlBuffer cells_;  // the merged sources, 8 floats a cell of the source atlas
+  GlBuffer cells_;  // the merged sources, 10 floats a cell of the source atlas
   GlBuffer psfSpread_;
   GlBuffer blockStats_;      // per cell: Σ weight, Σ luminance × weight (block_stats.comp)
   GlBuffer unmerged_;        // the sources kept apart: a count, then splat indices

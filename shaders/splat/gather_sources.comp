@@ -1,7 +1,7 @@
 #version 450 core
 // splat (pyramid): each splat too wide for level 0 adds itself into its block's cell at the
-// level its CoC picks: weight, colour × weight, and position and |CoC| × weight, the moments
-// one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
+// level its CoC picks: weight, colour × weight, and its position's first and second moments
+// and |CoC| by its light (main's comment), what one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
 // points blended into a float target cost llvmpipe ~0.6 µs each. With KEEP_APART a source
 // brighter than u_mergeContrast times its block's mean luminance (block_stats.comp's sums) is
 // listed to be drawn on its own, the brightest first as far as the budget goes: merged, a

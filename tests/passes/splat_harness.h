@@ -87,15 +87,16 @@ inline const float* glPixel(const ImageF& image, int x, int glY) {
   return image.at(x, image.height - 1 - glY);
 }
 
-// The weight's mass, centroid, and spread and skew along x (GL coordinates).
+// The mass, centroid, and spread and skew along x (GL coordinates) of the weight, or of another
+// channel.
 struct Moments {
   double mass = 0, cx = 0, cy = 0, sdX = 0, skewX = 0;
 };
-inline Moments moments(const ImageF& image) {
+inline Moments moments(const ImageF& image, int channel = 3) {
   Moments m;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const double w = glPixel(image, x, y)[3];
+      const double w = glPixel(image, x, y)[channel];
       m.mass += w;
       m.cx += (x + 0.5) * w;
       m.cy += (y + 0.5) * w;
@@ -105,7 +106,7 @@ inline Moments moments(const ImageF& image) {
   double var = 0, third = 0;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const double w = glPixel(image, x, y)[3], d = x + 0.5 - m.cx;
+      const double w = glPixel(image, x, y)[channel], d = x + 0.5 - m.cx;
       var += d * d * w;
       third += d * d * d * w;
     }

@@ -85,16 +85,8 @@ struct Rim {
   double left = 0, right = 0, down = 0, up = 0;
 };
 Rim redRim(const ImageF& image, int x, int y) {
-  Rim r;
-  for (int j = 0; j < image.height; ++j)
-    for (int i = 0; i < image.width; ++i) {
-      const double v = glPixel(image, i, j)[0];
-      r.mass += v;
-      r.cx += (i + 0.5) * v;
-      r.cy += (j + 0.5) * v;
-    }
-  r.cx /= r.mass;
-  r.cy /= r.mass;
+  const Moments red = moments(image, 0);
+  Rim r{.mass = red.mass, .cx = red.cx, .cy = red.cy};
   const double half = 0.5 * glPixel(image, x, y)[0];
   auto crossing = [&](int dx, int dy) {
     double before = glPixel(image, x, y)[0];
