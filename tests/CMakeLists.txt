@@ -58,6 +58,7 @@ add_executable(dofgraph_tests
   passes/splat_test.cpp
   passes/splat_pyramid_test.cpp
   bokeh_highlights_test.cpp
+  focus_zone_test.cpp
 )
 target_compile_options(dofgraph_tests PRIVATE ${DOFGRAPH_WARNINGS})
 # The passes link directly: an OBJECT library's self-registering files reach only its direct users.

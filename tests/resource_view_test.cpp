@@ -31,11 +31,15 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTexture) {
   const CompiledGraph graph = compileGraph(std::move(file), registry, {{64, 64}});
   std::vector<std::string> names;
   for (const auto& v : viewer::viewableTextures(graph)) names.push_back(v.name);
-  const std::vector<std::string> expected = {
-      "normalize.color", "depth.linear_depth", "depth.depth",     "occlusion.occlusion",
-      "build.heads",     "pinhole.color",      "pinhole.depth",   "pinhole.focus",
-      "sort.sharp",      "sort.complexity",    "psf.psf",         "psf.psf_sat",
-      "splat.accum",     "splat.focus_accum",  "splat.near_accum"};
+  const std::vector<std::string> expected = {"normalize.color",   "depth.linear_depth",
+                                             "depth.depth",       "occlusion.occlusion",
+                                             "build.heads",       "pinhole.color",
+                                             "pinhole.depth",     "pinhole.near_part",
+                                             "pinhole.part_cocs", "pinhole.near_shape",
+                                             "pinhole.far_shape", "sort.sharp",
+                                             "sort.complexity",   "psf.psf",
+                                             "psf.psf_sat",       "splat.accum",
+                                             "splat.focus_accum", "splat.near_accum"};
   EXPECT_EQ(names, expected);
   EXPECT_TRUE(viewer::viewableTextures(graph)[0].output);
   EXPECT_FALSE(viewer::viewableTextures(graph)[1].output);

@@ -1,8 +1,10 @@
 // forward: the pinhole render of the scene, shaded (glTF PBR: lights and environment, emissive;
 // translucent surfaces far to near over the opaque ones),
-// multisampled and supersampled where asked, resolved to one sample a pixel; with focus_coc_px
-// the in-focus part of each pixel as well (its colour × coverage, and the coverage).
+// multisampled and supersampled where asked, resolved to one sample a pixel; with part_coc_px
+// each pixel's samples parted by their CoC as well (the near part's colour × coverage, coverage
+// and each part's CoC: shaders/forward/resolve_parts.comp).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -20,7 +22,7 @@ class ForwardPass : public Pass {
       : ambient_(static_cast<float>(params.getFloat("ambient"))),
         samples_(params.getInt("samples")),
         supersample_(params.getInt("supersample")),
-        focusCocPx_(static_cast<float>(params.getFloat("focus_coc_px"))),
+        partCocPx_(static_cast<float>(params.getFloat("part_coc_px"))),
         aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))),
         msCocPx_(static_cast<float>(params.getFloat("ms_coc_px"))),
         outsideAaDrawn_(params.getString("outside_aa") == "one_sample") {}
@@ -33,38 +35,42 @@ class ForwardPass : public Pass {
       slots.push_back(SlotDecl::textureIn(
           "linear_depth", Format::R32F,
           "planar depth (the depth pass): where its CoC is under aa_coc_px, anti-aliased"));
-    if (focusCocPx_ > 0)
+    if (partCocPx_ > 0) {
       slots.push_back(SlotDecl::textureOut(
-          "focus", Format::RGBA16F,
-          "the opaque surfaces and sky in focus (CoC under focus_coc_px): their colour × "
-          "the share of the pixel they cover, and that share"));
+          "near_part", Format::RGBA16F,
+          "where a pixel's samples' CoCs span part_coc_px or more, those nearer than the span's "
+          "middle: their colour × the share of the pixel they cover, and that share (zero "
+          "elsewhere)"));
+      slots.push_back(SlotDecl::textureOut(
+          "part_cocs", Format::RG32F, "the mean signed CoC of the near part, of the far part"));
+      slots.push_back(SlotDecl::textureOut(
+          "near_shape", Format::RGBA16F,
+          "where the near part lies in its pixel: its samples' mean position (pixels from the "
+          "centre) and the sides of the box of their variance"));
+      slots.push_back(SlotDecl::textureOut("far_shape", Format::RGBA16F, "the far part's"));
+      slots.push_back(SlotDecl::counterOut("parted",
+                                           "pixels parted (near_part's coverage "
+                                           "between zero and one)"));
+    }
     return slots;
   }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 out = ctx.outputSize();
-    // What the view can see, projected once for the focus case and the anti-aliasing box.
-    const VisibleCoc seen = focusCocPx_ > 0 || aaCocPx_ > 0 ? visibleCocOf(ctx) : VisibleCoc{};
-    const FocusCase focusCase = focusCocPx_ > 0 ? focusCaseOf(seen) : FocusCase::None;
-    const bool withFocus = focusCase == FocusCase::Mixed;
-    const GLuint focus = withFocus ? ctx.resource("focus").id() : 0;
-    auto finish = [&] {
-      // Wholly in focus, the in-focus part is the render itself (alpha one: coverage one);
-      // wholly blurred, nothing: no second target drawn either way.
-      if (focusCase == FocusCase::All) {
-        blit(ctx.resource("color").id(), 0, out, ctx.resource("focus").id(), 0, out);
-      } else if (focusCase == FocusCase::Nothing) {
-        const float zero[4] = {0, 0, 0, 0};
-        glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);
-      }
-    };
+    // What the view can see, projected once for the parts and the anti-aliasing box.
+    const VisibleCoc seen = partCocPx_ > 0 || aaCocPx_ > 0 ? visibleCocOf(ctx) : VisibleCoc{};
+    // No pixel is parted where one sample a pixel is all there is, or where every CoC the view
+    // can see lies within half the span either side of the focus: nothing resolved, zero.
+    const bool multisample = samples_ > 1 || supersample_ > 1;
+    const bool parts = partCocPx_ > 0;
+    if (parts) clearParts(ctx);
+    const bool partsResolved = parts && multisample && seen.largest >= 0.5 * partCocPx_;
     auto renderOneSample = [&] {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
-                    ctx.resource("depth").id(), ambient_, out, {focus, focusCocPx_});
+                    ctx.resource("depth").id(), ambient_, out);
     };
-    if (samples_ == 1 && supersample_ == 1) {
+    if (!multisample) {
       renderOneSample();
-      finish();
       return;
     }
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
@@ -79,14 +85,11 @@ class ForwardPass : public Pass {
       if (outsideAaDrawn_)
         renderOneSample();
       else
-        clearOutputs(ctx, withFocus);
+        clearOutputs(ctx);
     }
-    if (region.area() == 0) {
-      finish();
-      return;
-    }
+    if (region.area() == 0) return;
     const glm::ivec2 big = out * supersample_;
-    prepare(big, withFocus);
+    prepare(big);
     const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
     // halved: a linear blit to half size averages each 2×2 block, a box filter. With
@@ -99,26 +102,22 @@ class ForwardPass : public Pass {
     const Box msRegion =
         splits && partial && boxes.ms.area() <= 0.5 * region.area() ? boxes.ms : region;
     if (splits) ctx.report("ms_pixels", msRegion.area());
-    if (msRegion.area() < region.area()) draw(ctx, region, big, false, withFocus);
-    if (msRegion.area() > 0) draw(ctx, msRegion, big, ms, withFocus);
+    if (msRegion.area() < region.area()) draw(ctx, region, big, false);
+    if (msRegion.area() > 0) draw(ctx, msRegion, big, ms);
     if (ss) {
       const Box bigRegion = region.scaled(supersample_);
       blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out, bigRegion, region);
-      if (withFocus) blit(bigFocus_.id(), 0, big, focus, 0, out, bigRegion, region);
     }
-    finish();
+    // From the samples before their resolve: the supersampled ones over the box the
+    // multisampled ones leave, the multisampled ones over theirs.
+    if (partsResolved && ss && msRegion.area() < region.area())
+      resolveParts(ctx, region, bigColor_.id(), bigDepth_.id(), false);
+    if (partsResolved && ms && msRegion.area() > 0)
+      resolveParts(ctx, msRegion, msColor_.id(), msDepth_.id(), true);
     ctx.report(kScratchBytesReport, double(scratchBytes_));
   }
 
  private:
-  // Whether the frame can hold both in-focus and blurred surfaces (shared/visible_coc.h).
-  enum class FocusCase { None, Mixed, All, Nothing };
-  FocusCase focusCaseOf(const VisibleCoc& seen) const {
-    if (seen.largest < focusCocPx_) return FocusCase::All;
-    if (seen.least >= focusCocPx_) return FocusCase::Nothing;
-    return FocusCase::Mixed;
-  }
-
   // A pixel box: lo included, hi excluded.
   struct Box {
     glm::ivec2 lo, hi;
@@ -168,37 +167,79 @@ class ForwardPass : public Pass {
     return {aa, widened(found + 4)};
   }
 
-  // outside_aa "none": what the box leaves is not drawn, colour, alpha, depth and in-focus part
-  // zero (the far plane), so a reader can tell it from a drawn pixel (whose alpha is one).
-  static void clearOutputs(PassContext& ctx, bool withFocus) {
+  // outside_aa "none": what the box leaves is not drawn, colour, alpha and depth zero (the far
+  // plane), so a reader can tell it from a drawn pixel (whose alpha is one).
+  static void clearOutputs(PassContext& ctx) {
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("color").id(), 0, GL_RGBA, GL_FLOAT, zero);
     glClearTexImage(ctx.resource("depth").id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, zero);
-    if (withFocus) glClearTexImage(ctx.resource("focus").id(), 0, GL_RGBA, GL_FLOAT, zero);
+  }
+
+  // Coverage zero: no pixel parted until resolveParts says otherwise.
+  static void clearParts(PassContext& ctx) {
+    const float zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("near_part").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    glClearTexImage(ctx.resource("part_cocs").id(), 0, GL_RG, GL_FLOAT, zero);
+    glClearTexImage(ctx.resource("near_shape").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    glClearTexImage(ctx.resource("far_shape").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    const uint32_t none = 0;
+    glNamedBufferSubData(ctx.resource("parted").buffer.id(), 0, 4, &none);
+  }
+
+  // near_part and part_cocs over `box` from the samples of the render before its resolve:
+  // `color` and `depth` at the supersampled size, multisampled where `multisampled`.
+  void resolveParts(PassContext& ctx, Box box, GLuint color, GLuint depth, bool multisampled) {
+    const GLuint program =
+        ctx.program({"forward/resolve_parts.comp"}, multisampled ? "#define MULTISAMPLED" : "");
+    setLensUniforms(program, ctx.lens(), 1e30);
+    const Camera& camera = ctx.camera();
+    const double n = camera.nearM, F = camera.farM;
+    glProgramUniform4i(program, uniformLocation(program, "u_box"), box.lo.x, box.lo.y, box.hi.x,
+                       box.hi.y);
+    glProgramUniform1i(program, uniformLocation(program, "u_samples"), multisampled ? samples_ : 1);
+    glProgramUniform1i(program, uniformLocation(program, "u_supersample"), supersample_);
+    glProgramUniform2f(program, uniformLocation(program, "u_windowToDepth"),
+                       static_cast<float>(n / (F - n)), static_cast<float>(n * F / (F - n)));
+    glProgramUniform1f(program, uniformLocation(program, "u_partCocPx"), partCocPx_);
+    const GLfloat centre[2] = {0.5f, 0.5f};
+    glProgramUniform2fv(program, uniformLocation(program, "u_samplePositions"),
+                        multisampled ? samples_ : 1,
+                        multisampled ? samplePositions_.data() : centre);
+    glBindTextureUnit(0, color);
+    glBindTextureUnit(1, depth);
+    glBindImageTexture(0, ctx.resource("near_part").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
+    glBindImageTexture(1, ctx.resource("part_cocs").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+    glBindImageTexture(2, ctx.resource("near_shape").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
+    glBindImageTexture(3, ctx.resource("far_shape").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("parted").buffer.id());
+    glUseProgram(program);
+    glDispatchCompute((box.size().x + 7) / 8, (box.size().y + 7) / 8, 1);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                    GL_BUFFER_UPDATE_BARRIER_BIT);
   }
 
   // The render over `box` (scissored to it, unless it is the whole image) at `big`'s size,
   // multisampled and resolved where `multisampled`, into the supersampled targets where there
   // are some, else the outputs.
-  void draw(PassContext& ctx, Box box, glm::ivec2 big, bool multisampled, bool withFocus) {
+  void draw(PassContext& ctx, Box box, glm::ivec2 big, bool multisampled) {
     const glm::ivec2 out = ctx.outputSize();
     const bool ss = supersample_ > 1;
     const Box bigBox = box.scaled(supersample_);
     const GLuint color = ss ? bigColor_.id() : ctx.resource("color").id();
     const GLuint depth = ss ? bigDepth_.id() : ctx.resource("depth").id();
-    const GLuint focus = !withFocus ? 0 : ss ? bigFocus_.id() : ctx.resource("focus").id();
     if (!box.covers(out)) {
       glEnable(GL_SCISSOR_TEST);  // the clears too
       glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
     }
-    const GLuint drawnFocus = multisampled && withFocus ? msFocus_.id() : focus;
     renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor_.id() : color,
-                  multisampled ? msDepth_.id() : depth, ambient_, big, {drawnFocus, focusCocPx_});
+                  multisampled ? msDepth_.id() : depth, ambient_, big);
     glDisable(GL_SCISSOR_TEST);
     if (!multisampled) return;
     const Box to = ss ? bigBox : box;
     blit(msColor_.id(), msDepth_.id(), big, color, depth, big, bigBox, to);
-    if (withFocus) blit(msFocus_.id(), 0, big, focus, 0, big, bigBox, to);
   }
 
   // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend);
@@ -218,14 +259,10 @@ class ForwardPass : public Pass {
     if (fromDepth) copy(GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
-  // The multisampled and supersampled targets for `big`; the in-focus ones only once a frame
-  // has both in-focus and blurred surfaces (`withFocus`).
-  void prepare(glm::ivec2 big, bool withFocus) {
-    if (big == preparedSize_ && (!withFocus || focusPrepared_)) return;
+  // The multisampled and supersampled targets for `big`.
+  void prepare(glm::ivec2 big) {
+    if (big == preparedSize_) return;
     scratchBytes_ = 0;
-    focusPrepared_ = withFocus;
-    msFocus_ = GlTexture();
-    bigFocus_ = GlTexture();
     if (samples_ > 1) {
       GLint most = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &most);
@@ -235,19 +272,17 @@ class ForwardPass : public Pass {
       msColor_ = createMultisampled(GL_RGBA16F, big);
       msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, big);
       scratchBytes_ += size_t(big.x) * big.y * samples_ * (8 + 4);
-      if (withFocus) {
-        msFocus_ = createMultisampled(GL_RGBA16F, big);
-        scratchBytes_ += size_t(big.x) * big.y * samples_ * 8;
-      }
+      // Where this GL places the multisamples in a texel: those of the framebuffer bound.
+      const RenderTarget target({msColor_.id()}, msDepth_.id(), big.x, big.y);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
+      for (int s = 0; s < samples_; ++s)
+        glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(s), &samplePositions_[2 * size_t(s)]);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     }
     if (supersample_ > 1) {
       bigColor_ = createTexture2D(GL_RGBA16F, big.x, big.y);
       bigDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, big.x, big.y);
       scratchBytes_ += size_t(big.x) * big.y * (8 + 4);
-      if (withFocus) {
-        bigFocus_ = createTexture2D(GL_RGBA16F, big.x, big.y);
-        scratchBytes_ += size_t(big.x) * big.y * 8;
-      }
     }
     preparedSize_ = big;
   }
@@ -261,15 +296,15 @@ class ForwardPass : public Pass {
   float ambient_;
   int samples_;
   int supersample_;
-  float focusCocPx_;
+  float partCocPx_;
   float aaCocPx_;
   float msCocPx_;
   bool outsideAaDrawn_;  // outside_aa "one_sample"
   glm::ivec2 preparedSize_{0, 0};
-  bool focusPrepared_ = false;
   size_t scratchBytes_ = 0;
-  GlTexture msColor_, msDepth_, msFocus_, bigColor_, bigDepth_, bigFocus_;
-  GlBuffer aaBox_;  // aa_region.comp's box, read back each frame
+  GlTexture msColor_, msDepth_, bigColor_, bigDepth_;
+  GlBuffer aaBox_;                             // aa_region.comp's box, read back each frame
+  std::array<GLfloat, 32> samplePositions_{};  // the multisamples' in a texel, x and y each
 };
 
 PassType makeForwardPassType() {
@@ -299,14 +334,16 @@ PassType makeForwardPassType() {
                       .doc = "2: rendered at twice the size (textures too looked up at half a "
                              "pixel's footprint) and box-filtered down; with samples 4, 16 "
                              "samples a pixel"},
-                     {.name = "focus_coc_px",
+                     {.name = "part_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1024.0,
-                      .doc = "> 0: also the output `focus`, the opaque surfaces and sky whose CoC "
-                             "is under this many pixels: their colour × coverage of each pixel, "
-                             "and the coverage (for ppll_sort's focus input)"},
+                      .doc = "> 0: also the outputs `near_part` and `part_cocs`: where a pixel's "
+                             "samples' CoCs span this many pixels or more, they are parted at the "
+                             "span's middle: the near part's colour × coverage and coverage, the "
+                             "mean CoC of each part (for ppll_sort's edge_parts); zero outside "
+                             "the anti-aliased box"},
                      {.name = "aa_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,
@@ -332,7 +369,7 @@ PassType makeForwardPassType() {
                       .defaultValue = "one_sample",
                       .choices = {"one_sample", "none"},
                       .doc = "with aa_coc_px, the pixels outside its box: rendered at one sample, "
-                             "or not drawn (colour, alpha, depth and focus zero) for a reader "
+                             "or not drawn (colour, alpha and depth zero) for a reader "
                              "that has their colour already (ppll_sort takes its nodes' there)"}},
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }

@@ -21,7 +21,7 @@ class PpllSortPass : public Pass {
       : keep_(p.getInt("keep")),
         sharpCoc_(static_cast<float>(p.getFloat("sharp_coc_px"))),
         nearestFromPinhole_(p.getString("nearest_color") == "pinhole"),
-        focusCoverage_(p.getBool("focus_coverage")),
+        edgeParts_(p.getBool("edge_parts")),
         maxCoc_(p.getFloat("max_coc_px")) {}
 
   std::vector<SlotDecl> slots() const override {
@@ -36,10 +36,17 @@ class PpllSortPass : public Pass {
         sharpSlot(),
         SlotDecl::textureOut("complexity", Format::R32F,
                              "list length per pixel (depth complexity)")};
-    if (focusCoverage_)
+    if (edgeParts_) {
       slots.push_back(SlotDecl::textureIn(
-          "pinhole_focus", Format::Any,
-          "the same render's in-focus part (forward's focus): colour × coverage, coverage"));
+          "pinhole_near_part", Format::Any,
+          "the same render's near part of each pixel its samples' CoCs part (forward's "
+          "near_part): colour × coverage, coverage"));
+      slots.push_back(SlotDecl::textureIn(
+          "pinhole_part_cocs", Format::Any,
+          "the mean CoC of each pixel's near part and far part (forward's part_cocs)"));
+      slots.push_back(SlotDecl::counterIn(
+          "pinhole_parted", "pixels parted (forward's parted): a splat each at most"));
+    }
     return slots;
   }
 
@@ -50,7 +57,13 @@ class PpllSortPass : public Pass {
     const uint64_t nodeCapacity = ctx.resource("nodes").bytes / kPpllNodeBytes;
     const uint64_t stored = std::min<uint64_t>(appended, nodeCapacity);
     const int slots = ctx.scene().hasTranslucent() ? std::min(4 * keep_, kMaxKeepSlots) : keep_;
-    const uint64_t capacity = std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y);
+    // A parted pixel adds the splat of the part its centre is not on.
+    uint32_t parted = 0;
+    if (edgeParts_)
+      glGetNamedBufferSubData(ctx.resource("pinhole_parted").buffer.id(), 0, 4, &parted);
+    const uint64_t capacity =
+        std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y) + parted;
+    if (edgeParts_) ctx.report("pixels_parted", parted);
 
     if (appended == 0) {
       resolveEveryPixelInPlace(ctx);
@@ -73,8 +86,11 @@ class PpllSortPass : public Pass {
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
     glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
-    glProgramUniform1i(program, glGetUniformLocation(program, "u_focusCoverage"), focusCoverage_);
-    if (focusCoverage_) glBindTextureUnit(4, ctx.resource("pinhole_focus").texture.id());
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_edgeParts"), edgeParts_);
+    if (edgeParts_) {
+      glBindTextureUnit(4, ctx.resource("pinhole_near_part").texture.id());
+      glBindTextureUnit(5, ctx.resource("pinhole_part_cocs").texture.id());
+    }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
     dispatchPerPixel(size);
@@ -109,7 +125,7 @@ class PpllSortPass : public Pass {
   int keep_;
   float sharpCoc_;
   bool nearestFromPinhole_;
-  bool focusCoverage_;
+  bool edgeParts_;
   double maxCoc_;
 };
 
@@ -132,13 +148,14 @@ PassType makePpllSortPassType() {
                          "(multisampled, the mean over the pixel's area: a blurred edge is not "
                          "an aliased edge blurred; not where it left the pixel undrawn) or "
                          "from its own node (the pixel's centre)"},
-                 {.name = "focus_coverage",
+                 {.name = "edge_parts",
                   .type = ParamType::Bool,
                   .defaultValue = false,
-                  .doc = "true: an input `pinhole_focus` (forward's focus) parts each pixel whose "
-                         "centre is blurred behind the focus: its in-focus part resolves in "
-                         "place with its "
-                         "coverage, its nodes splat the rest (with nearest_color pinhole)"},
+                  .doc = "true: inputs `pinhole_near_part` and `pinhole_part_cocs` (forward's "
+                         "near_part and part_cocs) part each pixel whose samples lie at CoCs "
+                         "apart (an edge): the part its centre is on goes with its nodes, the "
+                         "other is a splat of its own coverage, colour and CoC (in place where "
+                         "sharp; with nearest_color pinhole)"},
                  maxCocParam()},
       .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};
 }

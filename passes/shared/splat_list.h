@@ -2,7 +2,7 @@
 // The splat list that ppll_sort and image_splats write and splat draws
 // (shaders/include/splat_list.glsl): a 32-byte header laid out as a DrawArraysIndirectCommand
 // {6, count, 0, 0} (splat reads the count back and draws six vertices a splat), then 16 bytes a
-// splat: pixel (x | y << 16 | behind << 31), half-float rgb and weight, signed CoC.
+// splat: pixel (x | y << 15 | part << 29 | behind << 31), half-float rgb and weight, signed CoC.
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -13,6 +13,7 @@ namespace dof {
 
 constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, the largest |CoC|, ...
 constexpr size_t kSplatBytes = 16;
+constexpr int kSplatListRows = 1 << 14;  // a splat's row has 14 bits, its column 15
 
 // The parameters every producer of a splat list takes.
 inline ParamDecl sharpCocParam() {
@@ -46,6 +47,10 @@ inline SlotDecl sharpSlot() {
 // where given, is told the capacity.
 inline void resetSplatList(PassContext& ctx, uint64_t capacity, GLuint program,
                            uint32_t resolvedInPlace = 0) {
+  if (ctx.outputSize().y > kSplatListRows)
+    throw InputError("an image " + std::to_string(ctx.outputSize().y) +
+                     " pixels tall: a splat list holds at most " + std::to_string(kSplatListRows) +
+                     " rows");
   ctx.resizeBuffer("splats", kSplatHeaderBytes + capacity * kSplatBytes);
   const GLuint buffer = ctx.resource("splats").buffer.id();
   // Six vertices a quad, no splats yet.

@@ -33,22 +33,32 @@ class SplatPass : public Pass {
                   .unmergedPx = float(p.getFloat("unmerged_px")),
                   .budget = float(p.getFloat("unmerged_budget"))}),
         flatBackground_(p.getBool("flat_background")),
-        limitReach_(p.getString("behind_reach") == "receiver") {}
+        limitReach_(p.getString("behind_reach") == "receiver"),
+        partShapes_(p.getBool("part_shapes")) {}
 
   std::vector<SlotDecl> slots() const override {
-    return {SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
-            SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
-            SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
-            accumSlot("accum", focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
-                                           : "Σ colour × weight, Σ weight, behind and in the "
-                                             "focus plane"),
-            SlotDecl::textureOut("focus_accum", Format::RGBA32F,
-                                 focusLayer_ ? "the in-focus nodes, Σ colour × weight, Σ weight "
-                                               "(the layer's coverage)"
-                                             : "zero: in_focus mixed keeps them in accum"),
-            accumSlot("near_accum", nearLayer_
-                                        ? "Σ colour × weight, Σ weight in front of the focus plane"
-                                        : "zero: near_field mixed keeps every splat in accum")};
+    std::vector<SlotDecl> slots = {
+        SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
+        SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
+        SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
+        accumSlot("accum", focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
+                                       : "Σ colour × weight, Σ weight, behind and in the "
+                                         "focus plane"),
+        SlotDecl::textureOut("focus_accum", Format::RGBA32F,
+                             focusLayer_ ? "the in-focus nodes, Σ colour × weight, Σ weight "
+                                           "(the layer's coverage)"
+                                         : "zero: in_focus mixed keeps them in accum"),
+        accumSlot("near_accum", nearLayer_
+                                    ? "Σ colour × weight, Σ weight in front of the focus plane"
+                                    : "zero: near_field mixed keeps every splat in accum")};
+    if (partShapes_) {
+      slots.push_back(SlotDecl::textureIn(
+          "near_shape", Format::Any,
+          "where a parted pixel's near part lies in it (forward's near_shape), for the splats "
+          "ppll_sort marks as that part"));
+      slots.push_back(SlotDecl::textureIn("far_shape", Format::Any, "the far part's"));
+    }
+    return slots;
   }
 
   void execute(PassContext& ctx) override {
@@ -124,6 +134,11 @@ class SplatPass : public Pass {
                        float(size.y));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
+    glProgramUniform1i(program, uniformLocation(program, "u_partShapes"), partShapes_);
+    if (partShapes_) {
+      glBindTextureUnit(6, ctx.resource("near_shape").id());
+      glBindTextureUnit(7, ctx.resource("far_shape").id());
+    }
     enableAdditiveBlending();
     glUseProgram(program);
     draw.draw(GLsizei(count));
@@ -150,6 +165,7 @@ class SplatPass : public Pass {
   FlatBackground flat_;
   bool limitReach_;
   bool limitingReach_ = false;  // this frame
+  bool partShapes_;
   SplatReceivers receivers_;
 };
 
@@ -247,7 +263,14 @@ PassType makeSplatPassType() {
                              "whose own nearer surface hides it (the ray from the pixel through "
                              "the lens point that sees the splat meets that surface: "
                              "docs/behind_reach.md); sprite: its whole sprite reaches every pixel "
-                             "(the thesis)"}},
+                             "(the thesis)"},
+                     {.name = "part_shapes",
+                      .type = ParamType::Bool,
+                      .defaultValue = false,
+                      .doc = "true: inputs `near_shape` and `far_shape` (forward's): a splat of "
+                             "part of a parted pixel (ppll_sort's edge_parts) is drawn where that "
+                             "part lies in the pixel, over the box it fills, not from the pixel's "
+                             "centre over the whole pixel (the exact sprites of level 0)"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -3,12 +3,12 @@
 // them on: a node whose CoC is under the sharp threshold goes straight into its own pixel of
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
-// nearest node (nearest_color "pinhole"). Where the pinhole's in-focus part (forward's focus)
-// covers some of a pixel whose centre is blurred behind the focus (the edge of a sharp surface
-// before a blurred background), that part resolves in place with its coverage and the nodes
-// splat the rest, the nearest with the rest's own colour: the pixel's samples parted as an
-// A-buffer parts them. A centre in front of the focus is not parted: its near-field splat
-// carries the pixel (parted, the fence's bar edges measured 0.5 dB worse). Also writes the list
+// nearest node (nearest_color "pinhole"). Where the pinhole render parted a pixel's samples by
+// their CoC (forward's near_part and part_cocs: an edge, part sharp object, part blurred
+// background), the part its centre is on goes with the nodes, the nearest in that part's own
+// colour and every node's weight by that part's coverage, and the other part is a splat of its
+// own colour, coverage and CoC (resolved in place where sharp): each part of the pixel blurs by
+// its own CoC, as an A-buffer parts a pixel's samples. Also writes the list
 // length (depth complexity) and counts the pixels with no list. A tint node (a translucent
 // fragment's, include/ppll.glsl) lets the nodes behind it through by its colour, front to back:
 // their weights by its mean (so that the weights still sum to one down a list of translucent
@@ -22,8 +22,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
 layout(binding = 3) uniform sampler2D u_pinhole;
-layout(binding = 4) uniform sampler2D u_pinholeFocus;  // with u_focusCoverage
-uniform bool u_focusCoverage;
+layout(binding = 4) uniform sampler2D u_pinholeNearPart;  // with u_edgeParts
+layout(binding = 5) uniform sampler2D u_pinholePartCocs;
+uniform bool u_edgeParts;
 uniform int u_keep;  // K
 // K, or (where the scene has translucent surfaces) up to 4K: K opaque nodes and the translucent
 // ones before them, each with its tint node.
@@ -80,21 +81,31 @@ void main() {
   vec4 sharp = vec4(0.0);
   bool anyTint = false;
   for (int k = 0; k < count; ++k) anyTint = anyTint || isTintNode(nodes[keptNode[k]]);
-  // The pixel's blurred share: all of it, unless the pinhole render found part of it in focus
-  // though its centre is blurred behind the focus. The nodes then carry the blurred share
-  // alone, the nearest in the colour of that share (the whole pixel's less the in-focus part's).
+  // The share of the pixel its nodes carry: all of it, unless the pinhole render parted its
+  // samples. The nearest node then takes the colour of the part the centre is on (the nearer to
+  // the centre's CoC of the two), the other part splats on its own.
   float share = 1.0;
   vec3 blurredColor = pinhole.rgb;
+  uint ownPart = kWholePixel;  // the nearest node's part of the pixel
   // Alpha zero: forward left the pixel undrawn (outside_aa "none"); its nodes have their colour.
   bool fromPinhole = u_nearestFromPinhole && !anyTint && pinhole.a > 0.0;
-  if (count > 0 && u_focusCoverage && fromPinhole &&
-      signedCoc(keptDepth[0]) >= u_sharpCoc) {
-    vec4 focus = texelFetch(u_pinholeFocus, p, 0);
-    share = clamp(1.0 - focus.a, 0.0, 1.0);
-    if (share < 1.0) {
-      sharp += vec4(focus.rgb, 1.0 - share);
-      blurredColor = share > 0.0 ? max(pinhole.rgb - focus.rgb, vec3(0.0)) / share : vec3(0.0);
-    }
+  vec4 nearPart = u_edgeParts && count > 0 && fromPinhole ? texelFetch(u_pinholeNearPart, p, 0)
+                                                          : vec4(0.0);
+  if (nearPart.a > 0.0 && nearPart.a < 1.0) {
+    vec2 partCoc = clamp(texelFetch(u_pinholePartCocs, p, 0).rg, -u_lensMaxCoc, u_lensMaxCoc);
+    float centreCoc = signedCoc(keptDepth[0]);
+    bool onFar = abs(centreCoc - partCoc.y) < abs(centreCoc - partCoc.x);
+    vec4 farPart = vec4(max(pinhole.rgb - nearPart.rgb, vec3(0.0)), 1.0 - nearPart.a);
+    vec4 own = onFar ? farPart : nearPart, other = onFar ? nearPart : farPart;
+    float otherCoc = onFar ? partCoc.x : partCoc.y;
+    share = own.a;
+    blurredColor = own.rgb / own.a;
+    if (abs(otherCoc) < u_sharpCoc)
+      sharp += other;
+    else
+      appendPartSplat(p, other.rgb / other.a, other.a, otherCoc, !onFar,
+                      onFar ? kNearPart : kFarPart);
+    ownPart = onFar ? kFarPart : kNearPart;
   }
   vec3 passing = vec3(1.0);  // of the light behind the translucent nodes so far, per channel
   float through = 1.0;        // and the product of their means
@@ -123,7 +134,8 @@ void main() {
     if (abs(coc) < u_sharpCoc && !anyTint)
       sharp += vec4(color * weight, weight);
     else
-      appendSplat(p, color, weight, abs(coc) < u_sharpCoc ? 0.0 : coc, k > 0);
+      appendPartSplat(p, color, weight, abs(coc) < u_sharpCoc ? 0.0 : coc, k > 0,
+                      k == 0 ? ownPart : kWholePixel);
   }
   imageStore(u_sharp, p, sharp);
   imageStore(u_complexity, p, vec4(float(listLength)));

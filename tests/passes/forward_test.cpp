@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 #include "pass_harness.h"
@@ -91,42 +92,54 @@ TEST(ForwardPass, MultisampledEdgesCoverTheirPixelsInQuarters) {
   EXPECT_FLOAT_EQ(sixteen.at(16, 16)[0], 1.0f);
 }
 
-TEST(ForwardPass, TheFocusOutputHoldsTheInFocusPartOfEachPixel) {
+TEST(ForwardPass, EachPixelsSamplesArePartedByTheirCoc) {
   // The quad of the test above (grey 0.5), in focus at 2 m; at f/0.5 the sky behind it blurs
-  // by A·f/Zf·W/S = 0.1·0.05/2·32/0.036 = 2.2 px. With focus_coc_px 1, `focus` holds the quad's
-  // share of each pixel's 16 samples and its colour times that: 1 inside, 0 outside, two thirds
-  // at column 22, where `color` mixes in the black sky.
+  // by A·f/Zf·W/S = 0.1·0.05/2·32/0.036 = 2.2 px. With part_coc_px 1 a pixel whose 16 samples
+  // span that is parted: column 22's left two thirds are the quad, its near part (CoC 0) in
+  // grey 0.5 × its share, its samples' mean x about the middle of [0, 2/3], a sixth left of the
+  // centre, the far part's (the sky, CoC 2.2) the middle of [2/3, 1], a third right of it.
   auto render = [](double focusM, double fNumber = 0.5) {
-    PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"focus_coc_px", 1}},
+    PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}},
                         {32, 32}, quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
     forward.camera() = originCamera(50, fNumber, focusM);
     forward.run();
-    return std::pair{forward.texture("color"), forward.texture("focus")};
+    uint32_t parted = 0;
+    std::memcpy(&parted, forward.buffer("parted").data(), 4);
+    return std::tuple{forward.texture("near_part"), forward.texture("part_cocs"),
+                      forward.texture("near_shape"), forward.texture("far_shape"), parted};
   };
-  const auto [color, focus] = render(2);
-  EXPECT_FLOAT_EQ(focus.at(16, 16)[3], 1.0f);
-  EXPECT_FLOAT_EQ(focus.at(16, 16)[0], 0.5f);
-  EXPECT_FLOAT_EQ(focus.at(2, 16)[3], 0.0f);
-  const float edge = focus.at(22, 16)[3];
+  const auto [near, cocs, nearShape, farShape, parted] = render(2);
+  const float edge = near.at(22, 16)[3];
   EXPECT_FLOAT_EQ(edge * 16.0f, std::round(edge * 16.0f));
   EXPECT_NEAR(edge, 2.0 / 3.0, 1.0 / 16.0);
-  EXPECT_NEAR(focus.at(22, 16)[0], 0.5f * edge, 1e-3f);
-  EXPECT_NEAR(color.at(22, 16)[0], 0.5f * edge, 1e-3f);  // the same: the sky is black
-  // Focused at 10 m the other way round: the quad blurs (CoC 8.9 px) and the sky is in focus
-  // (0.44 px), a third of the edge pixel.
-  const auto [farColor, farFocus] = render(10);
-  EXPECT_FLOAT_EQ(farFocus.at(16, 16)[3], 0.0f);
-  EXPECT_FLOAT_EQ(farFocus.at(2, 16)[3], 1.0f);
-  EXPECT_NEAR(farFocus.at(22, 16)[3], 1.0 / 3.0, 1.0 / 16.0);
-  // At f/16 both are in focus: the pass knows it from the scene's bounds and copies the render
-  // (coverage one). Focused at 0.5 m nothing is (quad 6.7 px, sky 8.9 px): nothing there.
-  const auto [sharpColor, sharpFocus] = render(2, 16);
-  for (int x : {2, 16, 22}) {
-    EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[3], 1.0f) << x;
-    EXPECT_FLOAT_EQ(sharpFocus.at(x, 16)[0], sharpColor.at(x, 16)[0]) << x;
-  }
-  const auto [nearColor, nearFocus] = render(0.5);
-  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(nearFocus.at(x, 16)[3], 0.0f) << x;
+  EXPECT_NEAR(near.at(22, 16)[0], 0.5f * edge, 1e-3f);
+  EXPECT_NEAR(cocs.at(22, 16)[0], 0.0f, 1e-3f);
+  EXPECT_NEAR(cocs.at(22, 16)[1], 2.22f, 0.01f);
+  // A sample stands for a sixteenth of the pixel: means within one sample's spacing.
+  EXPECT_NEAR(nearShape.at(22, 16)[0], -1.0 / 6.0, 1.0 / 16.0);
+  EXPECT_NEAR(nearShape.at(22, 16)[1], 0.0, 1.0 / 16.0);
+  EXPECT_NEAR(farShape.at(22, 16)[0], 1.0 / 3.0, 1.0 / 16.0);
+  // The near part's box: 12·variance of x uniform over 2/3 of the pixel is (2/3)², plus a
+  // sample's sixteenth and the receiving pixel's one; along y the whole pixel's.
+  EXPECT_NEAR(nearShape.at(22, 16)[2], std::sqrt(1.0 + 4.0 / 9.0 + 1.0 / 16.0), 0.06);
+  EXPECT_NEAR(nearShape.at(22, 16)[3], std::sqrt(2.0), 0.06);
+  // Inside and outside the quad no sample differs: nothing parted. The quad, rows and columns
+  // 9.33 to 22.67, has 52 pixels partly covered, each parted.
+  EXPECT_FLOAT_EQ(near.at(16, 16)[3], 0.0f);
+  EXPECT_FLOAT_EQ(near.at(2, 16)[3], 0.0f);
+  EXPECT_EQ(parted, 52u);
+  // Focused at 10 m the quad is the near part still (nearer, its CoC the lesser: in front of
+  // the focus, negative), the sky the far one.
+  const auto [farNear, farCocs, farNearShape, farFarShape, farParted] = render(10);
+  EXPECT_NEAR(farNear.at(22, 16)[3], 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_LT(farCocs.at(22, 16)[0], -1.0f);
+  EXPECT_GT(farCocs.at(22, 16)[1], 0.0f);
+  EXPECT_EQ(farParted, 52u);
+  // At f/16 no CoC the view holds reaches half a pixel: the pass knows it from the scene's
+  // bounds and parts nothing.
+  const auto [sharpNear, sharpCocs, sharpNearShape, sharpFarShape, sharpParted] = render(2, 16);
+  for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(sharpNear.at(x, 16)[3], 0.0f) << x;
+  EXPECT_EQ(sharpParted, 0u);
 }
 
 TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {

@@ -49,9 +49,9 @@ TEST(ImageSplatsPass, ATwoByTwoImageListsItsBlurredPixels) {
   ASSERT_EQ(splats.size(), 3u);
   EXPECT_EQ(pass.report("splats"), 3.0);
   EXPECT_NEAR(pass.report("max_coc_px"), 20.0, 1e-3);
-  const ListedSplat expected[3] = {{0, 0, {0.7f, 0.8f, 0.9f}, 1.0f, 16.0f, false},    // z = 10 m
-                                   {1, 0, {1.0f, 0.5f, 0.25f}, 1.0f, 20.0f, false},   // sky
-                                   {0, 1, {0.1f, 0.2f, 0.3f}, 1.0f, -20.0f, false}};  // z = 1 m
+  const ListedSplat expected[3] = {{0, 0, {0.7f, 0.8f, 0.9f}, 1.0f, 16.0f, false, 0},    // z = 10 m
+                                   {1, 0, {1.0f, 0.5f, 0.25f}, 1.0f, 20.0f, false, 0},   // sky
+                                   {0, 1, {0.1f, 0.2f, 0.3f}, 1.0f, -20.0f, false, 0}};  // z = 1 m
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(splats[i].x, expected[i].x) << i;
     EXPECT_EQ(splats[i].y, expected[i].y) << i;

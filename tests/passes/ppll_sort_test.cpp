@@ -18,15 +18,20 @@ struct Sorted {
   std::vector<ListedSplat> list;
 };
 
+// A pixel's parts as forward's near_part and part_cocs give them (edge_parts).
+struct Parts {
+  glm::vec4 near;  // colour × coverage, coverage
+  glm::vec2 cocs;  // the near part's mean CoC, the far part's
+};
+
 // The lists' own colours unless `nearestColor` says "pinhole"; the pinhole render is `pinhole`
-// in every pixel (magenta where not given). With `focus` given, it is the render's in-focus
-// part (focus_coverage).
+// in every pixel (magenta where not given). With `parts` given, every pixel is parted so.
 Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
                  const char* nearestColor = "node", glm::vec4 pinhole = {1, 0, 1, 1},
-                 std::optional<glm::vec4> focus = std::nullopt) {
+                 std::optional<Parts> parts = std::nullopt) {
   PassHarness sort(
       "ppll_sort",
-      {{"keep", keep}, {"nearest_color", nearestColor}, {"focus_coverage", focus.has_value()}},
+      {{"keep", keep}, {"nearest_color", nearestColor}, {"edge_parts", parts.has_value()}},
       {64, 64});
   sort.camera() = camera;
   for (const char* slot : {"heads", "nodes", "counter"})
@@ -37,7 +42,12 @@ Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
     return image;
   };
   sort.setTexture("pinhole", filled(pinhole));  // where a pixel has no list
-  if (focus) sort.setTexture("pinhole_focus", filled(*focus));
+  if (parts) {
+    sort.setTexture("pinhole_near_part", filled(parts->near));
+    sort.setTexture("pinhole_part_cocs", filled({parts->cocs, 0, 0}));
+    const uint32_t parted = 64 * 64;
+    sort.setBuffer("pinhole_parted", &parted, 4);
+  }
   sort.run();
   return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats"),
           readSplatList(sort.buffer("splats"))};
@@ -93,46 +103,91 @@ TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
   expectPixel(undrawn.sharp, 30, {1.0f, 0.75f, 0.0f, 1.75f});
 }
 
-TEST(PpllSortPass, APixelPartlyInFocusBehindABlurredCentreResolvesThatPartInPlace) {
-  // f/0.5 focused at 1 m: A (red, 2 m) is every centre's nearest at pixel 30 and blurred behind
-  // the focus. The pinhole render is grey 0.5 over each pixel, and its in-focus part covers
-  // three quarters of it in grey 0.4 (0.3 premultiplied): that part resolves in place with
-  // coverage 0.75; A splats a quarter of its weight in the colour of the pixel's blurred
-  // quarter, (0.5 − 0.3) / 0.25 = 0.8, and the node behind it a quarter of its own.
+// The splats of pixel (30, GL row 32), by whether they are behind and which part they are.
+std::vector<ListedSplat> splatsAt30(const Sorted& s) {
+  std::vector<ListedSplat> out;
+  for (const ListedSplat& splat : s.list)
+    if (splat.x == 30 && splat.y == 32) out.push_back(splat);
+  return out;
+}
+
+TEST(PpllSortPass, APartedPixelSplatsEachPartWithItsOwnCoc) {
+  // f/0.5 focused at 1 m: A (red, 2 m) is every centre's nearest at pixel 30, blurred behind
+  // the focus by 8.9·(1 − 1/2) = 4.4 px. The pinhole render is grey 0.5 over each pixel; its
+  // near part covers three quarters of it in grey 0.4 (0.3 premultiplied), in focus (CoC 0.2),
+  // its far part is at A's CoC: the centre is on the far part. The near part resolves in place
+  // with coverage 0.75; A splats a quarter of its weight in the colour of the far quarter,
+  // (0.5 − 0.3) / 0.25 = 0.8, as the far part, and the node behind it a quarter of its own.
   PpllStack stack(0.25);
-  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f), inFocus(0.3f, 0.3f, 0.3f, 0.75f);
-  const Sorted s = sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", grey, inFocus);
+  const Camera camera = originCamera(50, 0.5, 1);
+  const float coc = 8.89f * 0.5f;
+  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f), nearPart(0.3f, 0.3f, 0.3f, 0.75f);
+  const Sorted s = sortStack(stack, 2, camera, "pinhole", grey, Parts{nearPart, {0.2f, coc}});
   expectPixel(s.sharp, 30, {0.3f, 0.3f, 0.3f, 0.75f});
-  int seen = 0;
-  for (const ListedSplat& splat : s.list) {
-    if (splat.x != 30 || splat.y != 32) continue;
-    ++seen;
+  const auto atEdge = splatsAt30(s);
+  ASSERT_EQ(atEdge.size(), 2u);
+  for (const ListedSplat& splat : atEdge) {
     if (!splat.behind) {
       EXPECT_NEAR(splat.color.r, 0.8f, 1e-3f);
-      EXPECT_NEAR(splat.color.g, 0.8f, 1e-3f);
       EXPECT_NEAR(splat.weight, 0.25f, 1e-3f);
+      EXPECT_EQ(splat.part, kFarPartSplat);
     } else {
-      EXPECT_NEAR(splat.weight, 0.25f * 0.75f, 1e-3f);  // B's 1 − Phi, times the share
+      EXPECT_NEAR(splat.weight, 0.75f * 0.25f, 1e-3f);  // B's 1 − Phi, times the share
+      EXPECT_EQ(splat.part, 0);
     }
   }
-  EXPECT_EQ(seen, 2);
-  // Where nothing of the pixel is in focus, nothing resolves in place there.
+  // The near part blurred in front of the focus (CoC −3): a splat of its own, 0.3 / 0.75 = 0.4
+  // with weight 0.75 at CoC −3, the near part; nothing resolves in place.
   const Sorted blurred =
-      sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", grey, glm::vec4(0.0f));
+      sortStack(stack, 2, camera, "pinhole", grey, Parts{nearPart, {-3.0f, coc}});
   expectPixel(blurred.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
-  // Nor where the pinhole render left the pixel undrawn (alpha zero), whatever its focus says.
-  const Sorted undrawn =
-      sortStack(stack, 2, originCamera(50, 0.5, 1), "pinhole", glm::vec4(0.0f), inFocus);
-  expectPixel(undrawn.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
-  // A blurred centre in front of the focus (focused at 10 m) is not parted: the near field's
-  // own splat carries the whole pixel (parting it there measured worse, on builtin:fence).
-  const Sorted near = sortStack(stack, 2, originCamera(50, 0.5, 10), "pinhole", grey, inFocus);
-  expectPixel(near.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
-  for (const ListedSplat& splat : near.list)
-    if (splat.x == 30 && splat.y == 32 && !splat.behind) {
-      EXPECT_NEAR(splat.color.r, 0.5f, 1e-3f);
-      EXPECT_NEAR(splat.weight, 1.0f, 1e-3f);
+  const auto blurredEdge = splatsAt30(blurred);
+  ASSERT_EQ(blurredEdge.size(), 3u);
+  int nearSplats = 0;
+  for (const ListedSplat& splat : blurredEdge)
+    if (splat.part == kNearPartSplat) {
+      ++nearSplats;
+      EXPECT_NEAR(splat.color.r, 0.4f, 1e-3f);
+      EXPECT_NEAR(splat.weight, 0.75f, 1e-3f);
+      EXPECT_FLOAT_EQ(splat.coc, -3.0f);
+      EXPECT_FALSE(splat.behind);
     }
+  EXPECT_EQ(nearSplats, 1);
+  // The centre on the near part (the far one at CoC 8): A takes the near part's colour 0.4 and
+  // weight 0.75, the far quarter splats 0.8 at CoC 8 behind it, and B three quarters of its own.
+  const Sorted onNear = sortStack(stack, 2, camera, "pinhole", grey, Parts{nearPart, {coc, 8.0f}});
+  const auto onNearEdge = splatsAt30(onNear);
+  ASSERT_EQ(onNearEdge.size(), 3u);
+  for (const ListedSplat& splat : onNearEdge) {
+    if (splat.part == kNearPartSplat) {
+      EXPECT_NEAR(splat.color.r, 0.4f, 1e-3f);
+      EXPECT_NEAR(splat.weight, 0.75f, 1e-3f);
+      EXPECT_NEAR(splat.coc, coc, 1e-2f);
+    } else if (splat.part == kFarPartSplat) {
+      EXPECT_NEAR(splat.color.r, 0.8f, 1e-3f);
+      EXPECT_NEAR(splat.weight, 0.25f, 1e-3f);
+      EXPECT_FLOAT_EQ(splat.coc, 8.0f);
+      EXPECT_TRUE(splat.behind);
+    } else {
+      EXPECT_NEAR(splat.weight, 0.75f * 0.75f, 1e-3f);
+    }
+  }
+  // A pixel wholly one part (coverage 0 or 1) is not parted: A carries it all.
+  for (float coverage : {0.0f, 1.0f}) {
+    const Sorted whole = sortStack(stack, 2, camera, "pinhole", grey,
+                                   Parts{{0.5f, 0.5f, 0.5f, coverage}, {0.2f, coc}});
+    expectPixel(whole.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
+    for (const ListedSplat& splat : splatsAt30(whole)) {
+      EXPECT_EQ(splat.part, 0);
+      if (!splat.behind) {
+        EXPECT_NEAR(splat.weight, 1.0f, 1e-3f);
+      }
+    }
+  }
+  // Nor where the pinhole render left the pixel undrawn (alpha zero), whatever its parts say.
+  const Sorted undrawn =
+      sortStack(stack, 2, camera, "pinhole", glm::vec4(0.0f), Parts{nearPart, {0.2f, coc}});
+  expectPixel(undrawn.sharp, 30, {0.0f, 0.0f, 0.0f, 0.0f});
 }
 
 TEST(PpllSortPass, BlurredNodesBecomeSplats) {

@@ -38,7 +38,7 @@ inline void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const 
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);
-    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 16 | (s.hidden ? 1u << 31 : 0u),
+    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 15 | (s.hidden ? 1u << 31 : 0u),
                              halves(s.red, 1.0f), halves(s.blue, s.weight), coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);

@@ -18,7 +18,11 @@ struct ListedSplat {
   float weight;
   float coc;
   bool behind;  // not its pixel's nearest node
+  int part;     // 0, or which part of a parted pixel (kNearPartSplat, kFarPartSplat)
 };
+
+// shaders/include/splat_list.glsl's kNearPart and kFarPart.
+constexpr int kNearPartSplat = 1, kFarPartSplat = 2;
 
 inline std::vector<ListedSplat> readSplatList(const std::vector<uint8_t>& buffer) {
   uint32_t header[8];
@@ -29,13 +33,14 @@ inline std::vector<ListedSplat> readSplatList(const std::vector<uint8_t>& buffer
     std::memcpy(e, buffer.data() + kSplatHeaderBytes + i * kSplatBytes, kSplatBytes);
     float coc;
     std::memcpy(&coc, &e[3], 4);
-    out.push_back({int(e[0] & 0xFFFF),
-                   int((e[0] >> 16) & 0x7FFF),
+    out.push_back({int(e[0] & 0x7FFF),
+                   int((e[0] >> 15) & 0x3FFF),
                    {halfToFloat(uint16_t(e[1] & 0xFFFF)), halfToFloat(uint16_t(e[1] >> 16)),
                     halfToFloat(uint16_t(e[2] & 0xFFFF))},
                    halfToFloat(uint16_t(e[2] >> 16)),
                    coc,
-                   (e[0] >> 31) != 0});
+                   (e[0] >> 31) != 0,
+                   int((e[0] >> 29) & 3)});
   }
   return out;
 }
