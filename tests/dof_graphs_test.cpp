@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "gl_environment.h"
 #include "graph/renderer.h"
@@ -85,6 +86,26 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   EXPECT_GT(needed, listed);
   EXPECT_LT(needed, listed * 4.0);
   EXPECT_EQ(pool, needed * 16.0);
+}
+
+TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {
+  // ppll_sort counts the pixels the pinhole parted where it walks lists; on a frame with
+  // nothing blurred it walks none and reports no count. The count must not outlive its frame.
+  Renderer ppll(graphRequest("ppll_dof.json", "builtin:rows", {128, 128}, {"camera.f_number=1.4"}),
+                gl());
+  auto parted = [&]() -> std::optional<double> {
+    for (const auto& r : ppll.executor().reports())
+      if (r.pass == "sort" && r.key == "pixels_parted") return r.value;
+    return std::nullopt;
+  };
+  ppll.render();
+  ASSERT_TRUE(parted().has_value());
+  EXPECT_GT(*parted(), 100.0);
+  Camera sharp = ppll.camera();
+  sharp.fNumber = 1e6;
+  ppll.setCamera(sharp);
+  ppll.render();
+  EXPECT_FALSE(parted().has_value());
 }
 
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at

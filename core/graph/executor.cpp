@@ -105,6 +105,8 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
   std::vector<GlQuery> queries;
   for (int p : passesToRun(kind)) {
     PassNode& node = graph_.passes[p];
+    // A pass' statistics are this run's: what it does not report now is not shown from the last.
+    std::erase_if(reports_, [&](const PassReport& r) { return r.pass == node.name; });
     ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind);
     for (size_t s = 0; s < node.slots.size(); ++s)
       context.bind(node.slots[s].name, &resource(graph_.slotResource[p][s]));

@@ -56,6 +56,13 @@ class ForwardPass : public Pass {
   }
 
   void execute(PassContext& ctx) override {
+    render(ctx);
+    // Held once prepared, the frames that draw nothing into them included.
+    ctx.report(kScratchBytesReport, double(scratchBytes_));
+  }
+
+ private:
+  void render(PassContext& ctx) {
     const glm::ivec2 out = ctx.outputSize();
     // What the view can see, projected once for the parts and the anti-aliasing box.
     const VisibleCoc seen = partCocPx_ > 0 || aaCocPx_ > 0 ? visibleCocOf(ctx) : VisibleCoc{};
@@ -114,10 +121,8 @@ class ForwardPass : public Pass {
       resolveParts(ctx, region, bigColor_.id(), bigDepth_.id(), false);
     if (partsResolved && ms && msRegion.area() > 0)
       resolveParts(ctx, msRegion, msColor_.id(), msDepth_.id(), true);
-    ctx.report(kScratchBytesReport, double(scratchBytes_));
   }
 
- private:
   // A pixel box: lo included, hi excluded.
   struct Box {
     glm::ivec2 lo, hi;

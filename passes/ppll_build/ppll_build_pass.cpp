@@ -176,9 +176,11 @@ class PpllBuildPass : public Pass {
     glDisable(GL_DEPTH_TEST);
   }
 
+  // And the count: a frame that draws nothing leaves no earlier frame's count for ppll_sort.
   static void clearHeads(PassContext& ctx) {
-    const uint32_t null = 0xFFFFFFFFu;
+    const uint32_t null = 0xFFFFFFFFu, none = 0;
     glClearTexImage(ctx.resource("heads").texture.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &null);
+    glNamedBufferSubData(ctx.resource("counter").buffer.id(), 0, 4, &none);
   }
 
   float ambient_;

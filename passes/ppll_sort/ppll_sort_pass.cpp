@@ -63,12 +63,13 @@ class PpllSortPass : public Pass {
       glGetNamedBufferSubData(ctx.resource("pinhole_parted").buffer.id(), 0, 4, &parted);
     const uint64_t capacity =
         std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y) + parted;
-    if (edgeParts_) ctx.report("pixels_parted", parted);
 
     if (appended == 0) {
       resolveEveryPixelInPlace(ctx);
       return;
     }
+    // The pixels the pinhole parted, which this walk may split: a frame with no list parts none.
+    if (edgeParts_) ctx.report("pixels_parted", parted);
     const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"});
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
