@@ -38,8 +38,8 @@ shot() {  # shot NAME "caption" ARGS...
 spheres="--scene $assets/MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf"
 shot spheres_sky "MetalRoughSpheresNoTextures, pinhole, no camera in the file: framed from a three-quarter view; metal (top rows) to dielectric, smooth (left) to rough: the smooth metals mirror the workshop, the rough ones blur it" \
   graphs/pinhole.json $spheres $sky
-shot spheres_uniform_sky "The same without the environment: a uniform white sky (forward.ambient=1), as a white furnace: every dielectric at its albedo, every metal at its F0" \
-  graphs/pinhole.json $spheres --set forward.ambient=1
+shot spheres_uniform_sky "The same without the environment: a uniform white sky (background.ambient=1), as a white furnace: every dielectric at its albedo, every metal at its F0" \
+  graphs/pinhole.json $spheres --set background.ambient=1
 bevy="--scene $assets/BevyDepthOfFieldExample/DepthOfFieldExample.gltf --set camera.position=[0,4.5,8.25] --set camera.target=[0,0,0] --set camera.focal_length_mm=100 --set camera.exposure_ev=-0.5 $sky"
 shot bevy_pbr "BevyDepthOfFieldExample, pinhole, under the workshop sky and the file's directional light: highlights on the spheres, the emissive lava at strength 20" \
   graphs/pinhole.json $bevy

@@ -179,7 +179,7 @@ TEST_F(Cli, ValidateDotPassesLens) {
   const CommandResult p = dofgraph("passes");
   EXPECT_EQ(p.code, 0);
   EXPECT_NE(p.output.find("forward: pinhole render"), std::string::npos) << p.output;
-  EXPECT_NE(p.output.find("ambient"), std::string::npos);
+  EXPECT_NE(p.output.find("supersample"), std::string::npos);
   EXPECT_NE(p.output.find("out depth"), std::string::npos) << p.output;
 
   const CommandResult l = dofgraph(

@@ -108,6 +108,30 @@ TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {
   EXPECT_FALSE(parted().has_value());
 }
 
+TEST(DofGraphs, TheBackgroundsAmbientLightsEveryGraphAlike) {
+  // background.ambient is the scene's light: the pinhole render, the lists (their colours alone
+  // with nearest_color node, at f/1 where most pixels are blurred) and the reference all take
+  // it. Each frame's mean rises by the same amount from ambient 0 to 0.5, within 5 %.
+  auto meanOf = [](const std::string& graph, double ambient, std::vector<std::string> set) {
+    set.push_back("background.ambient=" + std::to_string(ambient));
+    set.push_back("camera.f_number=1");
+    const ImageF image = renderOnce(graphRequest(graph, "builtin:cubes", {64, 64}, set));
+    double sum = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x)
+        for (int c = 0; c < 3; ++c) sum += image.at(x, y)[c];
+    return sum / (3.0 * image.width * image.height);
+  };
+  auto rise = [&](const std::string& graph, std::vector<std::string> set = {}) {
+    return meanOf(graph, 0.5, set) - meanOf(graph, 0.0, set);
+  };
+  const double pinhole = rise("pinhole.json");
+  EXPECT_GT(pinhole, 0.05);
+  EXPECT_NEAR(rise("ppll_dof.json", {"sort.nearest_color=node"}), pinhole, 0.05 * pinhole);
+  EXPECT_NEAR(rise("accumulation.json", {"accumulation.samples=16", "accumulation.progress=false"}),
+              pinhole, 0.05 * pinhole);
+}
+
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
 // 192², each graph with its margin past the frame; the floors sit about 1 dB under what it
 // measures (cubes 34.41, plant 35.84, glass 38.91 dB, its panes through tint nodes).

@@ -1,10 +1,15 @@
 // Every mistake in a graph file gets one message naming the file, the pass and the field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+
 #include "base/error.h"
 #include "fake_passes.h"
 #include "graph/graph_file.h"
 #include "input_error.h"
+#include "scene/view_settings.h"
+#include "test_paths.h"
 
 namespace dof::test {
 namespace {
@@ -165,6 +170,28 @@ TEST(GraphValidation, UnknownTopLevelFieldAndBadSetOverride) {
   EXPECT_EQ(g.camera["position"], nlohmann::json::parse("[0,1,5]"));
   applyOverride(g, "s.mode=b");  // not JSON: taken as a string
   EXPECT_EQ(g.passes[0].params["mode"], "b");
+}
+
+TEST(GraphValidation, TheSchemaKnowsTheFieldsTheLoaderReads) {
+  // graphs/graph.schema.json forbids fields it does not list: an editor validating against it
+  // would reject a valid graph with a camera or background field the loader reads and the
+  // schema lacks (camera.focus was one). The two lists must be the same.
+  std::ifstream file(sourceDir() + "/graphs/graph.schema.json");
+  const nlohmann::json schema = nlohmann::json::parse(file);
+  auto fieldsOf = [&](const char* block) {
+    std::vector<std::string> names;
+    for (const auto& [name, _] : schema["properties"][block]["properties"].items())
+      names.push_back(name);
+    std::sort(names.begin(), names.end());
+    EXPECT_FALSE(schema["properties"][block]["additionalProperties"].get<bool>()) << block;
+    return names;
+  };
+  auto sorted = [](std::vector<std::string> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(fieldsOf("camera"), sorted(kCameraFields));
+  EXPECT_EQ(fieldsOf("background"), sorted(kBackgroundFields));
 }
 
 }  // namespace

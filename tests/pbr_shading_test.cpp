@@ -34,7 +34,8 @@ Scene litQuad(const Material& material, float yawRad = 0.0f) {
 
 // The centre pixel of a 32² forward render under a uniform sky of radiance `sky`.
 glm::vec3 centre(const Scene& scene, double sky, Background background = {}) {
-  PassHarness forward("forward", {{"ambient", sky}}, {32, 32}, scene, background);
+  background.ambient = static_cast<float>(sky);
+  PassHarness forward("forward", nlohmann::json::object(), {32, 32}, scene, background);
   forward.camera() = originCamera(50, 2, 2);
   forward.run();
   const ImageF color = forward.texture("color");
@@ -225,7 +226,8 @@ TEST(PbrShading, ASpotLightsConeAndRangeFalloff) {
                         .range = 2.5f,
                         .innerConeRad = float(5.0 * M_PI / 180.0),
                         .outerConeRad = float(10.0 * M_PI / 180.0)}};
-  PassHarness forward("forward", {{"ambient", 0.0}}, {32, 32}, scene);
+  PassHarness forward("forward", nlohmann::json::object(), {32, 32}, scene,
+                      Background{.ambient = 0.0f});
   forward.camera() = originCamera(50, 2, 2);
   forward.run();
   const ImageF color = forward.texture("color");

@@ -54,7 +54,8 @@ TEST(Transparency, ATransmissivePaneLetsItsTintedShareThrough) {
   scene.materials[0].baseColor = glm::vec4(1.0f, 0.5f, 1.0f, 1.0f);
   scene.materials[0].roughness = 1.0f;
   scene.materials[0].transmission = 1.0f;
-  PassHarness forward("forward", {{"ambient", 0.0}}, {32, 32}, scene);
+  PassHarness forward("forward", nlohmann::json::object(), {32, 32}, scene,
+                      Background{.ambient = 0.0f});
   forward.camera() = originCamera(50, 2, 2);
   forward.run();
   const std::vector<glm::vec2> table = splitSumBrdfTable(32);

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Validates every graph file in the tree (graphs/, tests/graphs/) against graphs/graph.schema.json."""
+"""Validates every graph file in the tree (graphs/, tests/graphs/) against graphs/graph.schema.json,
+and every bench file's camera and background overrides against the fields the schema lists."""
 import json
 import pathlib
 import sys
@@ -18,11 +19,22 @@ for path in files:
     for e in errors:
         print(f"{path.relative_to(root)}: {'/'.join(map(str, e.path)) or '(top)'}: {e.message}")
     failed += bool(errors)
+# A bench file sets camera and background fields by --set: each must be one the schema lists.
+benches = sorted((root / "bench").glob("*.json"))
+for path in benches:
+    bench = json.loads(path.read_text())
+    for entry in bench.get("scenes", []) + bench.get("configs", []) + [bench.get("reference", {})]:
+        for override in entry.get("set", []):
+            key = override.split("=", 1)[0]
+            block, _, field = key.partition(".")
+            if block in ("camera", "background") and field not in schema["properties"][block]["properties"]:
+                print(f"{path.relative_to(root)}: --set {key}: not a field of graph.schema.json's {block}")
+                failed += 1
 # The schema must also reject a graph with a misspelt field: a validator that accepts
 # everything would pass every file above.
 bad = {"passes": [{"name": "a", "type": "forward", "parms": {}}], "outputs": ["a.color"]}
 if validator.is_valid(bad):
     print("schema accepted a pass with an unknown field 'parms'")
     failed += 1
-print(f"{len(files)} graph files checked, {failed} failed")
-sys.exit(1 if failed or not files else 0)
+print(f"{len(files)} graph files and {len(benches)} bench files checked, {failed} failed")
+sys.exit(1 if failed or not files or not benches else 0)

@@ -84,6 +84,10 @@ ParamValues checkParams(const std::vector<ParamDecl>& decls, const nlohmann::jso
       names.push_back(d.name);
       if (d.name == key) decl = &d;
     }
+    if (!decl && key == "ambient")
+      fail(where.withField(key),
+           "no longer a pass parameter: the scene's ambient light is the "
+           "graph's background.ambient, read by every pass that shades");
     if (!decl) fail(where.withField(key), "unknown parameter" + suggestion(key, names));
     values[key] = checkParamValue(*decl, value, where);
   }

@@ -7,10 +7,6 @@
 #include "scene/autofocus.h"
 
 namespace dof {
-namespace {
-
-// From the front, a little to the right and above: the framing's direction from its target.
-const glm::dvec3 kThreeQuarterView{0.55, 0.45, 1.0};
 
 const std::vector<std::string> kCameraFields = {"position",
                                                 "target",
@@ -32,6 +28,12 @@ const std::vector<std::string> kCameraFields = {"position",
                                                 "far_blur_start_m",
                                                 "far_blur_end_m",
                                                 "max_coc_percent"};
+const std::vector<std::string> kBackgroundFields = {"color", "environment", "ambient"};
+
+namespace {
+
+// From the front, a little to the right and above: the framing's direction from its target.
+const glm::dvec3 kThreeQuarterView{0.55, 0.45, 1.0};
 
 class BlockReader {
  public:
@@ -250,11 +252,12 @@ Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2
 
 Background resolveBackground(const nlohmann::json& block, const Where& where) {
   const BlockReader r(block, "background", where);
-  r.checkKnown({"color", "environment"});
+  r.checkKnown(kBackgroundFields);
   Background b;
   const glm::dvec3 color = r.vec3("color", glm::dvec3(0.0));
   if (color.x < 0 || color.y < 0 || color.z < 0) fail(r.at("color"), "must not be negative");
   b.color = glm::vec3(color);
+  b.ambient = static_cast<float>(r.number("ambient", b.ambient, 0.0, false));
   if (r.has("environment")) {
     const auto& v = block["environment"];
     if (!v.is_string()) fail(r.at("environment"), "expected a path to an .hdr file");

@@ -15,7 +15,14 @@ namespace dof {
 struct Background {
   glm::vec3 color{0.0f};          // linear RGB, where there is no environment
   std::string environmentPath{};  // equirectangular .hdr at infinity, or empty
+  // Radiance of a uniform white sky lighting the scene where there is no environment (which
+  // lights it otherwise): read by every pass that shades.
+  float ambient = 0.08f;
 };
+
+// The fields a graph file's `camera` and `background` blocks may hold (graph.schema.json's too).
+extern const std::vector<std::string> kCameraFields;
+extern const std::vector<std::string> kBackgroundFields;
 
 // Throws InputError naming `where` and the field ("camera.f_number") for a mistake.
 Camera resolveCamera(const nlohmann::json& block, const Scene& scene, glm::ivec2 size,

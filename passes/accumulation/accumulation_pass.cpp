@@ -23,7 +23,6 @@ class AccumulationPass : public Pass {
         samples_(autoSamples_ ? 0 : p.getInt("samples")),
         cap_(p.getInt("max_samples")),
         perRun_(p.getInt("progressive_samples")),
-        ambient_(static_cast<float>(p.getFloat("ambient"))),
         progress_(p.getBool("progress")),
         jitter_(p.getBool("jitter")),
         seed_(static_cast<uint32_t>(p.getInt("seed"))) {}
@@ -100,7 +99,7 @@ class AccumulationPass : public Pass {
     // the texture itself rather than the box over its already box-like mip level.
     if (jitter_) view.textureLodBias = -0.5f * std::log2(float(std::max(n_, 1)));
 
-    renderPinhole(ctx, view, ctx.resource("sample").id(), ctx.resource("depth").id(), ambient_);
+    renderPinhole(ctx, view, ctx.resource("sample").id(), ctx.resource("depth").id());
   }
 
   // The running mean: mean_k = sample/k + mean_(k-1)·(1 − 1/k), by constant-alpha blending.
@@ -142,7 +141,6 @@ class AccumulationPass : public Pass {
   int samples_;
   int cap_;
   int perRun_;
-  float ambient_;
   bool progress_;
   bool jitter_;
   uint32_t seed_;
@@ -173,12 +171,6 @@ PassType makeAccumulationPassType() {
                   .min = 1.0,
                   .max = 65536.0,
                   .doc = "samples a run where the viewer refines progressively"},
-                 {.name = "ambient",
-                  .type = ParamType::Float,
-                  .defaultValue = 0.08,
-                  .min = 0.0,
-                  .max = 10.0,
-                  .doc = "ambient light, as the forward pass'"},
                  {.name = "progress",
                   .type = ParamType::Bool,
                   .defaultValue = true,

@@ -19,8 +19,7 @@ namespace {
 class ForwardPass : public Pass {
  public:
   explicit ForwardPass(const ParamValues& params)
-      : ambient_(static_cast<float>(params.getFloat("ambient"))),
-        samples_(params.getInt("samples")),
+      : samples_(params.getInt("samples")),
         supersample_(params.getInt("supersample")),
         partCocPx_(static_cast<float>(params.getFloat("part_coc_px"))),
         aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))),
@@ -74,7 +73,7 @@ class ForwardPass : public Pass {
     const bool partsResolved = parts && multisample && seen.largest >= 0.5 * partCocPx_;
     auto renderOneSample = [&] {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
-                    ctx.resource("depth").id(), ambient_, out);
+                    ctx.resource("depth").id(), out);
     };
     if (!multisample) {
       renderOneSample();
@@ -240,7 +239,7 @@ class ForwardPass : public Pass {
       glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
     }
     renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor_.id() : color,
-                  multisampled ? msDepth_.id() : depth, ambient_, big);
+                  multisampled ? msDepth_.id() : depth, big);
     glDisable(GL_SCISSOR_TEST);
     if (!multisampled) return;
     const Box to = ss ? bigBox : box;
@@ -298,7 +297,6 @@ class ForwardPass : public Pass {
     return GlTexture(id);
   }
 
-  float ambient_;
   int samples_;
   int supersample_;
   float partCocPx_;
@@ -316,15 +314,9 @@ PassType makeForwardPassType() {
   return {.name = "forward",
           .doc =
               "pinhole render of the scene: glTF PBR with its lights and the environment (or a "
-              "uniform sky of `ambient`), emissive, translucent surfaces composited far to near",
-          .params = {{.name = "ambient",
-                      .type = ParamType::Float,
-                      .defaultValue = 0.08,
-                      .min = 0.0,
-                      .max = 10.0,
-                      .doc = "radiance of a uniform white sky lighting the scene where the "
-                             "background has no environment map (which lights it otherwise)"},
-                     {.name = "samples",
+              "uniform sky of the background's `ambient`), emissive, translucent surfaces "
+              "composited far to near",
+          .params = {{.name = "samples",
                       .type = ParamType::Int,
                       .defaultValue = 1,
                       .min = 1.0,

@@ -23,8 +23,7 @@ namespace {
 class PpllBuildPass : public Pass {
  public:
   explicit PpllBuildPass(const ParamValues& p)
-      : ambient_(static_cast<float>(p.getFloat("ambient"))),
-        countFirst_(p.getString("pool_sizing") == "count"),
+      : countFirst_(p.getString("pool_sizing") == "count"),
         maxPerPixel_(p.getFloat("max_nodes_per_pixel")),
         resolveSharp_(static_cast<float>(p.getFloat("resolve_sharp_px"))) {}
 
@@ -118,7 +117,8 @@ class PpllBuildPass : public Pass {
       glProgramUniform1i(program, glGetUniformLocation(program, "u_listEveryPixel"),
                          gpuScene.hasTranslucent());
     }
-    glProgramUniform1f(scene, glGetUniformLocation(scene, "u_ambient"), ambient_);
+    glProgramUniform1f(scene, glGetUniformLocation(scene, "u_ambient"),
+                       ctx.scene().background().ambient);
     glProgramUniform1i(background, glGetUniformLocation(background, "u_hasEnvironment"),
                        gpuScene.hasEnvironment());
     glProgramUniform3fv(background, glGetUniformLocation(background, "u_backgroundColor"), 1,
@@ -183,7 +183,6 @@ class PpllBuildPass : public Pass {
     glNamedBufferSubData(ctx.resource("counter").buffer.id(), 0, 4, &none);
   }
 
-  float ambient_;
   bool countFirst_;
   double maxPerPixel_;
   float resolveSharp_;
@@ -197,13 +196,7 @@ PassType makePpllBuildPassType() {
       .name = "ppll_build",
       .doc = "per-pixel linked lists of the visible and the partially occluded fragments",
       .params =
-          {{.name = "ambient",
-            .type = ParamType::Float,
-            .defaultValue = 0.08,
-            .min = 0.0,
-            .max = 10.0,
-            .doc = "ambient light, as the forward pass'"},
-           {.name = "pool_sizing",
+          {{.name = "pool_sizing",
             .type = ParamType::Enum,
             .defaultValue = "count",
             .choices = {"count", "previous_frame"},

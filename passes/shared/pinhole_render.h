@@ -14,7 +14,7 @@ namespace dof {
 // translucent ones far to near, each letting its transmittance of what is behind through. `color`
 // and `depth` are GL textures of `size` (the pass' output size where it is 0).
 inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
-                          float ambient, glm::ivec2 size = {0, 0}) {
+                          glm::ivec2 size = {0, 0}) {
   if (size.x == 0) size = ctx.outputSize();
   GpuScene& scene = ctx.scene();
   const RenderTarget target({color}, depth, size.x, size.y);
@@ -30,7 +30,8 @@ inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint col
   glDepthFunc(GL_GREATER);
   const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"});
   scene.setViewUniforms(program, view);
-  glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"), ambient);
+  glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"),
+                     scene.background().ambient);
   scene.draw(program, Surfaces::Opaque);
   if (scene.hasTranslucent()) {
     glEnable(GL_BLEND);

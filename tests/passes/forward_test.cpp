@@ -47,7 +47,8 @@ TEST(ForwardPass, ALitQuadGivesTheGltfBrdfOfItsLight) {
   scene.lights = {
       Light{.type = Light::Type::Directional, .color = glm::vec3(2.0f), .direction = -toLight}};
   const double nl = 0.5, E = 2.0, F = 0.0400415, D = 0.225730, V = 0.478533;
-  PassHarness forward("forward", {{"ambient", 0.0}}, {32, 32}, scene);
+  PassHarness forward("forward", nlohmann::json::object(), {32, 32}, scene,
+                      Background{.ambient = 0.0f});
   forward.camera() = originCamera(50, 2, 2);
   forward.run();
   const ImageF color = forward.texture("color");
