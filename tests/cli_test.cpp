@@ -58,8 +58,13 @@ TEST_F(Cli, BadGraphFiles) {
             R"({"passes": [{"name": "f", "type": "forwrd"}], "outputs": ["f.color"]})"),
       "type.json: pass 'f': field 'type': unknown pass type 'forwrd' (did you mean 'forward'?)");
   expectRenderFails(dir_ + "/none.json", "none.json: cannot open file");
-  expectRenderFails(graphFile("pinhole.json") + " --set forward.ambient=-1",
-                    "pass 'forward': field 'ambient': value -1 is outside [0, 10]");
+  expectRenderFails(graphFile("pinhole.json") + " --set forward.samples=99",
+                    "pass 'forward': field 'samples': value 99 is outside [1, 16]");
+  expectRenderFails(graphFile("pinhole.json") + " --set forward.ambient=0.2",
+                    "pass 'forward': field 'ambient': no longer a pass parameter: the scene's "
+                    "ambient light is the graph's background.ambient");
+  expectRenderFails(graphFile("pinhole.json") + " --set background.ambient=-1",
+                    "field 'background.ambient': must be >= 0");
   expectRenderFails(graphFile("pinhole.json") + " --set camera.f_number=0",
                     "field 'camera.f_number': must be > 0");
 }
