@@ -2,6 +2,7 @@
 // blur, a sky at infinity, more layers than memory, odd sizes, degenerate scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,20 +21,54 @@
 namespace dof::test {
 namespace {
 
-// The DOF graphs in graphs/, each with what it needs to be quick here (the accumulation
-// buffer's jitter and the PPLL graph's multisampled pinhole are anti-aliasing, not depth of
+// Every DOF graph in graphs/ (all but the pinhole), found by listing the folder so that a new
+// one is covered without editing this file, each with what it needs to be quick here: an
+// accumulation pass' 8 samples without jitter, a forward pass' one sample a pixel (the
+// accumulation buffer's jitter and the pinhole's multisamples are anti-aliasing, not depth of
 // field: off where pixels are compared).
 struct DofGraph {
-  const char* file;
+  std::string file;
   std::vector<std::string> overrides;
+  int supersample = 1;  // its passes' largest scale: the pinhole it converges to is as fine
 };
 const std::vector<DofGraph>& dofGraphs() {
-  static const std::vector<DofGraph> graphs = {
-      {"ppll_dof.json", {"pinhole.samples=1", "pinhole.supersample=1"}},
-      {"scatter_single_layer.json", {}},
-      {"accumulation.json",
-       {"accumulation.samples=8", "accumulation.jitter=false", "accumulation.progress=false"}}};
+  static const std::vector<DofGraph> graphs = [] {
+    std::vector<DofGraph> found;
+    for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/graphs")) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() != ".json" || name == "graph.schema.json" ||
+          name == "pinhole.json")
+        continue;
+      std::ifstream in(entry.path());
+      const nlohmann::json graph = nlohmann::json::parse(in);
+      DofGraph g{name, {}};
+      for (const auto& pass : graph["passes"]) {
+        const std::string pass_name = pass["name"], type = pass["type"];
+        g.supersample = std::max(g.supersample, int(pass.value("scale", 1.0)));
+        if (type == "accumulation")
+          g.overrides.insert(g.overrides.end(),
+                             {pass_name + ".samples=8", pass_name + ".jitter=false",
+                              pass_name + ".progress=false"});
+        if (type == "forward")
+          g.overrides.insert(g.overrides.end(),
+                             {pass_name + ".samples=1", pass_name + ".supersample=1"});
+      }
+      found.push_back(std::move(g));
+    }
+    std::sort(found.begin(), found.end(),
+              [](const DofGraph& a, const DofGraph& b) { return a.file < b.file; });
+    return found;
+  }();
   return graphs;
+}
+
+TEST(Extremes, EveryGraphInTheFolderIsADofGraphHere) {
+  // The list above is the folder's: the seven DOF graphs shipped today, the pinhole aside.
+  std::vector<std::string> names;
+  for (const auto& g : dofGraphs()) names.push_back(g.file);
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "accumulation.json", "gather_dof.json", "layered_dof.json", "ppll_dof.json",
+                       "ppll_dof_ss2.json", "sayg_dof.json", "scatter_single_layer.json"}));
 }
 
 std::vector<std::string> with(const DofGraph& g, std::vector<std::string> more) {
@@ -63,16 +98,34 @@ TEST(Extremes, PinholeLimitReproducesThePinholeRender) {
   // f/1e6: the aperture closes to 0.05 µm. 67×33 is no multiple of the 8×8 work groups: the
   // last row and column must come out as exactly as the rest.
   const glm::ivec2 size(67, 33);
-  Renderer pinhole(inspectableRequest("pinhole.json", "builtin:cubes", size, {}), gl());
-  pinhole.render();
-  const ImageF expected = pinhole.output();
   for (const auto& g : dofGraphs()) {
+    // The pinhole at one sample a (supersampled) pixel, as the overrides make the graph's.
+    Renderer pinhole(inspectableRequest("pinhole.json", "builtin:cubes", size,
+                                        {"forward.samples=1",
+                                         "forward.supersample=" + std::to_string(g.supersample)}),
+                     gl());
+    pinhole.render();
+    const ImageF expected = pinhole.output();
     Renderer dof(
         inspectableRequest(g.file, "builtin:cubes", size, with(g, {"camera.f_number=1e6"})), gl());
     dof.render();
     const ImageF got = dof.output();
     EXPECT_LE(compareImages(expected, got).maxError, 1.0 / 255.0) << g.file;
   }
+}
+
+TEST(Extremes, TheDefaultGraphConvergesToThePinholeGraphBitForBit) {
+  // graphs/pinhole.json is the picture the DOF graphs converge to: anti-aliased as the default
+  // graph's pinhole stage is (16 samples a pixel), so at f/1e6 the two are the same, bit for bit.
+  const glm::ivec2 size(67, 33);
+  const ImageF pinhole = renderOnce(graphRequest("pinhole.json", "builtin:cubes", size, {}));
+  const ImageF dof = renderOnce(graphRequest("ppll_dof.json", "builtin:cubes", size,
+                                             {"camera.f_number=1e6", "camera.overscan_px=0"}));
+  EXPECT_EQ(compareImages(pinhole, dof).maxError, 0.0);
+  // And not so at one sample a pixel: its edges differ from the 16 samples' by far more.
+  const ImageF oneSample = renderOnce(graphRequest("pinhole.json", "builtin:cubes", size,
+                                                   {"forward.samples=1", "forward.supersample=1"}));
+  EXPECT_GT(compareImages(oneSample, dof).maxError, 0.2);
 }
 
 TEST(Extremes, FocusAtTheLensNearPlaneAndFarAwayStaysFinite) {
@@ -87,7 +140,7 @@ TEST(Extremes, FocusAtTheLensNearPlaneAndFarAwayStaysFinite) {
                                 std::string("camera.coc_model=") + model})),
                    gl());
         r.render();
-        expectAllFinite(r, std::string(g.file) + " focus " + focus + " " + model);
+        expectAllFinite(r, g.file + " focus " + focus + " " + model);
       }
   Camera c;
   c.focalLengthMm = 50;
@@ -249,8 +302,7 @@ TEST(Extremes, TinyOddAndHugeSizes) {
     for (const auto& g : dofGraphs()) {
       Renderer r(inspectableRequest(g.file, "builtin:cubes", size, g.overrides), gl());
       r.render();
-      expectAllFinite(
-          r, std::string(g.file) + " " + std::to_string(size.x) + "x" + std::to_string(size.y));
+      expectAllFinite(r, g.file + " " + std::to_string(size.x) + "x" + std::to_string(size.y));
       EXPECT_EQ(r.output().width, size.x);
     }
   RenderRequest big =
@@ -319,7 +371,7 @@ TEST(Extremes, DegenerateScenesGiveAnEmptyPictureOrAClearError) {
                                            "camera.f_number=1e6"})),
                gl());
     r.render();
-    expectAllFinite(r, std::string(g.file) + " with degenerate triangles");
+    expectAllFinite(r, g.file + " with degenerate triangles");
     EXPECT_GT(r.output().at(16, 16)[0], 0.05f) << g.file;  // the good triangle, lit
   }
 }

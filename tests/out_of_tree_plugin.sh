@@ -29,7 +29,8 @@ cat >"$work/exposure.json" <<'GRAPH'
  "outputs": ["brighter.color_out"]}
 GRAPH
 "$dofgraph" render "$work/exposure.json" --size 48x48 --out "$work/brighter.pfm"
-"$dofgraph" render "$src/graphs/pinhole.json" --scene builtin:cubes --size 48x48 --out "$work/plain.pfm"
+"$dofgraph" render "$src/graphs/pinhole.json" --scene builtin:cubes --size 48x48 \
+  --set forward.samples=1 --set forward.supersample=1 --out "$work/plain.pfm"
 # The docs' example graph, as the docs run it, on a uniform grey: cos⁴ of the field angle.
 "$dofgraph" render "$work/vignette/vignette.json" --scene builtin:empty \
   --set 'background.color=[0.5,0.5,0.5]' --size 48x48 --out "$work/vignette.pfm"

@@ -35,9 +35,12 @@ double rms(const ImageF& a, const ImageF& b, int band, bool border) {
 
 TEST(Overscan, TheFrameIsWhereItWasAndCroppedToItsSize) {
   const glm::ivec2 size(64, 64);
-  Renderer plain(graphRequest("pinhole.json", "builtin:cubes", size), gl());
-  Renderer wide(graphRequest("pinhole.json", "builtin:cubes", size, {"camera.overscan_px=5"}),
-                gl());
+  // One sample a pixel: the pixel grid itself compared, not where multisamples flip at edges.
+  const std::vector<std::string> oneSample = {"forward.samples=1", "forward.supersample=1"};
+  std::vector<std::string> oneSampleWide = oneSample;
+  oneSampleWide.push_back("camera.overscan_px=5");
+  Renderer plain(graphRequest("pinhole.json", "builtin:cubes", size, oneSample), gl());
+  Renderer wide(graphRequest("pinhole.json", "builtin:cubes", size, oneSampleWide), gl());
   EXPECT_EQ(wide.graph().size, glm::ivec2(74, 74));
   const ImageF a = render(plain), b = render(wide);
   ASSERT_EQ(b.width, 64);

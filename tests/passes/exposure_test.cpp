@@ -40,7 +40,9 @@ TEST(ExposurePass, RunsThroughAGraphThatNamesThePlugin) {
   std::ofstream(graph) << text;
 
   const ImageF brighter = renderOnce(RenderRequest{.graphPath = graph, .size = {64, 64}});
-  const ImageF plain = renderOnce(graphRequest("pinhole.json", "builtin:cubes", {64, 64}));
+  // The plugin graph's forward pass takes one sample a pixel: so does this pinhole.
+  const ImageF plain = renderOnce(graphRequest("pinhole.json", "builtin:cubes", {64, 64},
+                                               {"forward.samples=1", "forward.supersample=1"}));
   double brightest = 0.0;
   for (size_t i = 0; i < plain.rgba.size(); i += 4)
     for (int c = 0; c < 3; ++c) {
