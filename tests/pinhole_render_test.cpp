@@ -1,6 +1,8 @@
 // graphs/pinhole.json on builtin:cubes: cubes where they project, background elsewhere.
 #include <gtest/gtest.h>
+
 #include <stb/stb_image_write.h>
+#include <algorithm>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -97,7 +99,17 @@ TEST(PinholeRender, ExposureScalesRadiance) {
                     gl());
   base.render();
   brighter.render();
-  EXPECT_NEAR(brighter.output().at(0, 0)[0], 4.0f * base.output().at(0, 0)[0], 1e-3f);
+  // Two stops: every pixel four times as bright, the background's 0.1 and the scene's alike.
+  const ImageF a = base.output(), b = brighter.output();
+  EXPECT_NEAR(a.at(0, 0)[0], 0.1f, 1e-3f);
+  EXPECT_NEAR(b.at(0, 0)[0], 0.4f, 4e-3f);
+  double sum = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(b.rgba[i + c], 4.0f * a.rgba[i + c], 4e-3f * std::max(1.0f, a.rgba[i + c]));
+      sum += a.rgba[i + c];
+    }
+  EXPECT_GT(sum / (0.75 * double(a.rgba.size())), 0.1);  // the scene lit over the background
 }
 
 }  // namespace

@@ -143,9 +143,16 @@ TEST(GatherTaps, RingsFillTheShapeWithEqualAreas) {
   const std::vector<GatherTap> disc = gatherTaps(4, 0, 0.0);
   EXPECT_EQ(disc.size(), 81u);
   const double spacing = ringSpacing(4);
-  for (int ring = 1; ring <= 4; ++ring) {
+  EXPECT_NEAR(spacing, 1.0 / 4.5, 1e-6);
+  for (int ring = 0; ring <= 4; ++ring) {
+    // The taps at ring i's radius: one at the centre, 8i on ring i.
+    int onRing = 0;
+    for (const GatherTap& t : disc)
+      if (std::abs(glm::length(glm::dvec2(t.offset)) - ring * spacing) < 1e-5) ++onRing;
+    EXPECT_EQ(onRing, ring == 0 ? 1 : 8 * ring) << "ring " << ring;
+    if (ring == 0) continue;
     const double annulus = std::numbers::pi * spacing * spacing * 2.0 * ring;
-    EXPECT_NEAR(annulus / (8 * ring), std::numbers::pi / 81.0, 1e-9);
+    EXPECT_NEAR(annulus / onRing, std::numbers::pi / 81.0, 1e-9);
   }
 }
 

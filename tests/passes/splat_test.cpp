@@ -108,7 +108,10 @@ TEST(SplatPass, HalfFloatTargetLosesPrecisionAtLargeCoc) {
   const double half16 = energy(splat({{32, 32, 120.0f}}, {}, "rgba16f"));
   const double expected = 64.0 * 64.0 * (4.0 / M_PI) / (120.0 * 120.0);
   EXPECT_NEAR(full, expected, expected * 1e-3);
-  EXPECT_GT(std::abs(half16 - full), 0.0);
+  // Each of the sprite's ~14 000 weights of 8.8e-5 rounded to 11 bits: the sum off by about
+  // 2e-4 of itself (measured −2.08e-4), where 32 bits stay within 1e-7.
+  EXPECT_GT(std::abs(half16 - full) / full, 5e-5);
+  EXPECT_LT(std::abs(half16 - full) / full, 1e-3);
 }
 
 // Coverage of a pixel (GL coordinates) by a square [lo, hi)² of sources each spread over a
