@@ -99,7 +99,7 @@ int runBench(const BenchOptions& options) {
   const BenchFile b = parseBenchFile(options.benchFile);
   const std::string outDir = options.outDir.empty() ? "out/bench/" + b.name : options.outDir;
   const std::string cacheDir = options.cacheDir.empty() ? "out/bench-cache" : options.cacheDir;
-  auto gl = createHeadlessContext(false);
+  auto gl = createHeadlessContext(false, options.device);
   Progress progress(int(b.scenes.size() * (b.configs.size() + 1)));
   std::vector<BenchResult> results;
   std::map<std::string, ImageMetrics> referenceNoise;

@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "base/error.h"
 #include "base/text.h"
 #include "bench.h"
 #include "cli_support.h"
+#include "device_info.h"
 #include "graph/renderer.h"
 #include "image/metrics.h"
 #include "viewer/controls.h"
@@ -62,9 +64,10 @@ void printStatistics(Renderer& renderer) {
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
 }
 
-int render(const RenderRequest& request, const std::string& out, bool timings, bool verbose) {
+int render(const RenderRequest& request, const std::string& out, bool timings, bool verbose,
+           std::optional<int> device) {
   checkOutputPath(out);
-  auto context = createHeadlessContext(verbose);
+  auto context = createHeadlessContext(verbose, device);
   Renderer renderer(request, *context);
   if (verbose) std::cout << describeScene(renderer.scene());
   renderer.render(timings);
@@ -73,6 +76,8 @@ int render(const RenderRequest& request, const std::string& out, bool timings, b
   std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ")\n";
   if (timings) {
     std::cout << "GL_RENDERER: " << context->info().renderer << "\n";
+    if (context->info().eglDevice >= 0)
+      std::cout << "EGL device: " << context->info().eglDevice << "\n";
     printStatistics(renderer);
   }
   return 0;
@@ -114,7 +119,14 @@ int main(int argc, char** argv) {
   addSceneOptions(*render, scene, sizeText, request);
   render->add_option("--out", out, "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
       ->required();
-  render->add_flag("--timings", timings, "per-pass times, memory and pass statistics");
+  render->add_flag("--timings", timings,
+                   "GL_RENDERER and its EGL device, per-pass times, memory and pass statistics");
+  std::optional<int> device;
+  render
+      ->add_option("--device", device,
+                   "EGL device to render on (dofgraph info lists them; else "
+                   "DOFGRAPH_EGL_DEVICE, else a GPU's before a software one)")
+      ->check(CLI::NonNegativeNumber);
   render->add_flag("--verbose", verbose,
                    "print what the scene holds, GL_RENDERER, GL_VERSION and GL debug messages");
 
@@ -160,6 +172,10 @@ int main(int argc, char** argv) {
                        "where the CSV, table and plots go (out/bench/NAME)");
   benchCmd->add_option("--cache", benchOptions.cacheDir,
                        "where references are cached (out/bench-cache)");
+  benchCmd->add_option("--device", benchOptions.device, "EGL device to run on (as render's)")
+      ->check(CLI::NonNegativeNumber);
+  auto* infoCmd = app.add_subcommand(
+      "info", "list the EGL devices, each one's GL_RENDERER, and the one a render takes");
   auto* lensCmd = app.add_subcommand("lens", "print the lens math for a camera");
   LensOptions lensOptions;
   addLensOptions(*lensCmd, lensOptions);
@@ -178,7 +194,8 @@ int main(int argc, char** argv) {
   try {
     if (!scene.empty()) request.scene = scene;
     if (*render || *viewCmd || *validateCmd || *dotCmd) request.size = parseSize(sizeText);
-    if (*render) return dof::render(request, out, timings, verbose);
+    if (*render) return dof::render(request, out, timings, verbose, device);
+    if (*infoCmd) return printDeviceInfo();
     if (*viewCmd) {
       viewOptions.request = request;
       return viewer::runViewer(viewOptions);

@@ -6,6 +6,7 @@ add_library(dofgraph_core STATIC
   image/image_io.cpp
   image/metrics.cpp
   gl/context_egl.cpp
+  gl/egl_devices.cpp
   gl/shader.cpp
   lens/lens.cpp
   scene/gpu_scene.cpp

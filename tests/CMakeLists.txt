@@ -36,6 +36,7 @@ add_executable(dofgraph_tests
   scene_camera_test.cpp
   visible_depth_test.cpp
   shader_library_test.cpp
+  egl_devices_test.cpp
   title_test.cpp
   transparency_test.cpp
   # One suite a pass type, named after it (passes/<type>/, shaders/<type>/).

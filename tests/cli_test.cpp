@@ -69,6 +69,25 @@ TEST_F(Cli, BadGraphFiles) {
                     "field 'camera.f_number': must be > 0");
 }
 
+TEST_F(Cli, InfoNamesTheEglDevicesAndTheOneARenderTakes) {
+  const CommandResult info = dofgraph("info");
+  EXPECT_EQ(info.code, 0) << info.output;
+  EXPECT_NE(info.output.find("  device 0: "), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("GL_RENDERER: "), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("a render takes "), std::string::npos) << info.output;
+  // A render says which it took, first in its timings; a device not listed is an error.
+  const CommandResult r = dofgraph("render " + graphFile("pinhole.json") +
+                                   " --size 8x8 --timings --device 0 --out " + dir_ + "/d.png");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("GL_RENDERER: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("EGL device: 0"), std::string::npos) << r.output;
+  expectRenderFails(graphFile("pinhole.json") + " --device 99",
+                    "EGL device 99: this machine's EGL lists");
+  expectRenderFails(graphFile("pinhole.json"),
+                    "DOFGRAPH_EGL_DEVICE=gpu: expected an EGL device's index",
+                    "DOFGRAPH_EGL_DEVICE=gpu");
+}
+
 TEST_F(Cli, BadScenes) {
   expectRenderFails(graphFile("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
                     "missing.gltf: scene file not found");

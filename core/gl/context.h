@@ -1,8 +1,9 @@
 #pragma once
-// The OpenGL 4.5 core context everything renders in: headless through EGL (Mesa's surfaceless
-// platform, else the EGL device platform of a GPU driver), or the viewer's GLFW window
-// (apps/viewer/window_context.h), which derives from GlContext.
+// The OpenGL 4.5 core context everything renders in: headless through EGL (an EGL device, a
+// GPU's before a software one: gl/egl_devices.h; else Mesa's surfaceless platform), or the
+// viewer's GLFW window (apps/viewer/window_context.h), which derives from GlContext.
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace dof {
@@ -13,6 +14,7 @@ struct GlInfo {
   std::string vendor;
   bool software = false;  // llvmpipe/softpipe: GL_TIME_ELAPSED under-reports, time on the CPU
   int maxTextureSize = 0;
+  int eglDevice = -1;  // the EGL device it runs on; -1: none named (surfaceless, or a window)
 };
 
 class GlContext {
@@ -22,13 +24,16 @@ class GlContext {
 
  protected:
   // Loads and records what the context is, and routes KHR_debug messages to stderr.
-  void onCurrent(bool verbose);
+  void onCurrent(bool verbose, int eglDevice = -1);
 
  private:
   GlInfo info_;
 };
 
-// Throws std::runtime_error when neither EGL platform gives a 4.5 core context.
-std::unique_ptr<GlContext> createHeadlessContext(bool verbose);
+// On EGL device `device` (else DOFGRAPH_EGL_DEVICE's, else the preferred one: hardware first).
+// Throws InputError for a device this machine does not list, std::runtime_error when no EGL
+// platform gives a 4.5 core context.
+std::unique_ptr<GlContext> createHeadlessContext(bool verbose,
+                                                 std::optional<int> device = std::nullopt);
 
 }  // namespace dof

@@ -3,11 +3,14 @@
 
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "gl/context.h"
+#include "gl/egl_devices.h"
 
 namespace dof {
 namespace {
@@ -30,29 +33,38 @@ bool hasExtension(const char* list, const char* name) {
 
 class EglContext : public GlContext {
  public:
-  explicit EglContext(bool verbose) {
-    const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  // The device asked for, or else a GPU's before a software one, and Mesa's surfaceless
+  // platform last (where EGL enumerates no device).
+  EglContext(bool verbose, std::optional<int> device) {
+    const std::vector<EglDeviceInfo> devices = listEglDevices();
+    if (device) {
+      if (*device >= int(devices.size()))
+        throw InputError("EGL device " + std::to_string(*device) + ": this machine's EGL lists " +
+                         std::to_string(devices.size()) + " (dofgraph info names them)");
+      if (!tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT,
+                                               devices[size_t(*device)].handle, nullptr)))
+        throw std::runtime_error("EGL device " + std::to_string(*device) +
+                                 " gave no OpenGL 4.5 core context: " + lastError_);
+      onCurrent(verbose, *device);
+      return;
+    }
     std::string attempts;
+    for (int i : preferredDeviceOrder(devices)) {
+      if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[size_t(i)].handle,
+                                              nullptr))) {
+        onCurrent(verbose, i);
+        return;
+      }
+      attempts += " device " + std::to_string(i) + ": " + lastError_ + ";";
+    }
+    const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (hasExtension(clientExts, "EGL_MESA_platform_surfaceless")) {
       if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                               nullptr))) {
-        onCurrent(verbose);
+        onCurrent(verbose, -1);
         return;
       }
       attempts += " surfaceless: " + lastError_ + ";";
-    }
-    if (hasExtension(clientExts, "EGL_EXT_platform_device")) {
-      EGLint count = 0;
-      eglQueryDevicesEXT(0, nullptr, &count);
-      std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
-      eglQueryDevicesEXT(count, devices.data(), &count);
-      for (EGLDeviceEXT device : devices) {
-        if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr))) {
-          onCurrent(verbose);
-          return;
-        }
-        attempts += " device: " + lastError_ + ";";
-      }
     }
     throw std::runtime_error("no EGL platform gave an OpenGL 4.5 core context:" + attempts);
   }
@@ -114,7 +126,8 @@ class EglContext : public GlContext {
 
 }  // namespace
 
-void GlContext::onCurrent(bool verbose) {
+void GlContext::onCurrent(bool verbose, int eglDevice) {
+  info_.eglDevice = eglDevice;
   auto str = [](GLenum e) {
     const auto* s = reinterpret_cast<const char*>(glGetString(e));
     return std::string(s ? s : "");
@@ -134,8 +147,8 @@ void GlContext::onCurrent(bool verbose) {
     std::cerr << "GL_RENDERER: " << info_.renderer << "\nGL_VERSION: " << info_.version << "\n";
 }
 
-std::unique_ptr<GlContext> createHeadlessContext(bool verbose) {
-  return std::make_unique<EglContext>(verbose);
+std::unique_ptr<GlContext> createHeadlessContext(bool verbose, std::optional<int> device) {
+  return std::make_unique<EglContext>(verbose, device ? device : deviceFromEnvironment());
 }
 
 }  // namespace dof
