@@ -20,7 +20,7 @@ cat >"$page" <<HEAD
 Each method's typical artefact beside the accumulation-buffer reference ($samples jittered lens
 samples), $size, rendered on \`$renderer\` by \`scripts/make-method-gallery.sh\`. Under each
 picture: the command that made it and its PSNR against the reference (sRGB values). What the
-methods are: [README](../README.md#the-gather-methods-gather_dof-sayg_dof-layered_dof); what
+methods are: [pipeline.md](pipeline.md#the-gather-methods-gather_dof-sayg_dof-layered_dof); what
 they cost: [gather_methods.md](gather_methods.md).
 
 HEAD
