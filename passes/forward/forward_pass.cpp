@@ -65,12 +65,13 @@ class ForwardPass : public Pass {
     const glm::ivec2 out = ctx.outputSize();
     // What the view can see, projected once for the parts and the anti-aliasing box.
     const VisibleCoc seen = partCocPx_ > 0 || aaCocPx_ > 0 ? visibleCocOf(ctx) : VisibleCoc{};
-    // No pixel is parted where one sample a pixel is all there is, or where every CoC the view
-    // can see lies within half the span either side of the focus: nothing resolved, zero.
+    // No pixel is parted where one sample a pixel is all there is, or where no CoC the view can
+    // see reaches part_coc_px: both parts of any pixel would be under it, as sharp as each other
+    // (with ppll_sort's sharp_coc_px no larger, both resolve in place, as the whole pixel does).
     const bool multisample = samples_ > 1 || supersample_ > 1;
     const bool parts = partCocPx_ > 0;
     if (parts) clearParts(ctx);
-    const bool partsResolved = parts && multisample && seen.largest >= 0.5 * partCocPx_;
+    const bool partsResolved = parts && multisample && seen.largest >= partCocPx_;
     auto renderOneSample = [&] {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
                     ctx.resource("depth").id(), out);

@@ -136,7 +136,7 @@ TEST(ForwardPass, EachPixelsSamplesArePartedByTheirCoc) {
   EXPECT_LT(farCocs.at(22, 16)[0], -1.0f);
   EXPECT_GT(farCocs.at(22, 16)[1], 0.0f);
   EXPECT_EQ(farParted, 52u);
-  // At f/16 no CoC the view holds reaches half a pixel: the pass knows it from the scene's
+  // At f/16 no CoC the view holds reaches a pixel: the pass knows it from the scene's
   // bounds and parts nothing.
   const auto [sharpNear, sharpCocs, sharpNearShape, sharpFarShape, sharpParted] = render(2, 16);
   for (int x : {2, 16, 22}) EXPECT_FLOAT_EQ(sharpNear.at(x, 16)[3], 0.0f) << x;
