@@ -1,7 +1,6 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
-#include <cstring>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -21,14 +20,6 @@ void GLAPIENTRY logDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GL
   if (!important && !verbose) return;
   if (severity == GL_DEBUG_SEVERITY_NOTIFICATION && !verbose) return;
   std::cerr << "[gl] " << message << "\n";
-}
-
-bool hasExtension(const char* list, const char* name) {
-  if (!list) return false;
-  const size_t n = std::strlen(name);
-  for (const char* p = std::strstr(list, name); p; p = std::strstr(p + 1, name))
-    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
-  return false;
 }
 
 class EglContext : public GlContext {
@@ -58,7 +49,7 @@ class EglContext : public GlContext {
       attempts += " device " + std::to_string(i) + ": " + lastError_ + ";";
     }
     const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (hasExtension(clientExts, "EGL_MESA_platform_surfaceless")) {
+    if (eglExtensionListed(clientExts, "EGL_MESA_platform_surfaceless")) {
       if (tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                               nullptr))) {
         onCurrent(verbose, -1);
@@ -86,7 +77,7 @@ class EglContext : public GlContext {
     EGLConfig config = nullptr;
     EGLint configs = 0;
     const bool noConfig =
-        hasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
+        eglExtensionListed(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!noConfig &&
         (!eglChooseConfig(display, configAttribs, &config, 1, &configs) || configs < 1))
       return terminate(display, "no OpenGL config");

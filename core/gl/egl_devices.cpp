@@ -9,9 +9,8 @@
 #include "base/error.h"
 
 namespace dof {
-namespace {
 
-bool listed(const char* list, const char* name) {
+bool eglExtensionListed(const char* list, const char* name) {
   if (!list) return false;
   const size_t n = std::strlen(name);
   for (const char* p = std::strstr(list, name); p; p = std::strstr(p + 1, name))
@@ -19,10 +18,9 @@ bool listed(const char* list, const char* name) {
   return false;
 }
 
-}  // namespace
-
 std::vector<EglDeviceInfo> listEglDevices() {
-  if (!listed(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_EXT_device_enumeration"))
+  if (!eglExtensionListed(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS),
+                          "EGL_EXT_device_enumeration"))
     return {};
   EGLint count = 0;
   if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return {};
@@ -34,8 +32,8 @@ std::vector<EglDeviceInfo> listEglDevices() {
     d.index = int(i);
     d.handle = handles[size_t(i)];
     const char* extensions = eglQueryDeviceStringEXT(handles[size_t(i)], EGL_EXTENSIONS);
-    d.software = listed(extensions, "EGL_MESA_device_software");
-    if (listed(extensions, "EGL_EXT_device_drm"))
+    d.software = eglExtensionListed(extensions, "EGL_MESA_device_software");
+    if (eglExtensionListed(extensions, "EGL_EXT_device_drm"))
       if (const char* file = eglQueryDeviceStringEXT(handles[size_t(i)], EGL_DRM_DEVICE_FILE_EXT))
         d.drmFile = file;
     devices.push_back(d);

@@ -15,6 +15,10 @@ struct EglDeviceInfo {
   void* handle = nullptr;  // the EGLDeviceEXT
 };
 
+// Whether a space-separated EGL extension list (eglQueryString's, eglQueryDeviceStringEXT's)
+// names `name` whole; false for a null list.
+bool eglExtensionListed(const char* list, const char* name);
+
 // Empty where EGL cannot enumerate devices.
 std::vector<EglDeviceInfo> listEglDevices();
 

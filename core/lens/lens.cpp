@@ -123,10 +123,14 @@ glm::dmat4 shearedProjectionMatrix(const Camera& camera, double aspect, glm::dve
   return frustum * glm::translate(glm::dmat4(1.0), glm::dvec3(-lensOffset, 0.0));
 }
 
-double linearDepthFromWindow(const Camera& camera, double windowDepth) {
+glm::dvec2 windowDepthTerms(const Camera& camera) {
   const double n = camera.nearM, F = camera.farM;
-  const double a = n / (F - n), b = n * F / (F - n);
-  return b / (windowDepth + a);
+  return {n / (F - n), n * F / (F - n)};
+}
+
+double linearDepthFromWindow(const Camera& camera, double windowDepth) {
+  const glm::dvec2 t = windowDepthTerms(camera);
+  return t.y / (windowDepth + t.x);
 }
 
 }  // namespace dof

@@ -96,6 +96,9 @@ glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
 glm::dmat4 shearedProjectionMatrix(const Camera& camera, double aspect, glm::dvec2 lensOffset);
 // Planar view depth of a reversed-Z window depth.
 double linearDepthFromWindow(const Camera& camera, double windowDepth);
+// The terms of that mapping, (a, b) with depth = b / (window + a): for a shader that maps
+// depths itself.
+glm::dvec2 windowDepthTerms(const Camera& camera);
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 

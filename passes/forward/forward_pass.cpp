@@ -191,20 +191,20 @@ class ForwardPass : public Pass {
     glNamedBufferSubData(ctx.resource("parted").buffer.id(), 0, 4, &none);
   }
 
-  // near_part and part_cocs over `box` from the samples of the render before its resolve:
+  // The parts' outputs (near_part, part_cocs, near_shape, far_shape, the count parted) over
+  // `box`, from the samples of the render before its resolve:
   // `color` and `depth` at the supersampled size, multisampled where `multisampled`.
   void resolveParts(PassContext& ctx, Box box, GLuint color, GLuint depth, bool multisampled) {
     const GLuint program =
         ctx.program({"forward/resolve_parts.comp"}, multisampled ? "#define MULTISAMPLED" : "");
     setLensUniforms(program, ctx.lens(), 1e30);
-    const Camera& camera = ctx.camera();
-    const double n = camera.nearM, F = camera.farM;
     glProgramUniform4i(program, uniformLocation(program, "u_box"), box.lo.x, box.lo.y, box.hi.x,
                        box.hi.y);
     glProgramUniform1i(program, uniformLocation(program, "u_samples"), multisampled ? samples_ : 1);
     glProgramUniform1i(program, uniformLocation(program, "u_supersample"), supersample_);
-    glProgramUniform2f(program, uniformLocation(program, "u_windowToDepth"),
-                       static_cast<float>(n / (F - n)), static_cast<float>(n * F / (F - n)));
+    const glm::vec2 windowToDepth(windowDepthTerms(ctx.camera()));
+    glProgramUniform2f(program, uniformLocation(program, "u_windowToDepth"), windowToDepth.x,
+                       windowToDepth.y);
     glProgramUniform1f(program, uniformLocation(program, "u_partCocPx"), partCocPx_);
     const GLfloat centre[2] = {0.5f, 0.5f};
     glProgramUniform2fv(program, uniformLocation(program, "u_samplePositions"),
@@ -337,11 +337,13 @@ PassType makeForwardPassType() {
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1024.0,
-                      .doc = "> 0: also the outputs `near_part` and `part_cocs`: where a pixel's "
-                             "samples' CoCs span this many pixels or more, they are parted at the "
-                             "span's middle: the near part's colour × coverage and coverage, the "
-                             "mean CoC of each part (for ppll_sort's edge_parts); zero outside "
-                             "the anti-aliased box"},
+                      .doc = "> 0: also the outputs `near_part`, `part_cocs`, `near_shape`, "
+                             "`far_shape` and `parted`: where a pixel's samples' CoCs span this "
+                             "many pixels or more, they are parted at the span's middle: the near "
+                             "part's colour × coverage and coverage, the mean CoC of each part "
+                             "(for ppll_sort's edge_parts), where each lies in the pixel (for "
+                             "splat's part_shapes), how many pixels; zero outside the "
+                             "anti-aliased box"},
                      {.name = "aa_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,
