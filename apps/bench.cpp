@@ -70,7 +70,7 @@ BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& 
     frames.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
-    for (const auto& t : renderer.executor().timings()) passes[t.pass].push_back(t.milliseconds);
+    for (const auto& t : renderer.executor().timings()) passes[t.name()].push_back(t.milliseconds);
   }
   BenchResult r;
   r.scene = s.name;

@@ -23,18 +23,47 @@ glm::ivec2 parseSize(const std::string& text) {
 
 namespace {
 
+const char* dirName(SlotDir dir) {
+  switch (dir) {
+    case SlotDir::Input:
+      return "in  ";
+    case SlotDir::Output:
+      return "out ";
+    case SlotDir::Internal:
+      return "int ";
+  }
+  return "?";
+}
+
+std::string textureSizeText(const SlotDecl& s) {
+  std::ostringstream text;
+  switch (s.textureSize.rule) {
+    case TextureSize::Rule::Relative:
+      text << " @" << formatNumber(s.textureSize.scale) << "x output";
+      break;
+    case TextureSize::Rule::Absolute:
+      text << " " << s.textureSize.width << "x" << s.textureSize.height;
+      break;
+    case TextureSize::Rule::Tiles:
+      text << " a texel per " << s.textureSize.tilePx << " px tile";
+      break;
+    case TextureSize::Rule::AtRun:
+      text << " sized while running";
+      break;
+  }
+  if (s.mipLevels != 1)
+    text << (s.mipLevels == 0 ? ", mip chain" : ", " + std::to_string(s.mipLevels) + " levels");
+  if (s.samples > 1) text << ", " << s.samples << " samples";
+  return text.str();
+}
+
 std::string slotLine(const SlotDecl& s) {
   std::ostringstream line;
-  line << (s.dir == SlotDir::Input ? "in  " : "out ") << std::left << std::setw(18) << s.name
-       << kindName(s.kind);
+  line << dirName(s.dir) << std::left << std::setw(18) << s.name << kindName(s.kind);
   if (s.kind == ResourceKind::Texture2D) line << " " << formatName(s.format);
-  if (s.dir == SlotDir::Output && s.kind == ResourceKind::Texture2D) {
-    if (s.textureSize.relative)
-      line << " @" << formatNumber(s.textureSize.scale) << "x output";
-    else
-      line << " " << s.textureSize.width << "x" << s.textureSize.height;
-  }
-  if (s.dir == SlotDir::Output && s.kind == ResourceKind::Buffer) {
+  const bool made = s.dir != SlotDir::Input;
+  if (made && s.kind == ResourceKind::Texture2D) line << textureSizeText(s);
+  if (made && s.kind == ResourceKind::Buffer) {
     switch (s.bufferSize.rule) {
       case BufferSize::Rule::Fixed:
         line << " " << s.bufferSize.bytes << " B";

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -44,23 +45,34 @@ std::string indented(const std::string& lines) {
   return out;
 }
 
+// Each pass' time and the memory its outputs and internal slots hold, its stages under it.
 void printStatistics(Renderer& renderer) {
-  const auto& timings = renderer.executor().timings();
+  const GraphExecutor& executor = renderer.executor();
+  std::map<std::string, PassMemory> memory;
+  for (const PassMemory& m : executor.passMemory()) memory[m.pass] = m;
+  auto mib = [](size_t bytes) { return double(bytes) / 1048576.0; };
   double total = 0.0;
-  std::cout << "pass timings (ms):\n";
-  for (const auto& t : timings) {
-    std::cout << "  " << std::left << std::setw(24) << t.pass << std::right << std::fixed
-              << std::setprecision(3) << std::setw(10) << t.milliseconds << "\n";
-    total += t.milliseconds;
+  std::cout << "pass timings (ms) and memory (MiB: outputs + internal):\n";
+  for (const auto& t : executor.timings()) {
+    std::cout << "  " << std::left << std::setw(28) << (t.stage.empty() ? t.pass : "  " + t.name())
+              << std::right << std::fixed << std::setprecision(3) << std::setw(10)
+              << t.milliseconds;
+    if (t.stage.empty()) {
+      const PassMemory& m = memory[t.pass];
+      std::cout << std::setprecision(2) << std::setw(10) << mib(m.outputBytes) << " + "
+                << mib(m.internalBytes);
+      total += t.milliseconds;
+    }
+    std::cout << "\n";
   }
-  std::cout << "  " << std::left << std::setw(24) << "total" << std::right << std::setw(10) << total
-            << "\n";
-  const MemoryReport m = renderer.executor().memory();
-  std::cout << std::setprecision(2) << "memory: " << m.allocatedBytes / 1048576.0 << " MiB in "
-            << m.objects << " GL objects for " << m.resources << " resources and "
-            << m.scratchBytes / 1048576.0 << " MiB of pass scratch ("
-            << m.withoutReuseBytes / 1048576.0 << " MiB without reuse)\n";
-  for (const auto& r : renderer.executor().reports())
+  std::cout << "  " << std::left << std::setw(28) << "total" << std::right << std::setprecision(3)
+            << std::setw(10) << total << "\n";
+  const MemoryReport m = executor.memory();
+  std::cout << std::setprecision(2) << "memory: " << mib(m.allocatedBytes) << " MiB in "
+            << m.objects << " GL objects for " << m.resources << " resources, "
+            << mib(m.internalBytes) << " MiB of it internal to passes (" << mib(m.withoutReuseBytes)
+            << " MiB without reuse)\n";
+  for (const auto& r : executor.reports())
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
 }
 

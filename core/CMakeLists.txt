@@ -19,6 +19,7 @@ add_library(dofgraph_core STATIC
   scene/visible_depth.cpp
   scene/view_settings.cpp
   graph/executor.cpp
+  graph/frame_timer.cpp
   graph/graph.cpp
   graph/graph_file.cpp
   graph/params.cpp

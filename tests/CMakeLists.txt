@@ -26,6 +26,7 @@ add_executable(dofgraph_tests
   gltf_loading_test.cpp
   graph_compiler_test.cpp
   graph_validation_test.cpp
+  pass_internals_test.cpp
   lens_test.cpp
   overscan_test.cpp
   pbr_shading_test.cpp

@@ -81,10 +81,12 @@ bool isFloatFormat(Format f) {
   return f != Format::R32UI && f != Format::Any;
 }
 
-// Every pixel of every float texture the graph made is finite.
+// Every pixel of every float texture the graph made is finite, passes' internal ones included
+// (those a frame did not need were never made).
 void expectAllFinite(Renderer& renderer, const std::string& what) {
   const CompiledGraph& g = renderer.graph();
   for (size_t i = 0; i < g.resources.size(); ++i) {
+    if (!renderer.executor().created(int(i))) continue;
     Resource& r = renderer.executor().resource(int(i));
     if (r.kind != ResourceKind::Texture2D || !isFloatFormat(r.format)) continue;
     const ImageF image = readTexture(r);

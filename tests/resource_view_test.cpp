@@ -25,24 +25,29 @@ void expectColour(const float* px, double t) {
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(px[c], expected[c]) << "t = " << t;
 }
 
-TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTexture) {
+TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalOnes) {
   PassRegistry registry = PassRegistry::withBuiltins();
   GraphFile file = loadGraphFile(sourceDir() + "/graphs/ppll_dof.json", {}, registry);
   const CompiledGraph graph = compileGraph(std::move(file), registry, {{64, 64}});
   std::vector<std::string> names;
   for (const auto& v : viewer::viewableTextures(graph)) names.push_back(v.name);
-  const std::vector<std::string> expected = {"normalize.color",   "depth.linear_depth",
-                                             "depth.depth",       "occlusion.occlusion",
-                                             "build.heads",       "pinhole.color",
-                                             "pinhole.depth",     "pinhole.near_part",
-                                             "pinhole.part_cocs", "pinhole.near_shape",
-                                             "pinhole.far_shape", "sort.sharp",
-                                             "sort.complexity",   "psf.psf",
-                                             "psf.psf_sat",       "splat.accum",
-                                             "splat.focus_accum", "splat.near_accum"};
+  const std::vector<std::string> expected = {
+      "normalize.color", "depth.linear_depth", "depth.depth", "occlusion.occlusion", "build.heads",
+      "pinhole.color", "pinhole.depth", "pinhole.near_part", "pinhole.part_cocs",
+      "pinhole.near_shape", "pinhole.far_shape", "sort.sharp", "sort.complexity", "psf.psf",
+      "psf.psf_sat", "splat.accum", "splat.focus_accum", "splat.near_accum",
+      // the passes' scratch, declared as internal slots
+      "build.early_depth", "pinhole.ms_color", "pinhole.ms_depth", "pinhole.ss_color",
+      "pinhole.ss_depth", "splat.pyramid_sums", "splat.receivers", "splat.coarse_receivers"};
   EXPECT_EQ(names, expected);
-  EXPECT_TRUE(viewer::viewableTextures(graph)[0].output);
-  EXPECT_FALSE(viewer::viewableTextures(graph)[1].output);
+  const auto views = viewer::viewableTextures(graph);
+  EXPECT_TRUE(views[0].output);
+  EXPECT_FALSE(views[1].output);
+  EXPECT_FALSE(views[17].internal);
+  EXPECT_TRUE(views[18].internal);
+  EXPECT_TRUE(views[18].image);   // early_depth: the pass' image size
+  EXPECT_FALSE(views[23].image);  // pyramid_sums: an atlas sized while running
+  EXPECT_FALSE(views[13].image);  // psf.psf: a table of its own size, not cropped
 }
 
 TEST(ResourceView, ScalarsSpanTheirRangeInFalseColour) {

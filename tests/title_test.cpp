@@ -15,7 +15,8 @@ TEST(ViewerTitle, NamesTheGraphLensResourceAndTimes) {
   parts.camera.apertureBlades = 6;
   parts.shown = "depth.linear_depth";
   parts.legend = "r32f, false colour 1 .. 9";
-  parts.timings = {{"depth", 2.25}, {"splat", 40.0}};
+  // A stage is inside its pass: neither summed again nor listed.
+  parts.timings = {{"depth", "", 2.25}, {"splat", "", 40.0}, {"splat", "pyramid", 30.0}};
   parts.allocatedBytes = 3 * 1048576 + 524288;
   EXPECT_EQ(viewer::viewerTitle(parts),
             "dofgraph view: ppll_dof | f/1.4 50 mm, focus 2.35 m, blades 6 | depth.linear_depth "

@@ -12,7 +12,8 @@ namespace dof::viewer {
 namespace {
 
 bool singleChannel(Format f) {
-  return f == Format::R32F || f == Format::Depth32F || f == Format::R32UI || f == Format::RG32F;
+  return f == Format::R16F || f == Format::R32F || f == Format::Depth32F || f == Format::R32UI ||
+         f == Format::RG16F || f == Format::RG32F;
 }
 
 bool meansNothing(float v, Format f) {
@@ -66,12 +67,14 @@ std::vector<ViewableTexture> viewableTextures(const CompiledGraph& graph) {
       if (v.resource == r) return;
     const VirtualResource& res = graph.resources[r];
     if (res.decl.kind != ResourceKind::Texture2D) return;
-    views.push_back({r, res.name(graph.passes), res.decl.allocationFormat(), output});
+    views.push_back({r, res.name(graph.passes), res.decl.allocationFormat(), output,
+                     res.decl.dir == SlotDir::Internal, res.decl.textureSize.relative()});
   };
   for (size_t i = 0; i < graph.file.outputs.size(); ++i) add(graph.outputResource(i), true);
-  for (int p : graph.order)
-    for (size_t s = 0; s < graph.passes[p].slots.size(); ++s)
-      if (graph.passes[p].slots[s].dir == SlotDir::Output) add(graph.slotResource[p][s], false);
+  for (const SlotDir dir : {SlotDir::Output, SlotDir::Internal})
+    for (int p : graph.order)
+      for (size_t s = 0; s < graph.passes[p].slots.size(); ++s)
+        if (graph.passes[p].slots[s].dir == dir) add(graph.slotResource[p][s], false);
   return views;
 }
 

@@ -14,10 +14,13 @@ struct ViewableTexture {
   int resource = 0;  // index into CompiledGraph::resources
   std::string name;  // producer pass . slot
   Format format = Format::Any;
-  bool output = false;  // a graph output
+  bool output = false;    // a graph output
+  bool internal = false;  // a pass' scratch (an internal slot)
+  bool image = true;      // sized as its pass' image (else a table: tiles, an atlas)
 };
 
-// The graph's outputs first, then the other textures of live passes in execution order.
+// The graph's outputs first, then the other textures of live passes in execution order, each
+// pass' outputs before its internal textures.
 std::vector<ViewableTexture> viewableTextures(const CompiledGraph& graph);
 
 struct TextureDisplay {

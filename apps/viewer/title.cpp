@@ -14,9 +14,12 @@ std::string viewerTitle(const TitleParts& p) {
     << p.camera.focusDistanceM << " m, blades " << p.camera.apertureBlades << " | " << p.shown
     << " (" << p.legend << ") |";
   double total = 0.0;
-  for (const auto& timing : p.timings) total += timing.milliseconds;
+  // Passes alone: their stages are inside them (`--timings` shows those).
+  for (const auto& timing : p.timings)
+    if (timing.stage.empty()) total += timing.milliseconds;
   t << std::setprecision(1) << " " << total << " ms:";
-  for (const auto& timing : p.timings) t << " " << timing.pass << " " << timing.milliseconds;
+  for (const auto& timing : p.timings)
+    if (timing.stage.empty()) t << " " << timing.pass << " " << timing.milliseconds;
   t << " | " << double(p.allocatedBytes) / 1048576.0 << " MiB";
   if (p.refinement.total > 0) t << " | samples " << p.refinement.done << "/" << p.refinement.total;
   if (!p.error.empty()) t << " | ERROR: " << p.error;

@@ -29,8 +29,16 @@ void Viewer::showResource(size_t index) {
 
 void Viewer::refreshDisplay() {
   const ViewableTexture& view = views_[shown_];
+  if (!renderer_->executor().created(view.resource)) {
+    // Scratch this frame did not need (no sharp pixel to multisample, no pyramid level).
+    const ImageF grey{1, 1, {0.2f, 0.2f, 0.2f, 1.0f}};
+    show({grey, "not created: nothing this frame needed it", 0.0, 0.0});
+    return;
+  }
   const Resource& texture = renderer_->executor().resource(view.resource);
-  show(displayTexture(renderer_->cropped(readTexture(texture)), texture.format, view.output));
+  const ImageF values = readTexture(texture);
+  show(displayTexture(view.image ? renderer_->cropped(values) : values, texture.format,
+                      view.output));
 }
 
 void Viewer::show(TextureDisplay display) {

@@ -150,7 +150,8 @@ bool Viewer::renderPreview() {
 
 double Viewer::runMilliseconds() const {
   double total = 0.0;
-  for (const auto& t : renderer_->executor().timings()) total += t.milliseconds;
+  for (const auto& t : renderer_->executor().timings())
+    if (t.stage.empty()) total += t.milliseconds;
   return total;
 }
 

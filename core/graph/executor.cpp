@@ -1,36 +1,52 @@
 #include "graph/executor.h"
 
-#include <chrono>
-
 #include "base/error.h"
 
 namespace dof {
 
 ExecutionContext::ExecutionContext(std::string passName, glm::ivec2 size, const Camera& camera,
                                    GpuScene& scene, ShaderLibrary& shaders,
-                                   std::vector<PassReport>& reports, RunKind runKind)
+                                   std::vector<PassReport>& reports, RunKind runKind,
+                                   FrameTimer* timer)
     : passName_(std::move(passName)),
       size_(size),
       camera_(camera),
       scene_(scene),
       shaders_(shaders),
       reports_(reports),
-      runKind_(runKind) {}
+      runKind_(runKind),
+      timer_(timer) {}
 
-Resource& ExecutionContext::resource(const std::string& slot) {
+Resource& ExecutionContext::bound(const std::string& slot) const {
   auto it = slots_.find(slot);
   if (it == slots_.end() || !it->second)
     throw std::logic_error("pass '" + passName_ + "' asked for undeclared slot '" + slot + "'");
   return *it->second;
 }
 
+Resource& ExecutionContext::resource(const std::string& slot) {
+  Resource& r = bound(slot);
+  createPlanned(r);
+  return r;
+}
+
 void ExecutionContext::resizeBuffer(const std::string& slot, size_t bytes) {
-  resizeBufferResource(resource(slot), bytes);
+  resizeBufferResource(bound(slot), bytes);
 }
 
 void ExecutionContext::setTextureFormat(const std::string& slot, Format format) {
-  Resource& r = resource(slot);
-  if (r.format != format) r = createTextureResource(format, r.width, r.height);
+  Resource& r = bound(slot);
+  if (r.format == format) return;
+  const bool wasCreated = r.created();
+  r = planTextureResource(format, r.width, r.height);
+  if (wasCreated) createPlanned(r);
+}
+
+void ExecutionContext::resizeTexture(const std::string& slot, glm::ivec2 size) {
+  if (size.x < 0 || size.y < 0 || (size.x == 0) != (size.y == 0))
+    throw std::logic_error("pass '" + passName_ + "' sized '" + slot + "' " +
+                           std::to_string(size.x) + "x" + std::to_string(size.y));
+  resizeTextureResource(bound(slot), size);
 }
 
 GLuint ExecutionContext::program(const std::vector<std::string>& files,
@@ -47,24 +63,42 @@ void ExecutionContext::report(const std::string& key, double value) {
   reports_.push_back({passName_, key, value});
 }
 
+void ExecutionContext::beginStage(const std::string& name) {
+  endStage();
+  if (timer_) openStage_ = timer_->begin(passName_, name);
+}
+
+void ExecutionContext::endStage() {
+  if (timer_ && openStage_ >= 0) timer_->end(openStage_);
+  openStage_ = -1;
+}
+
 GraphExecutor::GraphExecutor(CompiledGraph& graph, GpuScene& scene, ShaderLibrary& shaders,
                              const GlInfo& gl)
     : graph_(graph), scene_(scene), shaders_(shaders), gl_(gl) {}
 
-void GraphExecutor::allocate() {
+void GraphExecutor::plan() {
   physical_.resize(graph_.physicalCount);
   for (const auto& r : graph_.resources) {
     if (physical_[r.physical]) continue;
     physical_[r.physical] = std::make_unique<Resource>(
         r.decl.kind == ResourceKind::Texture2D
-            ? createTextureResource(r.decl.allocationFormat(), r.width, r.height)
-            : createBufferResource(r.decl.kind, r.bytes));
+            ? planTextureResource(r.decl.allocationFormat(), r.width, r.height, r.decl.mipLevels,
+                                  r.decl.samples)
+            : planBufferResource(r.decl.kind, r.bytes));
   }
 }
 
 Resource& GraphExecutor::resource(int virtualIndex) {
-  if (physical_.empty()) allocate();
-  return *physical_[graph_.resources.at(virtualIndex).physical];
+  if (physical_.empty()) plan();
+  Resource& r = *physical_[graph_.resources.at(virtualIndex).physical];
+  createPlanned(r);
+  return r;
+}
+
+bool GraphExecutor::created(int virtualIndex) const {
+  if (physical_.empty()) return false;
+  return physical_[graph_.resources.at(virtualIndex).physical]->created();
 }
 
 std::vector<int> GraphExecutor::passesToRun(RunKind kind) const {
@@ -99,29 +133,19 @@ Refinement GraphExecutor::refinement() const {
 }
 
 void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
-  if (physical_.empty()) allocate();
+  if (physical_.empty()) plan();
   timings_.clear();
-  const bool gpuTimer = timed && !gl_.software;
-  std::vector<GlQuery> queries;
+  FrameTimer timer(!gl_.software);
   for (int p : passesToRun(kind)) {
     PassNode& node = graph_.passes[p];
     // A pass' statistics are this run's: what it does not report now is not shown from the last.
     std::erase_if(reports_, [&](const PassReport& r) { return r.pass == node.name; });
-    ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind);
+    ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind,
+                             timed ? &timer : nullptr);
     for (size_t s = 0; s < node.slots.size(); ++s)
-      context.bind(node.slots[s].name, &resource(graph_.slotResource[p][s]));
-    // GL_TIME_ELAPSED under-reports on llvmpipe: there, time the CPU around a glFinish.
-    std::chrono::steady_clock::time_point start;
-    if (timed && !gpuTimer) {
-      glFinish();
-      start = std::chrono::steady_clock::now();
-    }
-    if (gpuTimer) {
-      GLuint q = 0;
-      glCreateQueries(GL_TIME_ELAPSED, 1, &q);
-      queries.emplace_back(q);
-      glBeginQuery(GL_TIME_ELAPSED, q);
-    }
+      context.bind(node.slots[s].name,
+                   physical_[graph_.resources[graph_.slotResource[p][s]].physical].get());
+    const int whole = timed ? timer.begin(node.name) : -1;
     try {
       node.pass->execute(context);
     } catch (const InputError& e) {
@@ -129,47 +153,76 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
     } catch (const std::exception& e) {
       throw std::runtime_error("pass '" + node.name + "' (" + node.type->name + "): " + e.what());
     }
-    if (gpuTimer) glEndQuery(GL_TIME_ELAPSED);
-    if (timed && !gpuTimer) {
-      glFinish();
-      const auto end = std::chrono::steady_clock::now();
-      timings_.push_back(
-          {node.name, std::chrono::duration<double, std::milli>(end - start).count()});
-    }
-    if (gpuTimer) timings_.push_back({node.name, 0.0});
+    context.endStage();
+    if (timed) timer.end(whole);
   }
-  for (size_t i = 0; i < queries.size(); ++i) {
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(queries[i].id(), GL_QUERY_RESULT, &ns);
-    timings_[i].milliseconds = static_cast<double>(ns) * 1e-6;
-  }
+  if (timed) timings_ = timer.finish();
 }
 
 MemoryReport GraphExecutor::memory() const {
   MemoryReport m;
   m.resources = static_cast<int>(graph_.resources.size());
-  m.objects = graph_.physicalCount;
-  for (const auto& p : physical_)
-    if (p) m.allocatedBytes += p->bytes;
-  for (const auto& r : reports_)
-    if (r.key == kScratchBytesReport) m.scratchBytes += static_cast<size_t>(r.value);
-  m.allocatedBytes += m.scratchBytes;
-  m.withoutReuseBytes += m.scratchBytes;
-  for (const auto& r : graph_.resources)
-    m.withoutReuseBytes +=
-        (r.physical < static_cast<int>(physical_.size()) && physical_[r.physical])
-            ? physical_[r.physical]->bytes
-            : r.bytes;
+  std::vector<bool> internal(physical_.size(), false);
+  for (const auto& r : graph_.resources) {
+    if (r.physical >= static_cast<int>(physical_.size()) || !physical_[r.physical]->created())
+      continue;
+    m.withoutReuseBytes += physical_[r.physical]->bytes;
+    if (r.decl.dir == SlotDir::Internal) internal[r.physical] = true;
+  }
+  for (size_t i = 0; i < physical_.size(); ++i) {
+    if (!physical_[i]->created()) continue;
+    ++m.objects;
+    m.allocatedBytes += physical_[i]->bytes;
+    if (internal[i]) m.internalBytes += physical_[i]->bytes;
+  }
   return m;
+}
+
+std::vector<PassMemory> GraphExecutor::passMemory() const {
+  std::vector<PassMemory> passes;
+  for (int p : graph_.order) {
+    PassMemory m{graph_.passes[p].name};
+    for (const auto& r : graph_.resources) {
+      if (r.producer != p || r.physical >= static_cast<int>(physical_.size())) continue;
+      const Resource& object = *physical_[r.physical];
+      if (!object.created()) continue;
+      (r.decl.dir == SlotDir::Internal ? m.internalBytes : m.outputBytes) += object.bytes;
+    }
+    passes.push_back(m);
+  }
+  return passes;
 }
 
 ImageF GraphExecutor::readOutput(size_t outputIndex) {
   return readTexture(resource(graph_.outputResource(outputIndex)));
 }
 
+namespace {
+
+// A multisampled texture's samples resolved to one a texel (their mean; depth: one of them).
+Resource resolved(const Resource& texture) {
+  Resource one = createTextureResource(texture.format, texture.width, texture.height);
+  const bool depth = texture.format == Format::Depth32F;
+  GLuint from = 0, to = 0;
+  glCreateFramebuffers(1, &from);
+  glCreateFramebuffers(1, &to);
+  const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+  glNamedFramebufferTexture(from, attachment, texture.texture.id(), 0);
+  glNamedFramebufferTexture(to, attachment, one.texture.id(), 0);
+  glBlitNamedFramebuffer(from, to, 0, 0, texture.width, texture.height, 0, 0, texture.width,
+                         texture.height, depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
+  glDeleteFramebuffers(1, &from);
+  glDeleteFramebuffers(1, &to);
+  return one;
+}
+
+}  // namespace
+
 ImageF readTexture(const Resource& texture) {
   if (texture.kind != ResourceKind::Texture2D)
     throw std::logic_error("only textures can be read back as images");
+  if (texture.samples > 1) return readTexture(resolved(texture));
   const int w = texture.width, h = texture.height;
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<float> raw;
@@ -185,9 +238,11 @@ ImageF readTexture(const Resource& texture) {
       break;
     }
     case Format::Depth32F:
+    case Format::R16F:
     case Format::R32F:
+    case Format::RG16F:
     case Format::RG32F: {
-      channels = texture.format == Format::RG32F ? 2 : 1;
+      channels = texture.format == Format::RG32F || texture.format == Format::RG16F ? 2 : 1;
       raw.resize(n * channels);
       const GLenum format = texture.format == Format::Depth32F ? GL_DEPTH_COMPONENT
                             : channels == 2                    ? GL_RG
@@ -239,6 +294,7 @@ void uploadTexture(Resource& texture, const ImageF& image) {
       break;
     }
     case Format::Depth32F:
+    case Format::R16F:
     case Format::R32F: {
       std::vector<float> r(n);
       for (size_t i = 0; i < n; ++i) r[i] = rgba[i * 4];
@@ -247,6 +303,7 @@ void uploadTexture(Resource& texture, const ImageF& image) {
                           GL_FLOAT, r.data());
       break;
     }
+    case Format::RG16F:
     case Format::RG32F: {
       std::vector<float> rg(n * 2);
       for (size_t i = 0; i < n; ++i) {

@@ -1,6 +1,6 @@
 #pragma once
-// Runs a compiled graph: allocates its resources on first use (aliased as planned), executes
-// the live passes in order, times them, and reads outputs back.
+// Runs a compiled graph: plans its resources (aliased as planned) and creates each on first use,
+// executes the live passes in order, times them and their stages, and reads outputs back.
 #include <map>
 #include <memory>
 #include <string>
@@ -8,16 +8,12 @@
 
 #include "gl/context.h"
 #include "gl/shader.h"
+#include "graph/frame_timer.h"
 #include "graph/graph.h"
 #include "image/image_io.h"
 #include "scene/gpu_scene.h"
 
 namespace dof {
-
-struct PassTiming {
-  std::string pass;
-  double milliseconds = 0.0;
-};
 
 struct PassReport {
   std::string pass;
@@ -26,11 +22,19 @@ struct PassReport {
 };
 
 struct MemoryReport {
-  size_t allocatedBytes = 0;     // GL objects actually created, pass scratch included
-  size_t scratchBytes = 0;       // what passes hold outside their slots ("scratch_bytes")
-  size_t withoutReuseBytes = 0;  // had every resource its own object
-  int objects = 0;
+  size_t allocatedBytes = 0;     // GL objects created so far, internal slots included
+  size_t internalBytes = 0;      // of those, the objects behind internal slots alone
+  size_t withoutReuseBytes = 0;  // had every resource created its own object
+  int objects = 0;               // created
   int resources = 0;
+};
+
+// What one live pass' slots hold: the objects behind its outputs and internal slots that
+// were created (an object shared with another pass counts for each).
+struct PassMemory {
+  std::string pass;
+  size_t outputBytes = 0;
+  size_t internalBytes = 0;
 };
 
 // The PassContext of one pass: its slots bound to resources.
@@ -38,7 +42,7 @@ class ExecutionContext : public PassContext {
  public:
   ExecutionContext(std::string passName, glm::ivec2 size, const Camera& camera, GpuScene& scene,
                    ShaderLibrary& shaders, std::vector<PassReport>& reports,
-                   RunKind runKind = RunKind::Complete);
+                   RunKind runKind = RunKind::Complete, FrameTimer* timer = nullptr);
   void bind(const std::string& slot, Resource* resource) { slots_[slot] = resource; }
 
   const std::string& passName() const override { return passName_; }
@@ -49,9 +53,13 @@ class ExecutionContext : public PassContext {
   Resource& resource(const std::string& slot) override;
   void resizeBuffer(const std::string& slot, size_t bytes) override;
   void setTextureFormat(const std::string& slot, Format format) override;
+  void resizeTexture(const std::string& slot, glm::ivec2 size) override;
   GLuint program(const std::vector<std::string>& files, const std::string& defines) override;
   void report(const std::string& key, double value) override;
+  void beginStage(const std::string& name) override;
   RunKind runKind() const override { return runKind_; }
+  // Ends the stage still open (the executor, once the pass returns).
+  void endStage();
 
  private:
   std::string passName_;
@@ -61,7 +69,11 @@ class ExecutionContext : public PassContext {
   ShaderLibrary& shaders_;
   std::vector<PassReport>& reports_;
   RunKind runKind_;
+  FrameTimer* timer_;
+  int openStage_ = -1;
   std::map<std::string, Resource*> slots_;
+
+  Resource& bound(const std::string& slot) const;
 };
 
 class GraphExecutor {
@@ -75,14 +87,19 @@ class GraphExecutor {
   // The progress of the graph's progressive passes together; total 0 where it has none.
   Refinement refinement() const;
 
+  // Each pass, then its stages (PassTiming::stage), in execution order.
   const std::vector<PassTiming>& timings() const { return timings_; }
   const std::vector<PassReport>& reports() const { return reports_; }
   MemoryReport memory() const;
+  std::vector<PassMemory> passMemory() const;
+  // Created where it was not yet (a texture sized while running must have been sized).
   Resource& resource(int virtualIndex);
+  // Whether a resource's object exists: scratch a frame did not need may never be created.
+  bool created(int virtualIndex) const;
   ImageF readOutput(size_t outputIndex = 0);
 
  private:
-  void allocate();
+  void plan();
   std::vector<int> passesToRun(RunKind kind) const;
 
   CompiledGraph& graph_;

@@ -96,6 +96,9 @@ class GraphCompiler {
       const int p = graph_.findPass(out.pass);
       if (p < 0) fail(at, "'" + out.text() + "': no pass named '" + out.pass + "'");
       const int s = slotIndex(graph_.passes[p], out.slot, SlotDir::Output);
+      if (s < 0 && slotIndex(graph_.passes[p], out.slot, SlotDir::Internal) >= 0)
+        fail(at, "'" + out.text() + "' is internal to pass '" + out.pass +
+                     "' (its scratch while it runs), not an output");
       if (s < 0)
         fail(at, "'" + out.text() + "': pass '" + out.pass + "' has no output '" + out.slot + "'" +
                      suggestion(out.slot, slotNames(graph_.passes[p], SlotDir::Output)));
@@ -118,6 +121,9 @@ class GraphCompiler {
                      suggestion(e.pass, names));
       }
       const int s = slotIndex(graph_.passes[p], e.slot, dir);
+      if (s < 0 && slotIndex(graph_.passes[p], e.slot, SlotDir::Internal) >= 0)
+        fail(at.withPass(e.pass), std::string(role) + " '" + e.text() + "': '" + e.slot +
+                                      "' is internal to the pass, not an input or output");
       if (s < 0)
         fail(at.withPass(e.pass), std::string(role) + " '" + e.text() + "': no " +
                                       (dir == SlotDir::Input ? "input" : "output") + " slot '" +
@@ -207,8 +213,9 @@ class GraphCompiler {
       if (needed[p]) graph_.order.push_back(p);
   }
 
-  // ---- plan: one virtual resource per live output slot, its lifetime, and aliasing of
-  // transient ones whose lifetimes do not overlap.
+  // ---- plan: one virtual resource per live output and internal slot, its lifetime (an
+  // internal one's is its pass alone), and aliasing of transient ones whose lifetimes do not
+  // overlap.
   void planResources() {
     std::vector<int> position(graph_.passes.size(), -1);
     for (size_t i = 0; i < graph_.order.size(); ++i)
@@ -217,7 +224,7 @@ class GraphCompiler {
       const auto& node = graph_.passes[p];
       for (size_t s = 0; s < node.slots.size(); ++s) {
         const SlotDecl& decl = node.slots[s];
-        if (decl.dir != SlotDir::Output) continue;
+        if (decl.dir == SlotDir::Input) continue;
         VirtualResource r;
         r.producer = p;
         r.decl = decl;
@@ -246,13 +253,12 @@ class GraphCompiler {
     std::vector<Physical> physical;
     for (auto& r : graph_.resources) {
       if (r.marked) r.lastUse = end;
-      const bool shareable = options_.aliasTransients && !r.decl.formatChosenAtRun &&
-                             r.decl.bufferSize.rule != BufferSize::Rule::Dynamic;
-      for (size_t i = 0; shareable && i < physical.size(); ++i) {
+      for (size_t i = 0; shareable(r) && i < physical.size(); ++i) {
         const VirtualResource& o = *physical[i].sample;
-        if (physical[i].busyUntil < r.firstUse && o.decl.kind == r.decl.kind &&
+        if (physical[i].busyUntil < r.firstUse && shareable(o) && o.decl.kind == r.decl.kind &&
             o.decl.format == r.decl.format && o.width == r.width && o.height == r.height &&
-            o.bytes == r.bytes && o.decl.bufferSize.rule != BufferSize::Rule::Dynamic) {
+            o.decl.mipLevels == r.decl.mipLevels && o.decl.samples == r.decl.samples &&
+            o.bytes == r.bytes) {
           r.physical = static_cast<int>(i);
           physical[i].busyUntil = r.lastUse;
           break;
@@ -266,13 +272,21 @@ class GraphCompiler {
     graph_.physicalCount = static_cast<int>(physical.size());
   }
 
+  // Sized before the run: a format, a texture size or a buffer size the pass picks while it runs
+  // keeps its own object.
+  bool shareable(const VirtualResource& r) const {
+    return options_.aliasTransients && !r.decl.formatChosenAtRun &&
+           r.decl.bufferSize.rule != BufferSize::Rule::Dynamic &&
+           r.decl.textureSize.rule != TextureSize::Rule::AtRun;
+  }
+
   // An image-sized texture input is the size its pass renders at, unless the slot takes any
   // size (a resolve pass filtering a supersampled image down). Tables of a size of their own
   // (the PSF's) go anywhere.
   void checkInputSize(int p, size_t s, const VirtualResource& r) const {
     const PassNode& node = graph_.passes[p];
     const SlotDecl& in = node.slots[s];
-    if (in.kind != ResourceKind::Texture2D || in.anySize || !r.decl.textureSize.relative) return;
+    if (in.kind != ResourceKind::Texture2D || in.anySize || !r.decl.textureSize.relative()) return;
     const glm::ivec2 expected = in.textureSize.extent(node.size);
     if (r.width != expected.x || r.height != expected.y)
       fail(where().withPass(node.name).withField(in.name),
@@ -288,6 +302,7 @@ class GraphCompiler {
     if (d.kind == ResourceKind::Texture2D) {
       if (d.format == Format::Any && !d.formatChosenAtRun)
         fail(at, "an output texture needs a concrete format");
+      if (d.textureSize.rule == TextureSize::Rule::AtRun) return;  // the pass sizes it
       const glm::ivec2 extent = d.textureSize.extent(node.size);
       r.width = extent.x;
       r.height = extent.y;
@@ -295,7 +310,7 @@ class GraphCompiler {
           r.height > options_.maxTextureSize)
         fail(at, "texture size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                      " is outside 1.." + std::to_string(options_.maxTextureSize));
-      r.bytes = bytesPerTexel(d.allocationFormat()) * static_cast<size_t>(r.width) * r.height;
+      r.bytes = textureBytes(d.allocationFormat(), r.width, r.height, d.mipLevels, d.samples);
     } else {
       r.bytes = d.bufferSize.bytesFor(node.size);
     }

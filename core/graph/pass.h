@@ -16,8 +16,6 @@ namespace dof {
 
 class GpuScene;
 
-inline constexpr const char* kScratchBytesReport = "scratch_bytes";
-
 // How one run of a graph relates to the run before it. The viewer runs a graph again while
 // nothing changed, so a progressive pass (accumulation) adds a few steps a run to what it has.
 enum class RunKind {
@@ -44,24 +42,32 @@ class PassContext {
   virtual GpuScene& scene() = 0;
   // The resource bound to a declared slot, input or output.
   virtual Resource& resource(const std::string& slot) = 0;
-  // Gives a Dynamic buffer output its storage (contents undefined) and records the bytes.
+  // Gives a Dynamic buffer its storage (contents undefined) and records the bytes; 0 releases
+  // it (a frame that needs none of it holds none).
   virtual void resizeBuffer(const std::string& slot, size_t bytes) = 0;
   // Gives a formatChosenAtRun texture output this format (contents undefined if it changes).
   virtual void setTextureFormat(const std::string& slot, Format format) = 0;
+  // Gives a texture of TextureSize::atRun() its size (contents undefined if it changes); 0×0
+  // releases it.
+  virtual void resizeTexture(const std::string& slot, glm::ivec2 size) = 0;
   // A linked program of files on the shader search path (the host's shaders/, then each
   // plugin's folder); InputError naming file and line if it fails.
   virtual GLuint program(const std::vector<std::string>& files,
                          const std::string& defines = "") = 0;
-  // A statistic the pass wants shown (nodes stored, overflow, sprites drawn...). Under
-  // kScratchBytesReport, the bytes a pass holds outside its slots: the graph's memory counts it.
+  // A statistic the pass wants shown (nodes stored, overflow, sprites drawn...). What it holds
+  // is its slots': scratch is declared as internal slots, which the graph's memory counts.
   virtual void report(const std::string& key, double value) = 0;
+  // Ends the stage before (if any) and starts one named `name`: a timed run times each stage
+  // on its own, shown as PASS/NAME under the pass (`--timings`, the bench).
+  virtual void beginStage(const std::string& name) = 0;
   virtual RunKind runKind() const = 0;
 };
 
 class Pass {
  public:
   virtual ~Pass() = default;
-  // The resource slots of this instance (formats may follow from its parameters).
+  // The resource slots of this instance (formats may follow from its parameters): inputs,
+  // outputs, and the internal scratch the graph allocates for it.
   virtual std::vector<SlotDecl> slots() const = 0;
   virtual void execute(PassContext& context) = 0;
   // Progressive passes say how far they are after a run; the rest are done in one.

@@ -14,7 +14,9 @@
 
 // 2: PassContext::runKind and Pass::refinement (the viewer's progressive runs).
 // 3: DofgraphPluginInfo::shader_dir; headers by part ("graph/registry.h").
-#define DOFGRAPH_PLUGIN_API_VERSION 3u
+// 4: internal slots (SlotDir::Internal) in place of the "scratch_bytes" report;
+//    PassContext::resizeTexture and beginStage.
+#define DOFGRAPH_PLUGIN_API_VERSION 4u
 
 extern "C" {
 struct DofgraphPluginInfo {

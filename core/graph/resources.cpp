@@ -1,5 +1,10 @@
 #include "graph/resources.h"
 
+#include <algorithm>
+#include <stdexcept>
+
+#include "base/error.h"
+
 namespace dof {
 
 const char* kindName(ResourceKind kind) {
@@ -23,7 +28,9 @@ struct FormatInfo {
 };
 constexpr FormatInfo kFormats[] = {
     {Format::Any, "any", GL_NONE, 0},
+    {Format::R16F, "r16f", GL_R16F, 2},
     {Format::R32F, "r32f", GL_R32F, 4},
+    {Format::RG16F, "rg16f", GL_RG16F, 4},
     {Format::RG32F, "rg32f", GL_RG32F, 8},
     {Format::RGBA16F, "rgba16f", GL_RGBA16F, 8},
     {Format::RGBA32F, "rgba32f", GL_RGBA32F, 16},
@@ -54,29 +61,84 @@ Format parseFormat(const std::string& name) {
   return Format::Any;
 }
 
-Resource createTextureResource(Format format, int width, int height) {
+size_t textureBytes(Format format, int width, int height, int levels, int samples) {
+  if (levels == 0) levels = mipLevelCount(width, height);
+  size_t texels = 0;
+  for (int level = 0; level < levels; ++level)
+    texels += static_cast<size_t>(std::max(width >> level, 1)) *
+              static_cast<size_t>(std::max(height >> level, 1));
+  return bytesPerTexel(format) * texels * static_cast<size_t>(samples);
+}
+
+Resource planTextureResource(Format format, int width, int height, int levels, int samples) {
   Resource r;
   r.kind = ResourceKind::Texture2D;
   r.format = format;
   r.width = width;
   r.height = height;
-  r.bytes = bytesPerTexel(format) * static_cast<size_t>(width) * static_cast<size_t>(height);
-  r.texture = createTexture2D(glInternalFormat(format), width, height);
+  r.levels = levels == 0 ? mipLevelCount(width, height) : levels;
+  r.samples = samples;
+  r.bytes = width > 0 && height > 0 ? textureBytes(format, width, height, r.levels, samples) : 0;
+  return r;
+}
+
+Resource planBufferResource(ResourceKind kind, size_t bytes) {
+  Resource r;
+  r.kind = kind;
+  r.bytes = bytes;
+  return r;
+}
+
+void createPlanned(Resource& r) {
+  if (r.created()) return;
+  if (r.kind != ResourceKind::Texture2D) {
+    r.buffer = createBuffer(r.bytes > 0 ? r.bytes : 4);
+    return;
+  }
+  if (r.width < 1 || r.height < 1)
+    throw std::logic_error("a texture sized while running was used before the pass sized it");
+  if (r.samples > 1) {
+    GLint most = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &most);
+    if (r.samples > most)
+      throw InputError(std::to_string(r.samples) + " samples a pixel, but this GL allows at most " +
+                       std::to_string(most));
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &id);
+    glTextureStorage2DMultisample(id, r.samples, glInternalFormat(r.format), r.width, r.height,
+                                  GL_TRUE);
+    r.texture = GlTexture(id);
+    return;
+  }
+  r.texture = createTexture2D(glInternalFormat(r.format), r.width, r.height, r.levels);
+}
+
+Resource createTextureResource(Format format, int width, int height, int levels, int samples) {
+  Resource r = planTextureResource(format, width, height, levels, samples);
+  createPlanned(r);
   return r;
 }
 
 Resource createBufferResource(ResourceKind kind, size_t bytes) {
-  Resource r;
-  r.kind = kind;
-  r.bytes = bytes;
-  r.buffer = createBuffer(bytes > 0 ? bytes : 4);
+  Resource r = planBufferResource(kind, bytes);
+  createPlanned(r);
   return r;
 }
 
 void resizeBufferResource(Resource& resource, size_t bytes) {
   if (resource.bytes == bytes && resource.buffer.id()) return;
-  resource.buffer = createBuffer(bytes > 0 ? bytes : 4);
+  resource.buffer = bytes > 0 ? createBuffer(bytes) : GlBuffer();
   resource.bytes = bytes;
+}
+
+void resizeTextureResource(Resource& resource, glm::ivec2 size) {
+  const bool empty = size.x == 0 || size.y == 0;
+  if (resource.width == size.x && resource.height == size.y && (resource.created() || empty))
+    return;
+  Resource sized = planTextureResource(resource.format, size.x, size.y,
+                                       resource.levels == 1 ? 1 : 0, resource.samples);
+  if (!empty) createPlanned(sized);
+  resource = std::move(sized);
 }
 
 }  // namespace dof

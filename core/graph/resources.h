@@ -1,6 +1,8 @@
 #pragma once
 // Resources a pass declares by slot (2D textures, buffers, atomic counters) and the GL objects
-// that back them.
+// that back them. A slot is an input, an output, or internal: scratch the pass alone uses while
+// it runs (mip chains, multisampled targets, an atlas), planned, reused and shown by the graph
+// like an output that lives for its pass only.
 #include <cmath>
 #include <cstddef>
 #include <glm/glm.hpp>
@@ -11,7 +13,7 @@
 namespace dof {
 
 enum class ResourceKind { Texture2D, Buffer, AtomicCounter };
-enum class Format { Any, R32F, RG32F, RGBA16F, RGBA32F, R32UI, Depth32F, RGBA8 };
+enum class Format { Any, R16F, R32F, RG16F, RG32F, RGBA16F, RGBA32F, R32UI, Depth32F, RGBA8 };
 
 const char* kindName(ResourceKind kind);
 const char* formatName(Format format);
@@ -19,20 +21,36 @@ Format parseFormat(const std::string& name);  // Format::Any where the name is u
 GLenum glInternalFormat(Format format);
 size_t bytesPerTexel(Format format);
 
-// A texture's size: a scale of the graph's output size, or absolute pixels.
+// A texture's size: a scale of the size its pass renders at, absolute pixels, one texel a tile
+// of that size (rounded up), or set by the pass while it runs (an atlas of as many levels as
+// this frame's blur needs: PassContext::resizeTexture).
 struct TextureSize {
-  bool relative = true;
+  enum class Rule { Relative, Absolute, Tiles, AtRun } rule = Rule::Relative;
   double scale = 1.0;
-  int width = 0;
+  int width = 0;  // Absolute
   int height = 0;
+  int tilePx = 0;  // Tiles
 
-  static TextureSize ofOutput(double s = 1.0) { return {true, s, 0, 0}; }
-  static TextureSize absolute(int w, int h) { return {false, 1.0, w, h}; }
+  static TextureSize ofOutput(double s = 1.0) { return {Rule::Relative, s}; }
+  static TextureSize absolute(int w, int h) { return {Rule::Absolute, 1.0, w, h}; }
+  static TextureSize tiles(int px) { return {Rule::Tiles, 1.0, 0, 0, px}; }
+  static TextureSize atRun() { return {Rule::AtRun}; }
+  bool relative() const { return rule == Rule::Relative; }
 
+  // {0, 0} for AtRun: the pass gives it a size.
   glm::ivec2 extent(glm::ivec2 output) const {
-    if (!relative) return {width, height};
-    return {static_cast<int>(std::lround(output.x * scale)),
-            static_cast<int>(std::lround(output.y * scale))};
+    switch (rule) {
+      case Rule::Relative:
+        return {static_cast<int>(std::lround(output.x * scale)),
+                static_cast<int>(std::lround(output.y * scale))};
+      case Rule::Absolute:
+        return {width, height};
+      case Rule::Tiles:
+        return (output + tilePx - 1) / tilePx;
+      case Rule::AtRun:
+        return {0, 0};
+    }
+    return {0, 0};
   }
 };
 
@@ -60,7 +78,7 @@ struct BufferSize {
   }
 };
 
-enum class SlotDir { Input, Output };
+enum class SlotDir { Input, Output, Internal };
 
 struct SlotDecl {
   std::string name;
@@ -75,6 +93,10 @@ struct SlotDecl {
   bool formatChosenAtRun = false;
   // An input texture of any size (else it must be the size its pass renders at).
   bool anySize = false;
+  // A texture's mip levels (0: the full chain down to 1×1) and multisamples a texel (1: none;
+  // more: an internal target to draw into and resolve, read by texelFetch).
+  int mipLevels = 1;
+  int samples = 1;
 
   // The format an output texture is allocated with: a format chosen while running starts at
   // the largest it may take.
@@ -108,28 +130,62 @@ struct SlotDecl {
     return {std::move(n), SlotDir::Input, ResourceKind::AtomicCounter, Format::Any, {},
             {},           std::move(d)};
   }
+  static SlotDecl textureInternal(std::string n, Format f, std::string d,
+                                  TextureSize size = TextureSize::ofOutput(), int mipLevels = 1) {
+    SlotDecl s = textureOut(std::move(n), f, std::move(d), size);
+    s.dir = SlotDir::Internal;
+    s.mipLevels = mipLevels;
+    return s;
+  }
+  static SlotDecl multisampledInternal(std::string n, Format f, int samples, std::string d,
+                                       TextureSize size = TextureSize::ofOutput()) {
+    SlotDecl s = textureInternal(std::move(n), f, std::move(d), size);
+    s.samples = samples;
+    return s;
+  }
+  static SlotDecl bufferInternal(std::string n, BufferSize size, std::string d) {
+    SlotDecl s = bufferOut(std::move(n), size, std::move(d));
+    s.dir = SlotDir::Internal;
+    return s;
+  }
   static SlotDecl counterOut(std::string n, std::string d) {
     return {std::move(n),         SlotDir::Output, ResourceKind::AtomicCounter, Format::Any, {},
             BufferSize::fixed(4), std::move(d)};
   }
 };
 
-// A GL object backing one or more slots.
+// A GL object backing one or more slots. Planned first (kind, format, size, bytes), created on
+// first use: scratch a frame never touches (the multisampled target of a frame with nothing
+// sharp) takes no memory.
 struct Resource {
   ResourceKind kind = ResourceKind::Texture2D;
   Format format = Format::Any;
   int width = 0;
   int height = 0;
+  int levels = 1;
+  int samples = 1;
   size_t bytes = 0;
   GlTexture texture;
   GlBuffer buffer;
 
+  bool created() const { return texture.id() != 0 || buffer.id() != 0; }
   GLuint id() const { return kind == ResourceKind::Texture2D ? texture.id() : buffer.id(); }
 };
 
-Resource createTextureResource(Format format, int width, int height);
+// A texture's bytes: every mip level (`levels` 0: the full chain) and every sample.
+size_t textureBytes(Format format, int width, int height, int levels = 1, int samples = 1);
+// Planned, not yet created (createPlanned makes the GL object).
+Resource planTextureResource(Format format, int width, int height, int levels = 1, int samples = 1);
+Resource planBufferResource(ResourceKind kind, size_t bytes);
+void createPlanned(Resource& resource);
+// Planned and created.
+Resource createTextureResource(Format format, int width, int height, int levels = 1,
+                               int samples = 1);
 Resource createBufferResource(ResourceKind kind, size_t bytes);
-// Replaces a buffer's storage (contents are lost) with one of `bytes`.
+// Replaces a buffer's storage (contents are lost) with one of `bytes`; 0 releases it.
 void resizeBufferResource(Resource& resource, size_t bytes);
+// Replaces a texture's storage (contents are lost) with one `size` large, where it differs;
+// 0×0 releases it.
+void resizeTextureResource(Resource& resource, glm::ivec2 size);
 
 }  // namespace dof

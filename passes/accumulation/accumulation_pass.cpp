@@ -30,8 +30,8 @@ class AccumulationPass : public Pass {
   std::vector<SlotDecl> slots() const override {
     return {
         SlotDecl::textureOut("color", Format::RGBA32F, "the mean over the lens samples, linear"),
-        SlotDecl::textureOut("sample", Format::RGBA32F, "scratch: one lens sample's render"),
-        SlotDecl::textureOut("depth", Format::Depth32F, "scratch: its depth buffer")};
+        SlotDecl::textureInternal("sample", Format::RGBA32F, "one lens sample's render"),
+        SlotDecl::textureInternal("depth", Format::Depth32F, "its depth buffer")};
   }
 
   // A Complete run adds every sample; a progressive one adds `progressive_samples` a run,

@@ -16,6 +16,9 @@
 namespace dof {
 namespace {
 
+// aa_region.comp's two boxes: lo and hi of each, four ints.
+constexpr size_t kAaBoxBytes = 8 * sizeof(int);
+
 class ForwardPass : public Pass {
  public:
   explicit ForwardPass(const ParamValues& params)
@@ -51,14 +54,28 @@ class ForwardPass : public Pass {
                                            "pixels parted (near_part's coverage "
                                            "between zero and one)"));
     }
+    // The render before its resolve, created on the first frame that draws into it.
+    const TextureSize big = TextureSize::ofOutput(supersample_);
+    if (samples_ > 1) {
+      slots.push_back(SlotDecl::multisampledInternal("ms_color", Format::RGBA16F, samples_,
+                                                     "the multisampled render's colour", big));
+      slots.push_back(
+          SlotDecl::multisampledInternal("ms_depth", Format::Depth32F, samples_, "its depth", big));
+    }
+    if (supersample_ > 1) {
+      slots.push_back(
+          SlotDecl::textureInternal("ss_color", Format::RGBA16F,
+                                    "the supersampled render's colour (one sample a texel)", big));
+      slots.push_back(SlotDecl::textureInternal("ss_depth", Format::Depth32F, "its depth", big));
+    }
+    if (aaCocPx_ > 0)
+      slots.push_back(SlotDecl::bufferInternal(
+          "aa_box", BufferSize::fixed(kAaBoxBytes),
+          "the boxes of the pixels under aa_coc_px and ms_coc_px (aa_region.comp), read back"));
     return slots;
   }
 
-  void execute(PassContext& ctx) override {
-    render(ctx);
-    // Held once prepared, the frames that draw nothing into them included.
-    ctx.report(kScratchBytesReport, double(scratchBytes_));
-  }
+  void execute(PassContext& ctx) override { render(ctx); }
 
  private:
   void render(PassContext& ctx) {
@@ -96,7 +113,7 @@ class ForwardPass : public Pass {
     }
     if (region.area() == 0) return;
     const glm::ivec2 big = out * supersample_;
-    prepare(big);
+    prepare(ctx, big);
     const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
     // halved: a linear blit to half size averages each 2×2 block, a box filter. With
@@ -113,14 +130,17 @@ class ForwardPass : public Pass {
     if (msRegion.area() > 0) draw(ctx, msRegion, big, ms);
     if (ss) {
       const Box bigRegion = region.scaled(supersample_);
-      blit(bigColor_.id(), bigDepth_.id(), big, color, depth, out, bigRegion, region);
+      blit(ctx.resource("ss_color").id(), ctx.resource("ss_depth").id(), big, color, depth, out,
+           bigRegion, region);
     }
     // From the samples before their resolve: the supersampled ones over the box the
     // multisampled ones leave, the multisampled ones over theirs.
     if (partsResolved && ss && msRegion.area() < region.area())
-      resolveParts(ctx, region, bigColor_.id(), bigDepth_.id(), false);
+      resolveParts(ctx, region, ctx.resource("ss_color").id(), ctx.resource("ss_depth").id(),
+                   false);
     if (partsResolved && ms && msRegion.area() > 0)
-      resolveParts(ctx, msRegion, msColor_.id(), msDepth_.id(), true);
+      resolveParts(ctx, msRegion, ctx.resource("ms_color").id(), ctx.resource("ms_depth").id(),
+                   true);
   }
 
   // A pixel box: lo included, hi excluded.
@@ -151,15 +171,16 @@ class ForwardPass : public Pass {
     setLensUniforms(program, ctx.lens(), 1e30);
     glProgramUniform2f(program, uniformLocation(program, "u_cocPx"), aaCocPx_, msCocPx_);
     const int none[8] = {out.x, out.y, -1, -1, out.x, out.y, -1, -1};
-    if (aaBox_.id() == 0) aaBox_ = createBuffer(sizeof(none));
-    glNamedBufferSubData(aaBox_.id(), 0, sizeof(none), none);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, aaBox_.id());
+    static_assert(sizeof(none) == kAaBoxBytes);
+    const GLuint aaBox = ctx.resource("aa_box").id();
+    glNamedBufferSubData(aaBox, 0, sizeof(none), none);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, aaBox);
     glBindTextureUnit(0, ctx.resource("linear_depth").id());
     glUseProgram(program);
     glDispatchCompute((out.x + 7) / 8, (out.y + 7) / 8, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     int found[8];
-    glGetNamedBufferSubData(aaBox_.id(), 0, sizeof(found), found);
+    glGetNamedBufferSubData(aaBox, 0, sizeof(found), found);
     auto widened = [&](const int* box) {
       constexpr int kMargin = 2;
       if (box[2] < 0) return empty;
@@ -233,18 +254,20 @@ class ForwardPass : public Pass {
     const glm::ivec2 out = ctx.outputSize();
     const bool ss = supersample_ > 1;
     const Box bigBox = box.scaled(supersample_);
-    const GLuint color = ss ? bigColor_.id() : ctx.resource("color").id();
-    const GLuint depth = ss ? bigDepth_.id() : ctx.resource("depth").id();
+    const GLuint color = ctx.resource(ss ? "ss_color" : "color").id();
+    const GLuint depth = ctx.resource(ss ? "ss_depth" : "depth").id();
     if (!box.covers(out)) {
       glEnable(GL_SCISSOR_TEST);  // the clears too
       glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
     }
-    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor_.id() : color,
-                  multisampled ? msDepth_.id() : depth, big);
+    const GLuint msColor = multisampled ? ctx.resource("ms_color").id() : 0;
+    const GLuint msDepth = multisampled ? ctx.resource("ms_depth").id() : 0;
+    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor : color,
+                  multisampled ? msDepth : depth, big);
     glDisable(GL_SCISSOR_TEST);
     if (!multisampled) return;
     const Box to = ss ? bigBox : box;
-    blit(msColor_.id(), msDepth_.id(), big, color, depth, big, bigBox, to);
+    blit(msColor, msDepth, big, color, depth, big, bigBox, to);
   }
 
   // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend);
@@ -264,38 +287,22 @@ class ForwardPass : public Pass {
     if (fromDepth) copy(GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
-  // The multisampled and supersampled targets for `big`.
-  void prepare(glm::ivec2 big) {
-    if (big == preparedSize_) return;
-    scratchBytes_ = 0;
-    if (samples_ > 1) {
-      GLint most = 0;
-      glGetIntegerv(GL_MAX_SAMPLES, &most);
-      if (samples_ > most)
-        throw InputError("field 'samples': " + std::to_string(samples_) +
-                         " samples a pixel, but this GL allows at most " + std::to_string(most));
-      msColor_ = createMultisampled(GL_RGBA16F, big);
-      msDepth_ = createMultisampled(GL_DEPTH_COMPONENT32F, big);
-      scratchBytes_ += size_t(big.x) * big.y * samples_ * (8 + 4);
-      // Where this GL places the multisamples in a texel: those of the framebuffer bound.
-      const RenderTarget target({msColor_.id()}, msDepth_.id(), big.x, big.y);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
-      for (int s = 0; s < samples_; ++s)
-        glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(s), &samplePositions_[2 * size_t(s)]);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    }
-    if (supersample_ > 1) {
-      bigColor_ = createTexture2D(GL_RGBA16F, big.x, big.y);
-      bigDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, big.x, big.y);
-      scratchBytes_ += size_t(big.x) * big.y * (8 + 4);
-    }
-    preparedSize_ = big;
-  }
-  GlTexture createMultisampled(GLenum format, glm::ivec2 size) const {
-    GLuint id = 0;
-    glCreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &id);
-    glTextureStorage2DMultisample(id, samples_, format, size.x, size.y, GL_TRUE);
-    return GlTexture(id);
+  // Where this GL places the multisamples in a texel (those of the framebuffer bound), once;
+  // and the multisample count checked against what it allows.
+  void prepare(PassContext& ctx, glm::ivec2 big) {
+    if (samples_ <= 1 || samplesPlaced_) return;
+    GLint most = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &most);
+    if (samples_ > most)
+      throw InputError("field 'samples': " + std::to_string(samples_) +
+                       " samples a pixel, but this GL allows at most " + std::to_string(most));
+    const RenderTarget target({ctx.resource("ms_color").id()}, ctx.resource("ms_depth").id(), big.x,
+                              big.y);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
+    for (int s = 0; s < samples_; ++s)
+      glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(s), &samplePositions_[2 * size_t(s)]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    samplesPlaced_ = true;
   }
 
   int samples_;
@@ -304,10 +311,7 @@ class ForwardPass : public Pass {
   float aaCocPx_;
   float msCocPx_;
   bool outsideAaDrawn_;  // outside_aa "one_sample"
-  glm::ivec2 preparedSize_{0, 0};
-  size_t scratchBytes_ = 0;
-  GlTexture msColor_, msDepth_, bigColor_, bigDepth_;
-  GlBuffer aaBox_;                             // aa_region.comp's box, read back each frame
+  bool samplesPlaced_ = false;
   std::array<GLfloat, 32> samplePositions_{};  // the multisamples' in a texel, x and y each
 };
 

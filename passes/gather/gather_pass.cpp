@@ -16,24 +16,6 @@
 namespace dof {
 namespace {
 
-// The fields with their mip levels, at field resolution.
-struct GatherFields {
-  glm::ivec2 size{0};
-  GlTexture far, near, focus, radius;
-  size_t bytes = 0;
-
-  void prepare(glm::ivec2 fieldSize) {
-    if (fieldSize == size && far.id()) return;
-    size = fieldSize;
-    const int levels = mipLevelCount(size.x, size.y);
-    far = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
-    near = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
-    focus = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
-    radius = createTexture2D(GL_RG16F, size.x, size.y, levels);
-    bytes = size_t(size.x) * size.y * (8 + 8 + 8 + 4) * 4 / 3;  // a mip chain adds a third
-  }
-};
-
 class GatherPass : public Pass {
  public:
   explicit GatherPass(const ParamValues& p)
@@ -41,37 +23,55 @@ class GatherPass : public Pass {
 
   std::vector<SlotDecl> slots() const override {
     const TextureSize field = TextureSize::ofOutput(1.0 / block_);
-    return {SlotDecl::textureIn("color", Format::Any, "the sharp image (a pinhole render)"),
-            SlotDecl::textureIn("coc", Format::R32F, "signed CoC, from coc"),
-            SlotDecl::textureOut("far", Format::RGBA16F,
-                                 "the far field gathered: colour, the share of it found", field),
-            SlotDecl::textureOut("near", Format::RGBA16F,
-                                 "the near field gathered: premultiplied colour, coverage", field),
-            SlotDecl::textureOut("hidden", Format::RGBA16F,
-                                 "behind near texels, guessed from the nearest others: colour, "
-                                 "1 where found",
-                                 field)};
+    std::vector<SlotDecl> slots = {
+        SlotDecl::textureIn("color", Format::Any, "the sharp image (a pinhole render)"),
+        SlotDecl::textureIn("coc", Format::R32F, "signed CoC, from coc"),
+        SlotDecl::textureOut("far", Format::RGBA16F,
+                             "the far field gathered: colour, the share of it found", field),
+        SlotDecl::textureOut("near", Format::RGBA16F,
+                             "the near field gathered: premultiplied colour, coverage", field),
+        SlotDecl::textureOut("hidden", Format::RGBA16F,
+                             "behind near texels, guessed from the nearest others: colour, "
+                             "1 where found",
+                             field),
+        // The split fields with their mip chains, for taps as coarse as the rings are apart.
+        SlotDecl::textureInternal("far_field", Format::RGBA16F,
+                                  "the sharp image's far field: colour, coverage", field, 0),
+        SlotDecl::textureInternal("near_field", Format::RGBA16F,
+                                  "the near field: premultiplied colour, coverage", field, 0),
+        SlotDecl::textureInternal("focus_field", Format::RGBA16F,
+                                  "the focus field: colour, coverage", field, 0),
+        SlotDecl::textureInternal("radius_field", Format::RG16F,
+                                  "each field texel's far and near CoC radius", field, 0)};
+    for (SlotDecl& s : CocTiles::slots()) slots.push_back(std::move(s));
+    return slots;
   }
 
   void execute(PassContext& ctx) override {
-    fields_.prepare({ctx.resource("far").width, ctx.resource("far").height});
     taps_.update(ctx.camera());
     ctx.report("taps", taps_.count());
+    ctx.beginStage("split");
     splitFields(ctx);
+    ctx.beginStage("tiles");
     // A radius under half a field texel is the focus field (shaders/gather/fields.glsl).
     CocTiles::report(ctx, tiles_.classify(ctx, ctx.resource("coc").id(), ctx.outputSize(),
                                           0.25f * float(block_)));
     tiles_.dilate(ctx, {0.0f, 1.0f});
-    ctx.report(kScratchBytesReport, double(fields_.bytes + tiles_.bytes()));
+    ctx.beginStage("gather");
     gatherFields(ctx);
   }
 
  private:
+  static constexpr const char* kFields[] = {"far_field", "near_field", "focus_field",
+                                            "radius_field"};
+
   void splitFields(PassContext& ctx) {
     {
+      const Resource& far = ctx.resource("far_field");
       const RenderTarget target(
-          {fields_.far.id(), fields_.near.id(), fields_.focus.id(), fields_.radius.id()}, 0,
-          fields_.size.x, fields_.size.y);
+          {far.id(), ctx.resource("near_field").id(), ctx.resource("focus_field").id(),
+           ctx.resource("radius_field").id()},
+          0, far.width, far.height);
       const GLuint program = ctx.program({"include/fullscreen.vert", "gather/split_fields.frag"});
       glProgramUniform1i(program, uniformLocation(program, "u_block"), block_);
       glUseProgram(program);
@@ -79,16 +79,13 @@ class GatherPass : public Pass {
       glBindTextureUnit(1, ctx.resource("coc").id());
       drawFullscreenTriangle();
     }
-    glGenerateTextureMipmap(fields_.far.id());
-    glGenerateTextureMipmap(fields_.near.id());
-    glGenerateTextureMipmap(fields_.focus.id());
-    glGenerateTextureMipmap(fields_.radius.id());
+    for (const char* field : kFields) glGenerateTextureMipmap(ctx.resource(field).id());
   }
 
   void gatherFields(PassContext& ctx) {
-    const RenderTarget target(
-        {ctx.resource("far").id(), ctx.resource("near").id(), ctx.resource("hidden").id()}, 0,
-        fields_.size.x, fields_.size.y);
+    const Resource& far = ctx.resource("far");
+    const RenderTarget target({far.id(), ctx.resource("near").id(), ctx.resource("hidden").id()}, 0,
+                              far.width, far.height);
     const GLuint program = ctx.program({"include/fullscreen.vert", "gather/gather_fields.frag"});
     glProgramUniform1i(program, uniformLocation(program, "u_tapCount"), taps_.count());
     glProgramUniform1f(program, uniformLocation(program, "u_ringSpacing"),
@@ -96,18 +93,16 @@ class GatherPass : public Pass {
     glProgramUniform1i(program, uniformLocation(program, "u_block"), block_);
     glProgramUniform1i(program, uniformLocation(program, "u_tilePx"), CocTiles::kTilePx);
     glUseProgram(program);
-    glBindTextureUnit(0, fields_.far.id());
-    glBindTextureUnit(1, fields_.near.id());
-    glBindTextureUnit(2, fields_.focus.id());
-    glBindTextureUnit(3, fields_.radius.id());
-    glBindTextureUnit(4, tiles_.reach());
+    for (GLuint unit = 0; unit < 4; ++unit)
+      glBindTextureUnit(unit, ctx.resource(kFields[unit]).id());
+    tiles_.bindReach(ctx, 4);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, taps_.id());
     drawFullscreenTriangle();
+    CocTiles::unbindReach(4);
   }
 
   int block_;
   ApertureTapBuffer taps_;
-  GatherFields fields_;
   CocTiles tiles_;
 };
 

@@ -22,20 +22,29 @@ class LayeredPass : public Pass {
   explicit LayeredPass(const ParamValues& p)
       : layers_(p.getInt("layers")), taps_(p.getInt("rings")) {}
 
-  std::vector<SlotDecl> slots() const override { return imageMethodSlots(); }
+  std::vector<SlotDecl> slots() const override {
+    std::vector<SlotDecl> slots = imageMethodSlots();
+    slots.push_back(SlotDecl::textureInternal(
+        "layer", Format::RGBA16F,
+        "the layer being blurred: premultiplied colour, coverage; mip chain (taps as coarse as "
+        "the rings are apart)",
+        {}, 0));
+    slots.push_back(SlotDecl::textureInternal("composite", Format::RGBA32F,
+                                              "the blurred layers so far, premultiplied over"));
+    for (SlotDecl& s : CocTiles::slots(false)) slots.push_back(std::move(s));
+    return slots;
+  }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
     taps_.update(ctx.camera());
-    prepare(size);
     const CocTileStats stats = tiles_.classify(ctx, ctx.resource("coc").id(), size, 0.25f);
     const std::vector<float> centres =
         layerCentres(layers_, -2.0f * stats.largest.y, 2.0f * stats.largest.x, 0.5f);
     ctx.report("layers", double(centres.size()));
     ctx.report("taps", taps_.count());
-    ctx.report(kScratchBytesReport, double(bytes_ + tiles_.bytes()));
     const float clear[4] = {0, 0, 0, 0};
-    glClearTexImage(composite_.id(), 0, GL_RGBA, GL_FLOAT, clear);
+    glClearTexImage(ctx.resource("composite").id(), 0, GL_RGBA, GL_FLOAT, clear);
     // Back to front: the farthest layer first. Nothing blurred (the focus layer alone): the
     // composite stays empty and the resolve takes the sharp image as it is.
     for (int i = int(centres.size()) - 1; i >= 0 && centres.size() > 1; --i) {
@@ -48,18 +57,9 @@ class LayeredPass : public Pass {
   }
 
  private:
-  void prepare(glm::ivec2 size) {
-    if (size == size_ && layer_.id()) return;
-    size_ = size;
-    const int levels = mipLevelCount(size.x, size.y);
-    layer_ = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
-    composite_ = createTexture2D(GL_RGBA32F, size.x, size.y);
-    bytes_ = size_t(size.x) * size.y * (8 * 4 / 3 + 16);  // a mip chain adds a third
-  }
-
   void splitLayer(PassContext& ctx, glm::ivec2 size, glm::vec3 centres) {
     {
-      const RenderTarget target({layer_.id()}, 0, size.x, size.y);
+      const RenderTarget target({ctx.resource("layer").id()}, 0, size.x, size.y);
       const GLuint program = ctx.program({"include/fullscreen.vert", "layered/split_layer.frag"});
       glProgramUniform3f(program, uniformLocation(program, "u_centres"), centres.x, centres.y,
                          centres.z);
@@ -68,11 +68,11 @@ class LayeredPass : public Pass {
       glBindTextureUnit(1, ctx.resource("coc").id());
       drawFullscreenTriangle();
     }
-    glGenerateTextureMipmap(layer_.id());
+    glGenerateTextureMipmap(ctx.resource("layer").id());
   }
 
   void blurOver(PassContext& ctx, glm::ivec2 size, float centre, float nearer) {
-    const RenderTarget target({composite_.id()}, 0, size.x, size.y);
+    const RenderTarget target({ctx.resource("composite").id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "layered/blur_layer.frag"});
     glProgramUniform1i(program, uniformLocation(program, "u_tapCount"), taps_.count());
     glProgramUniform1f(program, uniformLocation(program, "u_ringSpacing"),
@@ -81,7 +81,7 @@ class LayeredPass : public Pass {
     glProgramUniform1f(program, uniformLocation(program, "u_mirror"), centre < 0.0f ? 1.0f : -1.0f);
     glProgramUniform1f(program, uniformLocation(program, "u_nearer"), nearer);
     glUseProgram(program);
-    glBindTextureUnit(0, layer_.id());
+    glBindTextureUnit(0, ctx.resource("layer").id());
     glBindTextureUnit(1, ctx.resource("coc").id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, taps_.id());
     glEnable(GL_BLEND);
@@ -94,7 +94,7 @@ class LayeredPass : public Pass {
     const RenderTarget target({ctx.resource("color_out").id()}, 0, size.x, size.y);
     const GLuint program = ctx.program({"include/fullscreen.vert", "layered/resolve_layers.frag"});
     glUseProgram(program);
-    glBindTextureUnit(0, composite_.id());
+    glBindTextureUnit(0, ctx.resource("composite").id());
     glBindTextureUnit(1, ctx.resource("color").id());
     drawFullscreenTriangle();
   }
@@ -102,9 +102,6 @@ class LayeredPass : public Pass {
   int layers_;
   ApertureTapBuffer taps_;
   CocTiles tiles_;
-  glm::ivec2 size_{0};
-  GlTexture layer_, composite_;
-  size_t bytes_ = 0;
 };
 
 PassType makeLayeredPassType() {

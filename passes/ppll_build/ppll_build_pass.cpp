@@ -36,7 +36,11 @@ class PpllBuildPass : public Pass {
             SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
             SlotDecl::bufferOut("nodes", BufferSize::dynamic(),
                                 "node pool, 16 B a node: sized from the fragments counted"),
-            SlotDecl::counterOut("counter", "fragments appended (stored or not)")};
+            SlotDecl::counterOut("counter", "fragments appended (stored or not)"),
+            SlotDecl::textureInternal("early_depth", Format::Depth32F,
+                                      "the depth the scene draw is tested against: where Phi is "
+                                      "one, the visible surface's, so what lies behind is "
+                                      "turned away before it is shaded")};
   }
 
   void execute(PassContext& ctx) override {
@@ -52,8 +56,6 @@ class PpllBuildPass : public Pass {
     // Counted where asked, and on a first frame (no previous count to size it from).
     const bool count = !noBlur && (countFirst_ || !previousNeed_);
     if (!noBlur) prepareEarlyDepth(ctx);
-    // Held from the first blurred frame on, the frames with nothing to list included.
-    ctx.report(kScratchBytesReport, double(earlyDepthSize_.x) * earlyDepthSize_.y * 4);
     if (noBlur) {
       capacity = 1;
     } else if (count) {
@@ -128,7 +130,7 @@ class PpllBuildPass : public Pass {
                               glGetUniformLocation(background, "u_inverseViewProjection"), 1,
                               GL_FALSE, glm::value_ptr(directionUnprojection(view)));
 
-    const RenderTarget target({}, earlyDepth_.id(), size.x, size.y);
+    const RenderTarget target({}, ctx.resource("early_depth").id(), size.x, size.y);
     glBindImageTexture(0, heads.texture.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter.buffer.id());
@@ -162,11 +164,7 @@ class PpllBuildPass : public Pass {
   // The depth the scene draw is tested against (shaders/ppll_build/early_depth.frag).
   void prepareEarlyDepth(PassContext& ctx) {
     const glm::ivec2 size = ctx.outputSize();
-    if (size != earlyDepthSize_) {
-      earlyDepth_ = createTexture2D(GL_DEPTH_COMPONENT32F, size.x, size.y);
-      earlyDepthSize_ = size;
-    }
-    const RenderTarget target({}, earlyDepth_.id(), size.x, size.y);
+    const RenderTarget target({}, ctx.resource("early_depth").id(), size.x, size.y);
     glUseProgram(ctx.program({"include/fullscreen.vert", "ppll_build/early_depth.frag"}));
     glBindTextureUnit(0, ctx.resource("depth").id());
     glBindTextureUnit(1, ctx.resource("occlusion").id());
@@ -187,8 +185,6 @@ class PpllBuildPass : public Pass {
   double maxPerPixel_;
   float resolveSharp_;
   std::optional<uint64_t> previousNeed_;  // none before the first frame
-  GlTexture earlyDepth_;
-  glm::ivec2 earlyDepthSize_{0, 0};
 };
 
 PassType makePpllBuildPassType() {

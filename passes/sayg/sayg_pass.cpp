@@ -20,42 +20,44 @@ class SaygPass : public Pass {
  public:
   explicit SaygPass(const ParamValues& p) : taps_(p.getInt("rings")) {}
 
-  std::vector<SlotDecl> slots() const override { return imageMethodSlots(); }
+  std::vector<SlotDecl> slots() const override {
+    std::vector<SlotDecl> slots = imageMethodSlots();
+    // The sharp image and its CoC with mip chains, for taps as coarse as the rings are apart.
+    slots.push_back(
+        SlotDecl::textureInternal("sources", Format::RGBA16F, "the sharp image, mip chain", {}, 0));
+    slots.push_back(
+        SlotDecl::textureInternal("source_coc", Format::R16F, "its signed CoC, mip chain", {}, 0));
+    for (SlotDecl& s : CocTiles::slots()) slots.push_back(std::move(s));
+    return slots;
+  }
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
     taps_.update(ctx.camera());
     ctx.report("taps", taps_.count());
-    prepareSources(size);
+    ctx.beginStage("sources");
     copySources(ctx, size);
+    ctx.beginStage("tiles");
     CocTiles::report(ctx, tiles_.classify(ctx, ctx.resource("coc").id(), size, 0.5f));
     tiles_.dilate(ctx, {1.0f, 1.0f});
-    ctx.report(kScratchBytesReport, double(sourceBytes_ + tiles_.bytes()));
+    ctx.beginStage("gather");
     gather(ctx, size);
   }
 
  private:
-  void prepareSources(glm::ivec2 size) {
-    if (size == size_ && color_.id()) return;
-    size_ = size;
-    const int levels = mipLevelCount(size.x, size.y);
-    color_ = createTexture2D(GL_RGBA16F, size.x, size.y, levels);
-    coc_ = createTexture2D(GL_R16F, size.x, size.y, levels);
-    sourceBytes_ = size_t(size.x) * size.y * (8 + 2) * 4 / 3;  // a mip chain adds a third
-  }
-
   // The sharp image and its CoC with mip levels, for taps as coarse as the rings are apart.
   void copySources(PassContext& ctx, glm::ivec2 size) {
     {
-      const RenderTarget target({color_.id(), coc_.id()}, 0, size.x, size.y);
+      const RenderTarget target({ctx.resource("sources").id(), ctx.resource("source_coc").id()}, 0,
+                                size.x, size.y);
       const GLuint program = ctx.program({"include/fullscreen.vert", "sayg/copy_sources.frag"});
       glUseProgram(program);
       glBindTextureUnit(0, ctx.resource("color").id());
       glBindTextureUnit(1, ctx.resource("coc").id());
       drawFullscreenTriangle();
     }
-    glGenerateTextureMipmap(color_.id());
-    glGenerateTextureMipmap(coc_.id());
+    glGenerateTextureMipmap(ctx.resource("sources").id());
+    glGenerateTextureMipmap(ctx.resource("source_coc").id());
   }
 
   void gather(PassContext& ctx, glm::ivec2 size) {
@@ -66,20 +68,18 @@ class SaygPass : public Pass {
                        ringSpacing(taps_.rings()));
     glProgramUniform1i(program, uniformLocation(program, "u_tilePx"), CocTiles::kTilePx);
     glUseProgram(program);
-    glBindTextureUnit(0, color_.id());
-    glBindTextureUnit(1, coc_.id());
-    glBindTextureUnit(2, tiles_.reach());
+    glBindTextureUnit(0, ctx.resource("sources").id());
+    glBindTextureUnit(1, ctx.resource("source_coc").id());
+    tiles_.bindReach(ctx, 2);
     glBindTextureUnit(3, ctx.resource("color").id());
     glBindTextureUnit(4, ctx.resource("coc").id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, taps_.id());
     drawFullscreenTriangle();
+    CocTiles::unbindReach(2);
   }
 
   ApertureTapBuffer taps_;
   CocTiles tiles_;
-  glm::ivec2 size_{0};
-  GlTexture color_, coc_;
-  size_t sourceBytes_ = 0;
 };
 
 PassType makeSaygPassType() {

@@ -9,12 +9,12 @@ constexpr int kTilePx = 8;  // kFlatTilePx in shaders/splat/flat_background.glsl
 
 }  // namespace
 
-void FlatBackground::prepare(glm::ivec2 image) {
-  if (image == image_ && reach_.id() != 0) return;
-  image_ = image;
-  tiles_ = (image + kTilePx - 1) / kTilePx;
-  reach_ = createBuffer(tilesBytes());
-  counter_ = createBuffer(sizeof(uint32_t));
+std::vector<SlotDecl> FlatBackground::slots() {
+  return {SlotDecl::bufferInternal("flat_tiles", BufferSize::dynamic(),
+                                   "by 8-px tile: the background splats' reach, everything "
+                                   "else's, and whether the tile is flat (3 words)"),
+          SlotDecl::bufferInternal("flat_count", BufferSize::fixed(sizeof(uint32_t)),
+                                   "flat tiles found")};
 }
 
 void FlatBackground::bind(GLuint program) const {
@@ -25,19 +25,23 @@ void FlatBackground::bind(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_flatTileCount"), tileCount());
   glProgramUniform1f(program, uniformLocation(program, "u_largestCoc"), largestCoc_);
   glProgramUniform1i(program, uniformLocation(program, "u_flatNearLayer"), nearLayer_);
-  if (enabled_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, reach_.id());
+  if (enabled_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, reach_);
 }
 
 void FlatBackground::classify(PassContext& ctx, const SpritePyramid& pyramid,
                               const FlatBackgroundFrame& frame) {
-  prepare(ctx.outputSize());
+  image_ = ctx.outputSize();
+  tiles_ = (image_ + kTilePx - 1) / kTilePx;
+  ctx.resizeBuffer("flat_tiles", tilesBytes());
+  reach_ = ctx.resource("flat_tiles").buffer.id();
+  counter_ = ctx.resource("flat_count").buffer.id();
   enabled_ = true;
   color_ = frame.color;
   nearLayer_ = frame.nearLayer;
   largestCoc_ = frame.largestCoc;
   const uint32_t zero = 0;
-  glClearNamedBufferData(reach_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glClearNamedBufferData(counter_.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glClearNamedBufferData(reach_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glClearNamedBufferData(counter_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   auto program = [&](const char* file) {
     const GLuint p = ctx.program({file});
     pyramid.setLayout(p);
@@ -55,7 +59,7 @@ void FlatBackground::classify(PassContext& ctx, const SpritePyramid& pyramid,
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   const GLuint tiles = program("splat/flat_tiles.comp");
   glProgramUniform2i(tiles, uniformLocation(tiles, "u_flatTiles"), tiles_.x, tiles_.y);
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_.id());
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_);
   dispatchPerPixel(tiles_);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
 }
@@ -76,7 +80,7 @@ uint32_t FlatBackground::fill(PassContext& ctx, GLuint accum) const {
   glDisable(GL_BLEND);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   uint32_t flat = 0;
-  glGetNamedBufferSubData(counter_.id(), 0, sizeof(flat), &flat);
+  glGetNamedBufferSubData(counter_, 0, sizeof(flat), &flat);
   return flat;
 }
 

@@ -8,6 +8,7 @@
 // clear sky out of focus costs a few hundred quads instead of a sprite a pixel.
 // shaders/splat/flat_background.glsl holds the test the draws share.
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "gl/gl.h"
 #include "graph/pass.h"
@@ -25,6 +26,8 @@ struct FlatBackgroundFrame {
 
 class FlatBackground {
  public:
+  // The internal slots of the pass that leaves flat splats out: "flat_tiles", "flat_count".
+  static std::vector<SlotDecl> slots();
   // Finds this frame's flat tiles (after the pyramid is prepared: the reach of a merged splat
   // depends on its level).
   void classify(PassContext& ctx, const SpritePyramid& pyramid, const FlatBackgroundFrame& frame);
@@ -35,22 +38,19 @@ class FlatBackground {
   // Adds the background's colour, weight one, over each flat tile's reach into `accum`; returns
   // how many tiles were flat.
   uint32_t fill(PassContext& ctx, GLuint accum) const;
-  size_t bytes() const { return enabled_ ? tilesBytes() + sizeof(uint32_t) : 0; }
 
  private:
   int tileCount() const { return tiles_.x * tiles_.y; }
   // Three words a tile: the two reaches and the flag (shaders/splat/flat_background.glsl).
   size_t tilesBytes() const { return size_t(tileCount()) * 3 * sizeof(uint32_t); }
-  void prepare(glm::ivec2 image);
-
   bool enabled_ = false;
   glm::ivec2 image_{0};
   glm::ivec2 tiles_{0};
   glm::vec3 color_{0.0f};
   bool nearLayer_ = false;
   float largestCoc_ = 0.0f;
-  GlBuffer reach_;    // shaders/splat/flat_background.glsl's flatTiles
-  GlBuffer counter_;  // flat tiles found
+  GLuint reach_ = 0;    // this frame's flat_tiles: shaders/splat/flat_background.glsl's flatTiles
+  GLuint counter_ = 0;  // and flat_count: flat tiles found
 };
 
 }  // namespace dof

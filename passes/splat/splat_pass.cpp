@@ -58,6 +58,12 @@ class SplatPass : public Pass {
           "ppll_sort marks as that part"));
       slots.push_back(SlotDecl::textureIn("far_shape", Format::Any, "the far part's"));
     }
+    auto add = [&](std::vector<SlotDecl> internals) {
+      for (SlotDecl& s : internals) slots.push_back(std::move(s));
+    };
+    add(pyramid_.slots());
+    if (flatBackground_) add(FlatBackground::slots());
+    if (limitReach_) add(SplatReceivers::slots());
     return slots;
   }
 
@@ -66,9 +72,10 @@ class SplatPass : public Pass {
     const SplatListStats list = readSplatStats(ctx.resource("splats").buffer.id());
     // An empty list has nothing to limit (and no sprite to draw).
     limitingReach_ = limitReach_ && list.count > 0;
-    pyramid_.prepare(size, pyramid_.levelsFor(list.maxCoc, size), limitingReach_);
+    pyramid_.prepare(ctx, pyramid_.levelsFor(list.maxCoc, size), limitingReach_);
     ctx.report("pyramid_levels", pyramid_.levels());
     // An environment is no one colour: every splat of it is drawn.
+    ctx.beginStage("flat_background");
     if (flatBackground_ && list.count > 0 && !ctx.scene().hasEnvironment())
       flat_.classify(ctx, pyramid_,
                      {.splatCount = list.count,
@@ -78,9 +85,9 @@ class SplatPass : public Pass {
                       .sharp = ctx.resource("sharp").id()});
     else
       flat_.disable();
+    ctx.beginStage("receivers");
     if (limitingReach_) receivers_.build(ctx, pyramid_, list.count, ctx.resource("sharp").id());
-    // Held once built, frames with nothing to limit included.
-    ctx.report(kScratchBytesReport, double(pyramid_.bytes() + flat_.bytes() + receivers_.bytes()));
+    ctx.beginStage("sprites");
     if (format_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).
@@ -107,13 +114,15 @@ class SplatPass : public Pass {
     ctx.report("sprite_points", draw.points ? 1 : 0);
     if (nearLayer_) drawSplats(ctx, list.count, draw, "near_accum", "#define LAYER_NEAR\n");
     drawSplats(ctx, list.count, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
+    ctx.beginStage("pyramid");
     pyramid_.splat(
         ctx, list.count, list.maxCoc, nearLayer_, [&](GLuint gather) { flat_.bind(gather); },
-        [&](GLuint program, int level) { bindReceivers(program, level); });
+        [&](GLuint program, int level) { bindReceivers(ctx, program, level); });
     ctx.report("unmerged", pyramid_.unmerged());
     pyramid_.addInto(ctx, ctx.resource("accum").id(), false,
-                     limitingReach_ ? receivers_.pixels() : 0);
+                     limitingReach_ ? SplatReceivers::pixels(ctx) : 0);
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), true);
+    ctx.beginStage("flat_fill");
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
   }
 
@@ -128,7 +137,7 @@ class SplatPass : public Pass {
         ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define());
     pyramid_.setLayout(program);
     flat_.bind(program);
-    bindReceivers(program, 0);
+    bindReceivers(ctx, program, 0);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
     glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
                        float(size.y));
@@ -145,9 +154,9 @@ class SplatPass : public Pass {
     glDisable(GL_BLEND);
   }
 
-  void bindReceivers(GLuint program, int level) const {
+  void bindReceivers(PassContext& ctx, GLuint program, int level) const {
     glProgramUniform1i(program, uniformLocation(program, "u_limitReach"), limitingReach_);
-    if (limitingReach_) receivers_.bind(program, level);
+    if (limitingReach_) receivers_.bind(ctx, program, level);
   }
 
   SlotDecl accumSlot(const char* name, const char* doc) const {

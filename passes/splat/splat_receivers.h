@@ -9,6 +9,8 @@
 // it wholly; elsewhere (no node, the near field, a translucent node, a pixel partly in focus) no
 // limit. A pyramid level's texel takes the largest of its four finer texels' (the farthest
 // surface), so a merged sprite is never kept from a texel that one of its pixels sees it from.
+// The pixels' level is the internal texture "receivers"; the coarse levels share the atlas
+// "coarse_receivers", laid out as the pyramid's (each level at its x, from row 0).
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -20,21 +22,26 @@ namespace dof {
 
 class SplatReceivers {
  public:
+  // The internal slots of the pass that limits the reach: "receivers", "coarse_receivers".
+  static std::vector<SlotDecl> slots();
   // Finds the nearest surface of every pixel and of every level of `pyramid` drawn on, from the
   // splat list and the in-focus nodes resolved in place (`sharp`).
   void build(PassContext& ctx, const SpritePyramid& pyramid, uint32_t splatCount, GLuint sharp);
   // Binds those of level `level` for shaders/splat/sprite.frag's `program`.
-  void bind(GLuint program, int level) const;
+  void bind(PassContext& ctx, GLuint program, int level) const;
   // Those of the pixels (level 0).
-  GLuint pixels() const { return levels_.front().id(); }
-  size_t bytes() const;
+  static GLuint pixels(PassContext& ctx) { return ctx.resource("receivers").id(); }
 
  private:
-  void prepare(const SpritePyramid& pyramid, glm::ivec2 image);
+  // Where level `level` lies: its texture (R32UI: the CoC in pixels, float bits ordered as
+  // uints) and its region of it (origin, size).
+  struct Level {
+    GLuint texture;
+    glm::ivec4 box;
+  };
+  Level level(PassContext& ctx, int level) const;
 
-  glm::ivec2 image_{0};
-  std::vector<glm::ivec2> sizes_;
-  std::vector<GlTexture> levels_;  // R32UI: the CoC in pixels, float bits (ordered as uints)
+  std::vector<glm::ivec4> boxes_;  // each level's region, level 0 the whole image
 };
 
 }  // namespace dof

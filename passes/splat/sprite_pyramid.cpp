@@ -21,6 +21,31 @@ constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, 
 
 }  // namespace
 
+std::vector<SlotDecl> SpritePyramid::slots() const {
+  if (limit_ <= 0.0f) return {};
+  std::vector<SlotDecl> slots = {
+      SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamic(),
+                               "the merged sources: 10 floats a cell of each coarse level, of "
+                               "each kind (behind, hidden front, near)"),
+      SlotDecl::textureInternal("pyramid_sums", Format::RGBA32F,
+                                "the coarse levels' sums, an atlas: a row each of far, near and "
+                                "(where apart) behind the focus plane",
+                                TextureSize::atRun()),
+      SlotDecl::bufferInternal("psf_spread", BufferSize::fixed(kPsfSpreadBytes),
+                               "the PSF's variance, which merged sprites are narrowed by")};
+  if (apart_.any()) {
+    slots.push_back(SlotDecl::bufferInternal(
+        "block_stats", BufferSize::dynamic(),
+        "a cell's Σ weight and Σ luminance × weight, for the contrast that keeps a source apart"));
+    slots.push_back(SlotDecl::bufferInternal("apart_histogram",
+                                             BufferSize::fixed(kApartHistogramBytes),
+                                             "sources by contrast, for unmerged_budget"));
+    slots.push_back(SlotDecl::bufferInternal("unmerged", BufferSize::dynamic(),
+                                             "the sources kept apart: a count, then indices"));
+  }
+  return slots;
+}
+
 int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
   if (limit_ <= 0.0f || largestCoc <= limit_) return 1;
   // The coarsest level is the first one texel wide or high: nothing coarser has room.
@@ -29,9 +54,8 @@ int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
   return std::min({wanted, coarsest, kMaxLevels - 1}) + 1;
 }
 
-void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
-  if (image == image_ && levels == levels_ && splitBehind == behindApart_ && !levelX_.empty())
-    return;
+void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
+  const glm::ivec2 image = ctx.outputSize();
   image_ = image;
   levels_ = levels;
   behindApart_ = splitBehind;
@@ -46,43 +70,26 @@ void SpritePyramid::prepare(glm::ivec2 image, int levels, bool splitBehind) {
   }
   rowHeight_ = levels > 1 ? levelSize_[1].y : 0;
   atlas_ = {x, rowHeight_};
-  if (levels == 1) {
-    cells_.reset();
-    blockStats_.reset();
-    apartHistogram_.reset();
-    unmerged_.reset();
-    unmergedCapacity_ = 0;
-    sums_.reset();
-    psfSpread_.reset();
-    return;
-  }
-  cells_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kCellBytes);
+  if (limit_ <= 0.0f) return;
+  // One level needs none of it: a frame without wide CoCs holds nothing.
+  const size_t cells = size_t(x) * kSourceKinds * size_t(rowHeight_);
+  ctx.resizeBuffer("pyramid_cells", cells * kCellBytes);
   if (apart_.any()) {
-    blockStats_ = createBuffer(size_t(x) * kSourceKinds * rowHeight_ * kBlockStatsBytes);
-    apartHistogram_ = createBuffer(kApartHistogramBytes);
+    ctx.resizeBuffer("block_stats", cells * kBlockStatsBytes);
+    if (levels == 1) {
+      ctx.resizeBuffer("unmerged", 0);
+      unmergedCapacity_ = 0;
+    }
   }
-  psfSpread_ = createBuffer(kPsfSpreadBytes);
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
-  if (drawnLevels() > 1)
-    sums_ = createTexture2D(GL_RGBA32F, x, sumRows() * rowHeight_);
-  else
-    sums_.reset();
+  ctx.resizeTexture("pyramid_sums",
+                    drawnLevels() > 1 ? glm::ivec2(x, sumRows() * rowHeight_) : glm::ivec2(0));
 }
 
 float SpritePyramid::widestTexels(int level, float largestCoc) const {
   const bool coarsest = level == levels_ - 1;
   const float widest = coarsest ? largestCoc : std::min(largestCoc, limit_ * float(1 << level));
   return widest / float(1 << std::max(level - detail_, 0));
-}
-
-size_t SpritePyramid::bytes() const {
-  if (levels_ == 1) return 0;
-  const size_t sums = drawnLevels() > 1 ? 16 * size_t(sumRows()) : 0;
-  const size_t cells = size_t(atlas_.x) * size_t(rowHeight_) * kSourceKinds;
-  const size_t apart =
-      apart_.any() ? cells * kBlockStatsBytes + kApartHistogramBytes + unmergedCapacity_ : 0;
-  return cells * kCellBytes + size_t(atlas_.x) * size_t(rowHeight_) * sums + kPsfSpreadBytes +
-         apart;
 }
 
 void SpritePyramid::setLayout(GLuint program) const {
@@ -105,11 +112,13 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   if (levels_ == 1) return;
   gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
-  if (drawnLevels() > 1) glClearTexImage(sums_.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  if (drawnLevels() > 1)
+    glClearTexImage(ctx.resource("pyramid_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   measurePsfSpread(ctx);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  if (apart_.any()) glGetNamedBufferSubData(unmerged_.id(), 0, 4, &unmergedCount_);
+  if (apart_.any())
+    glGetNamedBufferSubData(ctx.resource("unmerged").buffer.id(), 0, 4, &unmergedCount_);
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int level = 1; level < levels_; ++level)
@@ -141,10 +150,11 @@ void SpritePyramid::forEachRow(bool nearLayer, int drawn,
 void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
                                   const std::function<void(GLuint)>& setUp) {
   const float zero = 0.0f;
-  glClearNamedBufferData(cells_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+  const GLuint cells = ctx.resource("pyramid_cells").buffer.id();
+  glClearNamedBufferData(cells, GL_R32F, GL_RED, GL_FLOAT, &zero);
   // Bound here for the level sprites too (the splats, the cells and the sources kept apart).
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells);
   auto dispatch = [&](GLuint program) {
     setLayout(program);
     setUp(program);
@@ -158,20 +168,23 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
     const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
     const size_t needed = 16 + 4 * size_t(std::min(splatCount, budget));
     if (needed > unmergedCapacity_) {
-      unmerged_ = createBuffer(needed);
+      ctx.resizeBuffer("unmerged", needed);
       unmergedCapacity_ = needed;
     }
-    glClearNamedBufferSubData(unmerged_.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT, &zero);
-    glClearNamedBufferData(blockStats_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
-    glClearNamedBufferData(apartHistogram_.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, blockStats_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, apartHistogram_.id());
+    const GLuint unmerged = ctx.resource("unmerged").buffer.id();
+    const GLuint blockStats = ctx.resource("block_stats").buffer.id();
+    const GLuint histogram = ctx.resource("apart_histogram").buffer.id();
+    glClearNamedBufferSubData(unmerged, GL_R32F, 0, 16, GL_RED, GL_FLOAT, &zero);
+    glClearNamedBufferData(blockStats, GL_R32F, GL_RED, GL_FLOAT, &zero);
+    glClearNamedBufferData(histogram, GL_R32F, GL_RED, GL_FLOAT, &zero);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, blockStats);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, histogram);
     dispatch(ctx.program({"splat/block_stats.comp"}));
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    const GLuint histogram = ctx.program({"splat/apart_histogram.comp"});
-    glProgramUniform1f(histogram, uniformLocation(histogram, "u_mergeContrast"), apart_.contrast);
-    dispatch(histogram);
+    const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
+    glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
+    dispatch(bucketed);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
     glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
@@ -188,7 +201,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
   // Every frame: the PSF's table may change with the camera's aperture, and reading it is 2n
   // texels. The buffer stays bound for the level sprites that read it.
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, psfSpread_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, ctx.resource("psf_spread").buffer.id());
   glUseProgram(ctx.program({"splat/psf_spread.comp"}));
   glDispatchCompute(1, 1, 1);
 }
@@ -232,8 +245,10 @@ void SpritePyramid::drawSprites(PassContext& ctx, int drawn, int row, float wide
   const glm::ivec2 size = levelSize_[drawn];
   const glm::ivec2 origin =
       drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
-  const GLuint texture =
-      drawn > 0 ? sums_.id() : ctx.resource(row == kRowNear ? "near_accum" : "accum").id();
+  const GLuint texture = ctx.resource(drawn > 0         ? "pyramid_sums"
+                                      : row == kRowNear ? "near_accum"
+                                                        : "accum")
+                             .id();
   const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, sumRows() * rowHeight_) : image_;
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
@@ -265,7 +280,7 @@ void SpritePyramid::addInto(PassContext& ctx, GLuint target, bool nearRow, GLuin
     glBindTextureUnit(1, receivers);
   }
   glUseProgram(program);
-  glBindTextureUnit(0, sums_.id());
+  glBindTextureUnit(0, ctx.resource("pyramid_sums").id());
   enableAdditiveBlending();
   drawFullscreenTriangle();
   glDisable(GL_BLEND);

@@ -12,10 +12,12 @@
 // the light's CoC and spreads over the box the light fills. A source much brighter than its block's
 // mean (a highlight among dim neighbours) is kept apart and drawn unmerged at its own position,
 // on the first level where it is at most `unmergedPx` texels wide: at most unmergedPx²
-// fragments, whatever the CoC.
+// fragments, whatever the CoC. Its cells, sums and counts are internal slots of the pass that
+// splats (slots()), sized by prepare for the levels this frame needs.
 #include <algorithm>
 #include <functional>
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "gl/gl.h"
 #include "graph/pass.h"
@@ -41,12 +43,14 @@ class SpritePyramid {
   SpritePyramid(float spriteLimitPx, int detail, KeepApart apart = {})
       : limit_(spriteLimitPx), detail_(detail), apart_(apart) {}
 
+  // The internal slots a pyramid of these settings needs (none where it splats exactly).
+  std::vector<SlotDecl> slots() const;
   // Levels (level 0, the image, included) that splats up to `largestCoc` need on `image`.
   int levelsFor(float largestCoc, glm::ivec2 image) const;
-  // Allocates the atlases for `levels` levels on `image` (nothing for one level). With
-  // `splitBehind` the far sums behind the focus plane are kept apart from the hidden front's, so
-  // that addInto can leave them out where a pixel's own surface hides them.
-  void prepare(glm::ivec2 image, int levels, bool splitBehind);
+  // Sizes the atlases for `levels` levels on the pass' image (releases them for one level).
+  // With `splitBehind` the far sums behind the focus plane are kept apart from the hidden
+  // front's, so that addInto can leave them out where a pixel's own surface hides them.
+  void prepare(PassContext& ctx, int levels, bool splitBehind);
   // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
   void setLayout(GLuint program) const;
   // Merges the coarse splats of the list (`splatCount` long) into their cells (keeping apart
@@ -73,7 +77,8 @@ class SpritePyramid {
   // Levels that sprites are drawn on (level 0 included), and the size of one in texels.
   int drawnLevels() const { return std::max(levels_ - detail_, 1); }
   glm::ivec2 levelSize(int level) const { return levelSize_[size_t(level)]; }
-  size_t bytes() const;
+  // Where a coarse level starts in the atlas, texels from its left.
+  int levelX(int level) const { return levelX_[size_t(level)]; }
 
  private:
   // Rows of the sums atlas: far and near, and the far sums behind the focus plane where apart.
@@ -108,14 +113,8 @@ class SpritePyramid {
   bool behindApart_ = false;
   std::vector<int> levelX_;
   std::vector<glm::ivec2> levelSize_;
-  GlBuffer cells_;  // the merged sources, 10 floats a cell of the source atlas
-  GlBuffer psfSpread_;
-  GlBuffer blockStats_;      // per cell: Σ weight, Σ luminance × weight (block_stats.comp)
-  GlBuffer unmerged_;        // the sources kept apart: a count, then splat indices
-  GlBuffer apartHistogram_;  // contrast buckets, then the first one kept (coarse_source.glsl)
   size_t unmergedCapacity_ = 0;
   uint32_t unmergedCount_ = 0;
-  GlTexture sums_;
 };
 
 }  // namespace dof

@@ -13,6 +13,8 @@ layout(location = 0) out vec4 o_accum;
 // Each pixel's nearest surface (passes/splat/splat_receivers.h).
 layout(binding = 1) uniform usampler2D u_receivers;
 uniform int u_behindRow;
+// The whole of u_receivers: the pixels' own level.
+ivec4 pixels() { return ivec4(ivec2(0), textureSize(u_receivers, 0)); }
 
 // A Vogel disc: points spread evenly over the unit disc (radius sqrt((i + ½) / 32), the golden
 // angle apart).
@@ -39,7 +41,8 @@ const vec2 kTap[kTaps] = vec2[](
 float seenPastSurface(vec2 p, float cp, float surface) {
   float seen = 0.0;
   for (int i = 0; i < kTaps; ++i)
-    if (receiverCocAt(u_receivers, ivec2(floor(p + 0.5 * cp * kTap[i]))) > surface) seen += 1.0;
+    if (receiverCocAt(u_receivers, pixels(), ivec2(floor(p + 0.5 * cp * kTap[i]))) > surface)
+      seen += 1.0;
   return seen / float(kTaps);
 }
 #endif
@@ -61,7 +64,7 @@ void main() {
   vec2 p = floor(gl_FragCoord.xy) + 0.5;
   vec4 sum = vec4(0.0);
 #ifdef BEHIND_APART
-  float cp = receiverCocAt(u_receivers, ivec2(p));
+  float cp = receiverCocAt(u_receivers, pixels(), ivec2(p));
   float surface = cp + depthSlack(cp);
   vec4 beyond = vec4(0.0);  // the levels whose every sprite lies beyond the surface
 #endif

@@ -7,8 +7,10 @@ const float kWholeCoverage = 0.999;  // one, to rounding
 // it: one surface's CoC changes this much from pixel to pixel where it is tilted.
 float depthSlack(float cp) { return 1.0 + 0.1 * cp; }
 
-// A receiver's surface as stored: the CoC in pixels, its float bits (ordered as uints).
-float receiverCocAt(usampler2D receivers, ivec2 texel) {
-  ivec2 t = clamp(texel, ivec2(0), textureSize(receivers, 0) - 1);
+// A receiver's surface as stored: the CoC in pixels, its float bits (ordered as uints). `box`:
+// where the level lies in the texture (origin, size): the pixels' own texture, or a coarse
+// level's region of the atlas of them (passes/splat/splat_receivers.h).
+float receiverCocAt(usampler2D receivers, ivec4 box, ivec2 texel) {
+  ivec2 t = box.xy + clamp(texel, ivec2(0), box.zw - 1);
   return uintBitsToFloat(texelFetch(receivers, t, 0).r);
 }

@@ -20,6 +20,7 @@ uniform vec2 u_regionOrigin;  // where that lies in the target (a level's region
 layout(binding = 1) uniform usampler2D u_receivers;
 uniform bool u_limitReach;
 uniform float u_receiverTexelPx;
+uniform ivec4 u_receiverBox;  // the level's region of u_receivers: origin, size
 layout(location = 0) out vec4 o_accum;
 
 #include "splat/receivers.glsl"
@@ -68,7 +69,9 @@ vec4 foldedIntegral(vec2 pixel) {
 }
 
 // The receiver's nearest surface in CoC pixels (behind the focus plane; no limit elsewhere).
-float receiverCoc(vec2 texel) { return receiverCocAt(u_receivers, ivec2(floor(texel))); }
+float receiverCoc(vec2 texel) {
+  return receiverCocAt(u_receivers, u_receiverBox, ivec2(floor(texel)));
+}
 
 // Whether the pixel's own nearest surface hides this splat from it. The ray from the pixel
 // through the lens point that sees the splat crosses depth z at Δ · c(z) / c_s of the way to

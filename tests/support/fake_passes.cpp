@@ -29,10 +29,14 @@ PassType fake(const std::string& name, std::vector<SlotDecl> slots) {
             .defaultValue = "a",
             .choices = {"a", "b"},
             .doc = "a choice"}},
-          [slots](const ParamValues&) { return std::make_unique<FakePass>(slots); }};
+          [slots](const ParamValues&) { return declaringPass(slots); }};
 }
 
 }  // namespace
+
+std::unique_ptr<Pass> declaringPass(std::vector<SlotDecl> slots) {
+  return std::make_unique<FakePass>(std::move(slots));
+}
 
 PassRegistry fakeRegistry() {
   PassRegistry r;

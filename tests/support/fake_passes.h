@@ -9,6 +9,9 @@ namespace dof::test {
 // out tex; "buffer_source": out buf; "color_pipe": in tex (rgba16f) → out tex (rgba16f).
 PassRegistry fakeRegistry();
 
+// A pass that declares `slots` and does nothing when it runs.
+std::unique_ptr<Pass> declaringPass(std::vector<SlotDecl> slots);
+
 // Compiles graph JSON text against fakeRegistry(); throws as compileGraph does.
 CompiledGraph compileFake(const std::string& json, glm::ivec2 size = {64, 64});
 

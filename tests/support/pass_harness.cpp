@@ -25,13 +25,15 @@ PassHarness::PassHarness(const std::string& type, const nlohmann::json& params, 
   pass_ = t->create(checkParams(t->params, params, {"test", type, ""}));
   slots_ = pass_->slots();
   gpuScene_ = std::make_unique<GpuScene>(scene_, background, shaders_);
+  // Outputs and internal slots planned as the graph plans them, created on first use.
   for (const auto& s : slots_) {
-    if (s.dir != SlotDir::Output) continue;
+    if (s.dir == SlotDir::Input) continue;
     if (s.kind == ResourceKind::Texture2D) {
       const glm::ivec2 extent = s.textureSize.extent(size);
-      resources_.emplace(s.name, createTextureResource(s.allocationFormat(), extent.x, extent.y));
+      resources_.emplace(s.name, planTextureResource(s.allocationFormat(), extent.x, extent.y,
+                                                     s.mipLevels, s.samples));
     } else {
-      resources_.emplace(s.name, createBufferResource(s.kind, s.bufferSize.bytesFor(size)));
+      resources_.emplace(s.name, planBufferResource(s.kind, s.bufferSize.bytesFor(size)));
     }
   }
 }
@@ -113,15 +115,17 @@ void PassHarness::run() {
 }
 
 Resource& PassHarness::resource(const std::string& slot) {
-  return resources_.at(slot);
+  Resource& r = resources_.at(slot);
+  createPlanned(r);
+  return r;
 }
 
 ImageF PassHarness::texture(const std::string& slot) {
-  return readTexture(resources_.at(slot));
+  return readTexture(resource(slot));
 }
 
 std::vector<uint8_t> PassHarness::buffer(const std::string& slot) {
-  const Resource& r = resources_.at(slot);
+  const Resource& r = resource(slot);
   std::vector<uint8_t> bytes(r.bytes);
   if (!bytes.empty())
     glGetNamedBufferSubData(r.buffer.id(), 0, static_cast<GLsizeiptr>(bytes.size()), bytes.data());
