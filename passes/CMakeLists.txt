@@ -7,6 +7,7 @@ add_library(dofgraph_passes OBJECT
   depth/depth_pass.cpp
   field_composite/field_composite_pass.cpp
   gather/gather_pass.cpp
+  forward/aa_boxes.cpp
   forward/forward_pass.cpp
   image_splats/image_splats_pass.cpp
   layered/layer_planes.cpp

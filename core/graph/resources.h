@@ -30,8 +30,15 @@ struct TextureSize {
   int width = 0;  // Absolute
   int height = 0;
   int tilePx = 0;  // Tiles
+  int most = 0;    // where > 0, no side larger than this many texels
 
   static TextureSize ofOutput(double s = 1.0) { return {Rule::Relative, s}; }
+  // The same, no side over `texels` (a tile of a larger image).
+  TextureSize atMost(int texels) const {
+    TextureSize t = *this;
+    t.most = texels;
+    return t;
+  }
   static TextureSize absolute(int w, int h) { return {Rule::Absolute, 1.0, w, h}; }
   static TextureSize tiles(int px) { return {Rule::Tiles, 1.0, 0, 0, px}; }
   static TextureSize atRun() { return {Rule::AtRun}; }
@@ -39,6 +46,12 @@ struct TextureSize {
 
   // {0, 0} for AtRun: the pass gives it a size.
   glm::ivec2 extent(glm::ivec2 output) const {
+    const glm::ivec2 e = unbounded(output);
+    return most > 0 ? glm::min(e, glm::ivec2(most)) : e;
+  }
+
+ private:
+  glm::ivec2 unbounded(glm::ivec2 output) const {
     switch (rule) {
       case Rule::Relative:
         return {static_cast<int>(std::lround(output.x * scale)),

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <string>
 
+#include "forward/aa_boxes.h"
+#include "forward/pixel_box.h"
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
 #include "shared/pinhole_render.h"
@@ -15,9 +17,6 @@
 
 namespace dof {
 namespace {
-
-// aa_region.comp's two boxes: lo and hi of each, four ints.
-constexpr size_t kAaBoxBytes = 8 * sizeof(int);
 
 class ForwardPass : public Pass {
  public:
@@ -27,6 +26,7 @@ class ForwardPass : public Pass {
         partCocPx_(static_cast<float>(params.getFloat("part_coc_px"))),
         aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))),
         msCocPx_(static_cast<float>(params.getFloat("ms_coc_px"))),
+        tilePx_(params.getInt("tile_px")),
         outsideAaDrawn_(params.getString("outside_aa") == "one_sample") {}
 
   std::vector<SlotDecl> slots() const override {
@@ -54,8 +54,9 @@ class ForwardPass : public Pass {
                                            "pixels parted (near_part's coverage "
                                            "between zero and one)"));
     }
-    // The render before its resolve, created on the first frame that draws into it.
-    const TextureSize big = TextureSize::ofOutput(supersample_);
+    // The render before its resolve, a tile of it at a time: memory bounded by the tile, not
+    // the frame; created on the first frame that draws into it.
+    const TextureSize big = TextureSize::ofOutput(supersample_).atMost(tilePx_ * supersample_);
     if (samples_ > 1) {
       slots.push_back(SlotDecl::multisampledInternal("ms_color", Format::RGBA16F, samples_,
                                                      "the multisampled render's colour", big));
@@ -100,9 +101,10 @@ class ForwardPass : public Pass {
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
     // sample a pixel elsewhere or nothing (outside_aa): a blurred pixel's aliasing is blurred
     // away with it.
-    const Box whole{{0, 0}, out};
-    const AaBoxes boxes = aaCocPx_ > 0 ? aaBoxes(ctx, seen) : AaBoxes{whole, whole};
-    const Box region = boxes.aa;
+    const PixelBox whole{{0, 0}, out};
+    const AaBoxes boxes =
+        aaCocPx_ > 0 ? findAaBoxes(ctx, seen, aaCocPx_, msCocPx_) : AaBoxes{whole, whole};
+    const PixelBox region = boxes.aa;
     ctx.report("aa_pixels", double(region.area()));
     const bool partial = !region.covers(out);
     if (partial) {
@@ -113,8 +115,7 @@ class ForwardPass : public Pass {
     }
     if (region.area() == 0) return;
     const glm::ivec2 big = out * supersample_;
-    prepare(ctx, big);
-    const GLuint color = ctx.resource("color").id(), depth = ctx.resource("depth").id();
+    prepare(ctx);
     // Multisampled, then resolved to one sample a (supersampled) pixel; supersampled, then
     // halved: a linear blit to half size averages each 2×2 block, a box filter. With
     // ms_coc_px, multisampled only over the box of what is sharper still, supersampled alone
@@ -123,74 +124,38 @@ class ForwardPass : public Pass {
     // second draw beside the multisampled one measured no faster otherwise: docs/benchmark.md).
     const bool ms = samples_ > 1, ss = supersample_ > 1;
     const bool splits = ms && ss && msCocPx_ > 0;
-    const Box msRegion =
+    const PixelBox msRegion =
         splits && partial && boxes.ms.area() <= 0.5 * region.area() ? boxes.ms : region;
     if (splits) ctx.report("ms_pixels", msRegion.area());
-    if (msRegion.area() < region.area()) draw(ctx, region, big, false);
-    if (msRegion.area() > 0) draw(ctx, msRegion, big, ms);
-    if (ss) {
-      const Box bigRegion = region.scaled(supersample_);
-      blit(ctx.resource("ss_color").id(), ctx.resource("ss_depth").id(), big, color, depth, out,
-           bigRegion, region);
+    int tiles = 0;
+    for (const PixelBox& tile : region.tiles(tilePx_)) {
+      renderTile(ctx, tile, region.intersect(tile), msRegion.intersect(tile), big, partsResolved);
+      ++tiles;
     }
-    // From the samples before their resolve: the supersampled ones over the box the
-    // multisampled ones leave, the multisampled ones over theirs.
-    if (partsResolved && ss && msRegion.area() < region.area())
-      resolveParts(ctx, region, ctx.resource("ss_color").id(), ctx.resource("ss_depth").id(),
-                   false);
-    if (partsResolved && ms && msRegion.area() > 0)
-      resolveParts(ctx, msRegion, ctx.resource("ms_color").id(), ctx.resource("ms_depth").id(),
-                   true);
+    ctx.report("aa_tiles", tiles);
   }
 
-  // A pixel box: lo included, hi excluded.
-  struct Box {
-    glm::ivec2 lo, hi;
-    glm::ivec2 size() const { return hi - lo; }
-    double area() const { return double(size().x) * size().y; }
-    Box scaled(int by) const { return {lo * by, hi * by}; }
-    bool covers(glm::ivec2 image) const { return area() >= double(image.x) * image.y; }
-  };
-
-  // The box of the pixels whose CoC is under aa_coc_px, widened by two pixels (an edge pixel's
-  // in-focus part is its neighbour's surface; a pixel's supersamples reach half a pixel out),
-  // or the whole frame where that box covers more than half of it (the one-sample render
-  // everywhere would cost more than it saves); empty where no pixel is that sharp. And, found
-  // in the same pass over the depth, the box of those under ms_coc_px, widened alike (the
-  // first box itself where that box is the whole frame or empty: nothing to split then).
-  struct AaBoxes {
-    Box aa, ms;
-  };
-  AaBoxes aaBoxes(PassContext& ctx, const VisibleCoc& seen) {
-    const glm::ivec2 out = ctx.outputSize();
-    // What the view can see answers it without reading the depth where all or none is sharp.
-    const Box whole{{0, 0}, out}, empty{{0, 0}, {0, 0}};
-    if (seen.largest < aaCocPx_) return {whole, whole};
-    if (seen.least >= aaCocPx_) return {empty, empty};
-    const GLuint program = ctx.program({"forward/aa_region.comp"});
-    setLensUniforms(program, ctx.lens(), 1e30);
-    glProgramUniform2f(program, uniformLocation(program, "u_cocPx"), aaCocPx_, msCocPx_);
-    const int none[8] = {out.x, out.y, -1, -1, out.x, out.y, -1, -1};
-    static_assert(sizeof(none) == kAaBoxBytes);
-    const GLuint aaBox = ctx.resource("aa_box").id();
-    glNamedBufferSubData(aaBox, 0, sizeof(none), none);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, aaBox);
-    glBindTextureUnit(0, ctx.resource("linear_depth").id());
-    glUseProgram(program);
-    glDispatchCompute((out.x + 7) / 8, (out.y + 7) / 8, 1);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    int found[8];
-    glGetNamedBufferSubData(aaBox, 0, sizeof(found), found);
-    auto widened = [&](const int* box) {
-      constexpr int kMargin = 2;
-      if (box[2] < 0) return empty;
-      return Box{glm::max(glm::ivec2(box[0], box[1]) - kMargin, glm::ivec2(0)),
-                 glm::min(glm::ivec2(box[2], box[3]) + 1 + kMargin, out)};
-    };
-    const Box aa = widened(found);
-    if (aa.area() == 0) return {empty, empty};
-    if (aa.area() > 0.5 * double(out.x) * out.y) return {whole, whole};
-    return {aa, widened(found + 4)};
+  // The anti-aliased render of `region` and the multisampled one of `msRegion` within `tile`
+  // (output pixels), drawn into the tile-sized targets and resolved into the outputs, and the
+  // parts of their pixels where `parts`.
+  void renderTile(PassContext& ctx, PixelBox tile, PixelBox region, PixelBox msRegion,
+                  glm::ivec2 big, bool parts) {
+    if (region.area() == 0) return;
+    const bool ms = samples_ > 1, ss = supersample_ > 1;
+    const glm::ivec2 origin = tile.lo * supersample_;  // where the targets start, big texels
+    if (msRegion.area() < region.area()) draw(ctx, region, big, origin, false);
+    if (msRegion.area() > 0) draw(ctx, msRegion, big, origin, ms);
+    if (ss)
+      blit(ctx.resource("ss_color"), ctx.resource("ss_depth"), ctx.resource("color"),
+           ctx.resource("depth"), region.scaled(supersample_).shifted(-origin), region);
+    // From the samples before their resolve: the supersampled ones over the box the
+    // multisampled ones leave, the multisampled ones over theirs.
+    if (parts && ss && msRegion.area() < region.area())
+      resolveParts(ctx, region, origin, ctx.resource("ss_color").id(),
+                   ctx.resource("ss_depth").id(), false);
+    if (parts && ms && msRegion.area() > 0)
+      resolveParts(ctx, msRegion, origin, ctx.resource("ms_color").id(),
+                   ctx.resource("ms_depth").id(), true);
   }
 
   // outside_aa "none": what the box leaves is not drawn, colour, alpha and depth zero (the far
@@ -213,9 +178,10 @@ class ForwardPass : public Pass {
   }
 
   // The parts' outputs (near_part, part_cocs, near_shape, far_shape, the count parted) over
-  // `box`, from the samples of the render before its resolve:
-  // `color` and `depth` at the supersampled size, multisampled where `multisampled`.
-  void resolveParts(PassContext& ctx, Box box, GLuint color, GLuint depth, bool multisampled) {
+  // `box`, from the samples of the render before its resolve: `color` and `depth` a tile of
+  // the supersampled image from `origin`, multisampled where `multisampled`.
+  void resolveParts(PassContext& ctx, PixelBox box, glm::ivec2 origin, GLuint color, GLuint depth,
+                    bool multisampled) {
     const GLuint program =
         ctx.program({"forward/resolve_parts.comp"}, multisampled ? "#define MULTISAMPLED" : "");
     setLensUniforms(program, ctx.lens(), 1e30);
@@ -223,6 +189,7 @@ class ForwardPass : public Pass {
                        box.hi.y);
     glProgramUniform1i(program, uniformLocation(program, "u_samples"), multisampled ? samples_ : 1);
     glProgramUniform1i(program, uniformLocation(program, "u_supersample"), supersample_);
+    glProgramUniform2i(program, uniformLocation(program, "u_sampleOrigin"), origin.x, origin.y);
     const glm::vec2 windowToDepth(windowDepthTerms(ctx.camera()));
     glProgramUniform2f(program, uniformLocation(program, "u_windowToDepth"), windowToDepth.x,
                        windowToDepth.y);
@@ -247,57 +214,57 @@ class ForwardPass : public Pass {
                     GL_BUFFER_UPDATE_BARRIER_BIT);
   }
 
-  // The render over `box` (scissored to it, unless it is the whole image) at `big`'s size,
-  // multisampled and resolved where `multisampled`, into the supersampled targets where there
-  // are some, else the outputs.
-  void draw(PassContext& ctx, Box box, glm::ivec2 big, bool multisampled) {
-    const glm::ivec2 out = ctx.outputSize();
+  // The render over `box` (output pixels, scissored to it) at `big`'s size, multisampled and
+  // resolved where `multisampled`, into the supersampled tile from `origin` where there is one,
+  // else the outputs.
+  void draw(PassContext& ctx, PixelBox box, glm::ivec2 big, glm::ivec2 origin, bool multisampled) {
     const bool ss = supersample_ > 1;
-    const Box bigBox = box.scaled(supersample_);
-    const GLuint color = ctx.resource(ss ? "ss_color" : "color").id();
-    const GLuint depth = ctx.resource(ss ? "ss_depth" : "depth").id();
-    if (!box.covers(out)) {
-      glEnable(GL_SCISSOR_TEST);  // the clears too
-      glScissor(bigBox.lo.x, bigBox.lo.y, bigBox.size().x, bigBox.size().y);
-    }
-    const GLuint msColor = multisampled ? ctx.resource("ms_color").id() : 0;
-    const GLuint msDepth = multisampled ? ctx.resource("ms_depth").id() : 0;
-    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), multisampled ? msColor : color,
-                  multisampled ? msDepth : depth, big);
+    const PixelBox bigBox = box.scaled(supersample_);
+    // The tile-sized targets start at `origin`; the outputs are the whole image.
+    const bool tiled = multisampled || ss;
+    const Resource& color = ctx.resource(multisampled ? "ms_color" : ss ? "ss_color" : "color");
+    const Resource& depth = ctx.resource(multisampled ? "ms_depth" : ss ? "ss_depth" : "depth");
+    const glm::ivec2 at = tiled ? origin : glm::ivec2(0);
+    const PixelBox local = bigBox.shifted(-at);
+    glEnable(GL_SCISSOR_TEST);  // the clears too
+    glScissor(local.lo.x, local.lo.y, local.size().x, local.size().y);
+    renderPinhole(ctx, viewUniformsFor(ctx.camera(), big), color.id(), depth.id(), big,
+                  {at, {color.width, color.height}});
     glDisable(GL_SCISSOR_TEST);
     if (!multisampled) return;
-    const Box to = ss ? bigBox : box;
-    blit(msColor, msDepth, big, color, depth, big, bigBox, to);
+    if (ss)
+      blit(color, depth, ctx.resource("ss_color"), ctx.resource("ss_depth"), local, local);
+    else
+      blit(color, depth, ctx.resource("color"), ctx.resource("depth"), local, bigBox);
   }
 
-  // Colour filtered linearly, depth (where given) taken from one sample (depth does not blend);
-  // the boxes `fromBox` of `from` to `toBox` of `to` (the whole images where not given).
-  static void blit(GLuint fromColor, GLuint fromDepth, glm::ivec2 from, GLuint toColor,
-                   GLuint toDepth, glm::ivec2 to, Box fromBox = {}, Box toBox = {}) {
-    if (fromBox.area() == 0) fromBox = {{0, 0}, from};
-    if (toBox.area() == 0) toBox = {{0, 0}, to};
-    const RenderTarget source({fromColor}, fromDepth, from.x, from.y);
-    const RenderTarget target({toColor}, toDepth, to.x, to.y);
+  // Colour filtered linearly, depth taken from one sample (depth does not blend): the box
+  // `fromBox` of `from` to `toBox` of `to`.
+  static void blit(const Resource& fromColor, const Resource& fromDepth, const Resource& toColor,
+                   const Resource& toDepth, PixelBox fromBox, PixelBox toBox) {
+    const RenderTarget source({fromColor.id()}, fromDepth.id(), fromColor.width, fromColor.height);
+    const RenderTarget target({toColor.id()}, toDepth.id(), toColor.width, toColor.height);
     auto copy = [&](GLbitfield what, GLenum filter) {
       glBlitNamedFramebuffer(source.id(), target.id(), fromBox.lo.x, fromBox.lo.y, fromBox.hi.x,
                              fromBox.hi.y, toBox.lo.x, toBox.lo.y, toBox.hi.x, toBox.hi.y, what,
                              filter);
     };
     copy(GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    if (fromDepth) copy(GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    copy(GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
 
   // Where this GL places the multisamples in a texel (those of the framebuffer bound), once;
   // and the multisample count checked against what it allows.
-  void prepare(PassContext& ctx, glm::ivec2 big) {
+  void prepare(PassContext& ctx) {
     if (samples_ <= 1 || samplesPlaced_) return;
     GLint most = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &most);
     if (samples_ > most)
       throw InputError("field 'samples': " + std::to_string(samples_) +
                        " samples a pixel, but this GL allows at most " + std::to_string(most));
-    const RenderTarget target({ctx.resource("ms_color").id()}, ctx.resource("ms_depth").id(), big.x,
-                              big.y);
+    const Resource& color = ctx.resource("ms_color");
+    const RenderTarget target({color.id()}, ctx.resource("ms_depth").id(), color.width,
+                              color.height);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.id());
     for (int s = 0; s < samples_; ++s)
       glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(s), &samplePositions_[2 * size_t(s)]);
@@ -310,6 +277,7 @@ class ForwardPass : public Pass {
   float partCocPx_;
   float aaCocPx_;
   float msCocPx_;
+  int tilePx_;
   bool outsideAaDrawn_;  // outside_aa "one_sample"
   bool samplesPlaced_ = false;
   std::array<GLfloat, 32> samplePositions_{};  // the multisamples' in a texel, x and y each
@@ -368,6 +336,15 @@ PassType makeForwardPassType() {
                              "alike; pinhole.ms_pixels), supersampled alone over the rest of the "
                              "aa_coc_px box (16 samples a pixel there, 4 beside it), where it is "
                              "at most half of a box that is not the whole frame"},
+                     {.name = "tile_px",
+                      .type = ParamType::Int,
+                      .defaultValue = 512,
+                      .min = 8.0,
+                      .max = 16384.0,
+                      .doc = "the anti-aliased render is drawn and resolved a tile of this many "
+                             "pixels square at a time (pinhole.aa_tiles): its multisampled and "
+                             "supersampled targets are a tile, not the frame, at a scene draw a "
+                             "tile"},
                      {.name = "outside_aa",
                       .type = ParamType::Enum,
                       .defaultValue = "one_sample",

@@ -9,15 +9,26 @@
 
 namespace dof {
 
+// The part of the image a target holds: `extent` texels from `origin` (the whole image where
+// the extent is 0).
+struct PinholeTile {
+  glm::ivec2 origin{0, 0};
+  glm::ivec2 extent{0, 0};
+};
+
 // Clears `color` to the background (and `depth` to the far plane), draws the environment at
 // infinity and then the scene with shaders/forward/shade.frag: the opaque surfaces, then the
 // translucent ones far to near, each letting its transmittance of what is behind through. `color`
-// and `depth` are GL textures of `size` (the pass' output size where it is 0).
+// and `depth` are GL textures holding `tile` of an image of `size` (the pass' output size
+// where it is 0): the viewport is the whole image, moved by the tile's origin, so a tile's
+// texels are the image's.
 inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint color, GLuint depth,
-                          glm::ivec2 size = {0, 0}) {
+                          glm::ivec2 size = {0, 0}, PinholeTile tile = {}) {
   if (size.x == 0) size = ctx.outputSize();
+  if (tile.extent.x == 0) tile.extent = size;
   GpuScene& scene = ctx.scene();
-  const RenderTarget target({color}, depth, size.x, size.y);
+  const RenderTarget target({color}, depth, tile.extent.x, tile.extent.y);
+  glViewport(-tile.origin.x, -tile.origin.y, size.x, size.y);
   const glm::vec3 bg = scene.background().color * view.exposure;
   const float clearColor[4] = {bg.r, bg.g, bg.b, 1.0f};
   const float clearDepth = 0.0f;  // reversed Z: 0 is the far plane

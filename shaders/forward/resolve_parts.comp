@@ -27,6 +27,7 @@ layout(binding = 3, rgba16f) uniform writeonly image2D u_farShape;
 uniform ivec4 u_box;  // output pixels: lo x, y, hi x, y (hi excluded)
 uniform int u_samples;
 uniform int u_supersample;
+uniform ivec2 u_sampleOrigin;  // the supersampled texel the tile bound starts at
 uniform vec2 u_windowToDepth;  // a, b of the reversed-Z depth: z = b / (window + a)
 uniform float u_partCocPx;
 uniform vec2 u_samplePositions[16];  // each multisample's, in its texel ([0, 1]²)
@@ -48,19 +49,20 @@ vec4 shapeOf(vec2 sum, vec2 squares, int count, int total) {
   return vec4(mean, sqrt(1.0 + 12.0 * variance + 1.0 / float(total)));
 }
 
+// A supersampled texel's sample, in the tile bound.
 vec4 colorAt(ivec2 texel, int s) {
 #ifdef MULTISAMPLED
-  return texelFetch(u_color, texel, s);
+  return texelFetch(u_color, texel - u_sampleOrigin, s);
 #else
-  return texelFetch(u_color, texel, 0);
+  return texelFetch(u_color, texel - u_sampleOrigin, 0);
 #endif
 }
 
 float cocAt(ivec2 texel, int s) {
 #ifdef MULTISAMPLED
-  float window = texelFetch(u_depth, texel, s).r;
+  float window = texelFetch(u_depth, texel - u_sampleOrigin, s).r;
 #else
-  float window = texelFetch(u_depth, texel, 0).r;
+  float window = texelFetch(u_depth, texel - u_sampleOrigin, 0).r;
 #endif
   // Window depth 0 is the far plane's, where the sky is drawn: the sky at infinity.
   return signedCoc(window > 0.0 ? u_windowToDepth.y / (window + u_windowToDepth.x) : kSkyDepth);

@@ -143,6 +143,35 @@ TEST(ForwardPass, EachPixelsSamplesArePartedByTheirCoc) {
   EXPECT_EQ(sharpParted, 0u);
 }
 
+TEST(ForwardPass, ATiledRenderIsTheWholeFramesWithScratchATile) {
+  // The parted quad above, drawn in 8-px tiles (16 of them; the quad's edges at 9.33 and 22.67
+  // lie inside tiles, the seams at 8, 16 and 24 cross it and the sky): each output as the
+  // frame drawn whole gives it, the multisampled target a tile of 16² supersampled texels.
+  auto render = [](int tilePx) {
+    auto forward = std::make_unique<PassHarness>(
+        "forward",
+        nlohmann::json{{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}, {"tile_px", tilePx}},
+        glm::ivec2(32, 32), quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
+    forward->camera() = originCamera(50, 0.5, 2);
+    forward->run();
+    return forward;
+  };
+  const auto whole = render(512), tiled = render(8);
+  EXPECT_EQ(whole->resource("ms_color").width, 64);
+  EXPECT_EQ(tiled->resource("ms_color").width, 16);
+  EXPECT_EQ(tiled->resource("ss_depth").height, 16);
+  EXPECT_EQ(tiled->report("aa_tiles"), 16.0);
+  for (const char* slot : {"color", "depth", "near_part", "part_cocs", "near_shape", "far_shape"}) {
+    const ImageF a = whole->texture(slot), b = tiled->texture(slot);
+    float largest = 0.0f;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+      largest = std::max(largest, std::abs(a.rgba[i] - b.rgba[i]));
+    EXPECT_LE(largest, 1e-6f) << slot;
+  }
+  EXPECT_EQ(whole->buffer("parted"), tiled->buffer("parted"));
+  EXPECT_GT(whole->texture("near_part").at(22, 16)[3], 0.5f);  // parted: the test has an edge
+}
+
 TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
   // The quad of the tests above in focus at 2 m (f/0.5), and one at 5 m to its right, blurred
   // by 1.3 px (2.2 · (1 − 2/5)), its left edge at column 26.67. With aa_coc_px 1 the 16-sample
