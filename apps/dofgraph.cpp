@@ -76,6 +76,28 @@ void printStatistics(Renderer& renderer) {
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
 }
 
+// Every resource: what it is, how large, which GL object backs it (shared where the numbers
+// repeat), or that the frame never made it.
+void printResources(Renderer& renderer) {
+  const CompiledGraph& graph = renderer.graph();
+  std::cout << "resources (MiB, object):\n";
+  for (size_t i = 0; i < graph.resources.size(); ++i) {
+    const VirtualResource& r = graph.resources[i];
+    std::cout << "  " << std::left << std::setw(28) << r.name(graph.passes) << std::setw(15)
+              << (r.decl.kind == ResourceKind::Texture2D ? formatName(r.decl.allocationFormat())
+                                                         : kindName(r.decl.kind));
+    if (!renderer.executor().created(int(i))) {
+      std::cout << "not made\n";
+      continue;
+    }
+    const Resource& object = renderer.executor().resource(int(i));
+    std::ostringstream extent;
+    if (object.kind == ResourceKind::Texture2D) extent << object.width << "x" << object.height;
+    std::cout << std::setw(11) << extent.str() << std::right << std::fixed << std::setprecision(2)
+              << std::setw(9) << double(object.bytes) / 1048576.0 << "  #" << r.physical << "\n";
+  }
+}
+
 int render(const RenderRequest& request, const std::string& out, bool timings, bool verbose,
            std::optional<int> device) {
   checkOutputPath(out);
@@ -91,6 +113,7 @@ int render(const RenderRequest& request, const std::string& out, bool timings, b
     if (context->info().eglDevice >= 0)
       std::cout << "EGL device: " << context->info().eglDevice << "\n";
     printStatistics(renderer);
+    if (verbose) printResources(renderer);
   }
   return 0;
 }

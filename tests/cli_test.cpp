@@ -88,6 +88,27 @@ TEST_F(Cli, InfoNamesTheEglDevicesAndTheOneARenderTakes) {
                     "DOFGRAPH_EGL_DEVICE=gpu");
 }
 
+TEST_F(Cli, TimingsShowEachPassMemoryAndStagesAndVerboseEachResource) {
+  // pinhole.json at 16 samples a pixel: the forward pass' outputs (rgba16f colour, depth32f:
+  // 12 B a pixel) and its internal multisampled and supersampled targets of 16² texels
+  // (4 samples of 12 B, and 12 B) on an 8² image.
+  const CommandResult r = dofgraph("render " + graphFile("pinhole.json") +
+                                   " --size 8x8 --timings --verbose --out " + dir_ + "/t.png");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("pass timings (ms) and memory (MiB: outputs + internal):"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("0.00 + 0.01\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("forward.ms_color            rgba16f        16x16           0.01  #"),
+            std::string::npos)
+      << r.output;
+  // The graph's memory: 768 B of outputs and 15 360 B of internal targets.
+  EXPECT_NE(r.output.find("memory: 0.02 MiB in 6 GL objects for 6 resources, 0.01 MiB of it "
+                          "internal to passes"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, BadScenes) {
   expectRenderFails(graphFile("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
                     "missing.gltf: scene file not found");
