@@ -17,8 +17,23 @@ target_include_directories(dofgraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
 
-add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp device_info.cpp plot.cpp
-                        reference_cache.cpp)
+add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp device_info.cpp
+                        lens_summary.cpp plot.cpp reference_cache.cpp)
 target_compile_options(dofgraph PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph PRIVATE dofgraph_passes dofgraph_viewer dofgraph_core CLI11::CLI11 PkgConfig::STB)
 set_target_properties(dofgraph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module (docs/python.md): build/python/dofgraph*.so, for Debian's python3 (whose
+# numpy and pytest the set-up installs), whatever other python3 comes first on the PATH. Not
+# under the sanitizers: the interpreter that loads it is not instrumented.
+set(DOFGRAPH_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+set(PYTHON_EXECUTABLE ${DOFGRAPH_PYTHON})
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND NOT DOFGRAPH_SANITIZE)
+  pybind11_add_module(dofgraph_python python/dofgraph_module.cpp lens_summary.cpp)
+  target_include_directories(dofgraph_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(dofgraph_python PRIVATE ${DOFGRAPH_WARNINGS})
+  target_link_libraries(dofgraph_python PRIVATE dofgraph_passes dofgraph_core)
+  set_target_properties(dofgraph_python PROPERTIES OUTPUT_NAME dofgraph
+                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+endif()

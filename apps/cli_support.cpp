@@ -8,6 +8,7 @@
 #include "base/text.h"
 #include "graph/plugin_loader.h"
 #include "graph/renderer.h"
+#include "lens_summary.h"
 
 namespace dof {
 
@@ -117,20 +118,6 @@ void addLensOptions(CLI::App& cmd, LensOptions& options) {
   cmd.add_option("--camera-index", options.cameraIndex, "which glTF camera to use");
 }
 
-namespace {
-const char* cocModelName(CocModel model) {
-  switch (model) {
-    case CocModel::Thesis:
-      return "thesis";
-    case CocModel::Linear:
-      return "linear";
-    case CocModel::Physical:
-      break;
-  }
-  return "physical";
-}
-}  // namespace
-
 int printLens(const LensOptions& options) {
   GraphFile file;
   file.path = "--set";
@@ -152,6 +139,7 @@ int printLens(const LensOptions& options) {
   const Scene scene = sceneSpec.empty() ? Scene{} : loadScene(sceneSpec, {options.cameraIndex});
   const Camera camera = resolveCamera(file.camera, scene, {options.width, height}, file.where());
   const Lens lens = Lens::of(camera, options.width);
+  const LensSummary summary = summarizeLens(camera, {options.width, height});
   auto metres = [](double v) {
     return std::isinf(v) ? std::string("infinity") : formatNumber(v) + " m";
   };
@@ -165,33 +153,28 @@ int printLens(const LensOptions& options) {
               << "\n"
               << "position            " << point(camera.position) << "\n"
               << "target              " << point(camera.target) << "\n";
-  std::cout << std::setprecision(6) << "focal length        " << camera.focalLengthMm << " mm\n"
-            << "f-number            " << camera.fNumber << "\n"
-            << "aperture diameter   " << lens.A * 1e3 << " mm\n"
-            << "sensor width        " << camera.sensorWidthMm << " mm (" << options.width
+  std::cout << std::setprecision(6) << "focal length        " << summary.focalLengthMm << " mm\n"
+            << "f-number            " << summary.fNumber << "\n"
+            << "aperture diameter   " << summary.apertureDiameterMm << " mm\n"
+            << "sensor width        " << summary.sensorWidthMm << " mm (" << options.width
             << " px)\n"
-            << "vertical fov        "
-            << 2.0 * std::atan(std::tan(lens.horizontalFovRad() / 2.0) * height / options.width) *
-                   180.0 / 3.14159265358979
-            << " deg (" << height << " px)\n"
-            << "horizontal fov      " << lens.horizontalFovRad() * 180.0 / 3.14159265358979
-            << " deg\n"
-            << "focus distance      " << metres(lens.zf) << "\n"
-            << "coc model           " << cocModelName(camera.cocModel) << "\n"
-            << "overscan            " << camera.overscanPx << " px each side\n";
+            << "vertical fov        " << summary.verticalFovDeg << " deg (" << height << " px)\n"
+            << "horizontal fov      " << summary.horizontalFovDeg << " deg\n"
+            << "focus distance      " << metres(summary.focusDistanceM) << "\n"
+            << "coc model           " << summary.cocModel << "\n"
+            << "overscan            " << summary.overscanPx << " px each side\n";
   if (camera.cocModel == CocModel::Linear) {
-    const LinearCoc& l = camera.linearCoc;
-    std::cout << "near blur full at   " << metres(l.nearEndM) << " and nearer\n"
-              << "near blur starts at " << metres(l.nearStartM) << "\n"
-              << "far blur starts at  " << metres(l.farStartM) << "\n"
-              << "far blur full at    " << metres(l.farEndM) << " and farther\n"
-              << "largest coc         " << lens.linearMaxCocPixels() << " px (" << l.maxCocPercent
-              << " % of the width)\n";
+    std::cout << "near blur full at   " << metres(summary.nearEndM) << " and nearer\n"
+              << "near blur starts at " << metres(summary.nearStartM) << "\n"
+              << "far blur starts at  " << metres(summary.farStartM) << "\n"
+              << "far blur full at    " << metres(summary.farEndM) << " and farther\n"
+              << "largest coc         " << summary.largestCocPx << " px ("
+              << summary.largestCocPercent << " % of the width)\n";
   } else {
-    std::cout << "hyperfocal distance " << metres(lens.hyperfocal()) << "\n"
-              << "near limit          " << metres(lens.nearLimit()) << "\n"
-              << "far limit           " << metres(lens.farLimit()) << "\n"
-              << "coc at infinity     " << lens.cocPixelsAtInfinity() << " px\n";
+    std::cout << "hyperfocal distance " << metres(summary.hyperfocalM) << "\n"
+              << "near limit          " << metres(summary.nearLimitM) << "\n"
+              << "far limit           " << metres(summary.farLimitM) << "\n"
+              << "coc at infinity     " << summary.cocAtInfinityPx << " px\n";
   }
   for (double z : options.depths)
     std::cout << "coc at " << metres(z) << "  " << lens.signedCocPixels(z) << " px\n";

@@ -110,3 +110,13 @@ target_link_libraries(dofgraph_window_tests PRIVATE dofgraph_passes dofgraph_vie
 add_dependencies(dofgraph_window_tests dofgraph)
 set_target_properties(dofgraph_window_tests PROPERTIES CROSSCOMPILING_EMULATOR "${DOFGRAPH_XVFB}")
 gtest_discover_tests(dofgraph_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS window)
+
+# The Python module's tests, with Debian's pytest, where the module is built.
+if(TARGET dofgraph_python)
+  add_test(NAME python_module
+           COMMAND ${DOFGRAPH_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;DOFGRAPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};DOFGRAPH_BINARY_DIR=${CMAKE_BINARY_DIR}"
+    TIMEOUT 300)
+  add_dependencies(dofgraph_tests dofgraph_python)
+endif()

@@ -21,6 +21,10 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   const GlInfo& info() const { return info_; }
+  // A context is current on one thread at a time: a caller on another thread (the Python
+  // module's, with the GIL released) makes it current there first and lets it go after.
+  virtual void makeCurrent() const {}
+  virtual void release() const {}
 
  protected:
   // Loads and records what the context is, and routes KHR_debug messages to stderr.

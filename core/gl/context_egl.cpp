@@ -60,6 +60,13 @@ class EglContext : public GlContext {
     throw std::runtime_error("no EGL platform gave an OpenGL 4.5 core context:" + attempts);
   }
 
+  void makeCurrent() const override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+  }
+  void release() const override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+
   ~EglContext() override {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

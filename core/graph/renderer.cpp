@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/error.h"
 #include "graph/plugin_loader.h"
 
 namespace dof {
@@ -32,6 +33,16 @@ Renderer::Renderer(const RenderRequest& request, const GlContext& context)
   const Background background = resolveBackground(graph_.file.background, graph_.file.where());
   gpuScene_ = std::make_unique<GpuScene>(*scene_, background, shaders_);
   executor_ = std::make_unique<GraphExecutor>(graph_, *gpuScene_, shaders_, context.info());
+}
+
+void Renderer::setCameraOverrides(const std::vector<std::string>& overrides) {
+  GraphFile file = graph_.file;
+  for (const auto& o : overrides) {
+    if (o.rfind("camera.", 0) != 0)
+      throw InputError("--set " + o + ": only camera.FIELD=VALUE changes without a new graph");
+    applyOverride(file, o);
+  }
+  setCamera(resolveCamera(file.camera, *scene_, image_, file.where()));
 }
 
 void Renderer::render(bool timed, RunKind kind) {

@@ -53,6 +53,10 @@ class Renderer {
     camera_ = camera;
     camera_.overscanPx = overscan;
   }
+  // The camera of the graph's camera block with `overrides` (camera.FIELD=VALUE each) applied
+  // on top: the same graph, scene and resources, nothing compiled or loaded again. InputError
+  // naming the field where one is wrong, the camera unchanged.
+  void setCameraOverrides(const std::vector<std::string>& overrides);
   const Scene& scene() const { return *scene_; }
   // The scene as named: --scene, else the graph's, else builtin:cubes.
   const std::string& sceneSpec() const { return sceneSpec_; }
