@@ -18,7 +18,7 @@ target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
 
 add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp device_info.cpp
-                        lens_summary.cpp plot.cpp reference_cache.cpp)
+                        plot.cpp reference_cache.cpp render_command.cpp)
 target_compile_options(dofgraph PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph PRIVATE dofgraph_passes dofgraph_viewer dofgraph_core CLI11::CLI11 PkgConfig::STB)
 set_target_properties(dofgraph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -30,8 +30,7 @@ set(DOFGRAPH_PYTHON /usr/bin/python3 CACHE FILEPATH "the Python the module is bu
 set(PYTHON_EXECUTABLE ${DOFGRAPH_PYTHON})
 find_package(pybind11 CONFIG QUIET)
 if(pybind11_FOUND AND NOT DOFGRAPH_SANITIZE)
-  pybind11_add_module(dofgraph_python python/dofgraph_module.cpp lens_summary.cpp)
-  target_include_directories(dofgraph_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  pybind11_add_module(dofgraph_python python/dofgraph_module.cpp)
   target_compile_options(dofgraph_python PRIVATE ${DOFGRAPH_WARNINGS})
   target_link_libraries(dofgraph_python PRIVATE dofgraph_passes dofgraph_core)
   set_target_properties(dofgraph_python PROPERTIES OUTPUT_NAME dofgraph

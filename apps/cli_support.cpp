@@ -8,7 +8,7 @@
 #include "base/text.h"
 #include "graph/plugin_loader.h"
 #include "graph/renderer.h"
-#include "lens_summary.h"
+#include "lens/lens_summary.h"
 
 namespace dof {
 

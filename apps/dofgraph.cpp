@@ -15,6 +15,7 @@
 #include "device_info.h"
 #include "graph/renderer.h"
 #include "image/metrics.h"
+#include "render_command.h"
 #include "viewer/controls.h"
 #include "viewer/viewer.h"
 
@@ -45,79 +46,6 @@ std::string indented(const std::string& lines) {
   return out;
 }
 
-// Each pass' time and the memory its outputs and internal slots hold, its stages under it.
-void printStatistics(Renderer& renderer) {
-  const GraphExecutor& executor = renderer.executor();
-  std::map<std::string, PassMemory> memory;
-  for (const PassMemory& m : executor.passMemory()) memory[m.pass] = m;
-  auto mib = [](size_t bytes) { return double(bytes) / 1048576.0; };
-  double total = 0.0;
-  std::cout << "pass timings (ms) and memory (MiB: outputs + internal):\n";
-  for (const auto& t : executor.timings()) {
-    std::cout << "  " << std::left << std::setw(28) << (t.stage.empty() ? t.pass : "  " + t.name())
-              << std::right << std::fixed << std::setprecision(3) << std::setw(10)
-              << t.milliseconds;
-    if (t.stage.empty()) {
-      const PassMemory& m = memory[t.pass];
-      std::cout << std::setprecision(2) << std::setw(10) << mib(m.outputBytes) << " + "
-                << mib(m.internalBytes);
-      total += t.milliseconds;
-    }
-    std::cout << "\n";
-  }
-  std::cout << "  " << std::left << std::setw(28) << "total" << std::right << std::setprecision(3)
-            << std::setw(10) << total << "\n";
-  const MemoryReport m = executor.memory();
-  std::cout << std::setprecision(2) << "memory: " << mib(m.allocatedBytes) << " MiB in "
-            << m.objects << " GL objects for " << m.resources << " resources, "
-            << mib(m.internalBytes) << " MiB of it internal to passes (" << mib(m.withoutReuseBytes)
-            << " MiB without reuse)\n";
-  for (const auto& r : executor.reports())
-    std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
-}
-
-// Every resource: what it is, how large, which GL object backs it (shared where the numbers
-// repeat), or that the frame never made it.
-void printResources(Renderer& renderer) {
-  const CompiledGraph& graph = renderer.graph();
-  std::cout << "resources (MiB, object):\n";
-  for (size_t i = 0; i < graph.resources.size(); ++i) {
-    const VirtualResource& r = graph.resources[i];
-    std::cout << "  " << std::left << std::setw(28) << r.name(graph.passes) << std::setw(15)
-              << (r.decl.kind == ResourceKind::Texture2D ? formatName(r.decl.allocationFormat())
-                                                         : kindName(r.decl.kind));
-    if (!renderer.executor().created(int(i))) {
-      std::cout << "not made\n";
-      continue;
-    }
-    const Resource& object = renderer.executor().resource(int(i));
-    std::ostringstream extent;
-    if (object.kind == ResourceKind::Texture2D) extent << object.width << "x" << object.height;
-    std::cout << std::setw(11) << extent.str() << std::right << std::fixed << std::setprecision(2)
-              << std::setw(9) << double(object.bytes) / 1048576.0 << "  #" << r.physical << "\n";
-  }
-}
-
-int render(const RenderRequest& request, const std::string& out, bool timings, bool verbose,
-           std::optional<int> device) {
-  checkOutputPath(out);
-  auto context = createHeadlessContext(verbose, device);
-  Renderer renderer(request, *context);
-  if (verbose) std::cout << describeScene(renderer.scene());
-  renderer.render(timings);
-  const ImageF image = renderer.output();
-  writeImage(out, image);
-  std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ")\n";
-  if (timings) {
-    std::cout << "GL_RENDERER: " << context->info().renderer << "\n";
-    if (context->info().eglDevice >= 0)
-      std::cout << "EGL device: " << context->info().eglDevice << "\n";
-    printStatistics(renderer);
-    if (verbose) printResources(renderer);
-  }
-  return 0;
-}
-
 CompiledGraph compileWithoutGl(const RenderRequest& request, PassRegistry& registry) {
   GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry);
   return compileGraph(std::move(file), registry, {request.size});
@@ -146,23 +74,30 @@ int main(int argc, char** argv) {
   CLI::App app{"dofgraph: a depth-of-field renderer built as a plugin render graph"};
   app.require_subcommand(1);
   RenderRequest request;
-  std::string out, sizeText = "512x512", scene;
-  bool timings = false, verbose = false;
+  std::string sizeText = "512x512", scene;
+  RenderOptions renderOptions;
 
   auto* render = app.add_subcommand("render", "render a graph file to an image");
   addGraphOptions(*render, request);
   addSceneOptions(*render, scene, sizeText, request);
-  render->add_option("--out", out, "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
-      ->required();
-  render->add_flag("--timings", timings,
-                   "GL_RENDERER and its EGL device, per-pass times, memory and pass statistics");
-  std::optional<int> device;
   render
-      ->add_option("--device", device,
+      ->add_option("--out", renderOptions.out,
+                   "output image: .png (sRGB 8-bit), .exr or .pfm (linear float)")
+      ->required();
+  render->add_flag("--timings", renderOptions.timings,
+                   "GL_RENDERER and its EGL device, per-pass times, memory and pass statistics");
+  render->add_option("--aov", renderOptions.aovs,
+                     "also write these buffers beside --out as OUT.NAME.exr: allfocus, depth "
+                     "(metres, +inf for the sky), coc (signed, pixels), disparity (1/m), "
+                     "comma-separated");
+  render->add_option("--lens-json", renderOptions.lensJson,
+                     "also write the lens and camera as rendered to this JSON file");
+  render
+      ->add_option("--device", renderOptions.device,
                    "EGL device to render on (dofgraph info lists them; else "
                    "DOFGRAPH_EGL_DEVICE, else a GPU's before a software one)")
       ->check(CLI::NonNegativeNumber);
-  render->add_flag("--verbose", verbose,
+  render->add_flag("--verbose", renderOptions.verbose,
                    "print what the scene holds, GL_RENDERER, GL_VERSION and GL debug messages");
 
   auto* viewCmd = app.add_subcommand(
@@ -229,7 +164,7 @@ int main(int argc, char** argv) {
   try {
     if (!scene.empty()) request.scene = scene;
     if (*render || *viewCmd || *validateCmd || *dotCmd) request.size = parseSize(sizeText);
-    if (*render) return dof::render(request, out, timings, verbose, device);
+    if (*render) return runRender(request, renderOptions);
     if (*infoCmd) return printDeviceInfo();
     if (*viewCmd) {
       viewOptions.request = request;

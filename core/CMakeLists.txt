@@ -9,6 +9,7 @@ add_library(dofgraph_core STATIC
   gl/egl_devices.cpp
   gl/shader.cpp
   lens/lens.cpp
+  lens/lens_summary.cpp
   scene/gpu_scene.cpp
   scene/scene.cpp
   scene/scene_builtin.cpp
@@ -18,6 +19,7 @@ add_library(dofgraph_core STATIC
   scene/autofocus.cpp
   scene/visible_depth.cpp
   scene/view_settings.cpp
+  graph/aovs.cpp
   graph/executor.cpp
   graph/frame_timer.cpp
   graph/graph.cpp

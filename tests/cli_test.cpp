@@ -3,13 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "base/text.h"
+#include "image/image_io.h"
 #include "run_command.h"
 #include "scratch_test.h"
 #include "test_paths.h"
@@ -107,6 +110,52 @@ TEST_F(Cli, TimingsShowEachPassMemoryAndStagesAndVerboseEachResource) {
                           "internal to passes"),
             std::string::npos)
       << r.output;
+}
+
+TEST_F(Cli, AovsAndTheLensAreWrittenBesideTheRender) {
+  // A 2 m square 3 m straight ahead (tests/fuzz/corpus/gltf/indexed_quad.gltf), focus 2 m, f/2,
+  // 50 mm on 36 mm: depth 3 m at the centre, the sky past the square's corners at +inf;
+  // CoC A·f·|Z−Zf| / (Z·Zf) = 25 mm · 50 mm · 1 m / (3 m · 2 m) = 0.208 mm, × 64 px / 36 mm
+  // = 0.3704 px; disparity 1/3 per metre, 0 for the sky.
+  const std::string out = dir_ + "/quad.png";
+  const CommandResult r = dofgraph(
+      "render " + graphFile("pinhole.json") + " --scene " + sourceDir() +
+      "/tests/fuzz/corpus/gltf/indexed_quad.gltf --size 64x48 --set camera.position=[0,0,0] "
+      "--set camera.target=[0,0,-1] --set camera.focus_distance_m=2 --set camera.f_number=2 "
+      "--aov depth,coc,disparity,allfocus --lens-json " +
+      dir_ + "/quad.json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const ImageF depth = readImage(dir_ + "/quad.depth.exr");
+  const ImageF coc = readImage(dir_ + "/quad.coc.exr");
+  const ImageF disparity = readImage(dir_ + "/quad.disparity.exr");
+  EXPECT_FLOAT_EQ(depth.at(32, 24)[0], 3.0f);
+  EXPECT_TRUE(std::isinf(depth.at(0, 0)[0])) << depth.at(0, 0)[0];
+  EXPECT_NEAR(coc.at(32, 24)[0], 0.025 * 0.05 * 1.0 / (3.0 * 2.0) * 64.0 / 0.036, 1e-5);
+  EXPECT_FLOAT_EQ(disparity.at(32, 24)[0], 1.0f / 3.0f);
+  EXPECT_EQ(disparity.at(0, 0)[0], 0.0f);
+  // The all-in-focus image is the pinhole graph's own picture (16 samples a pixel).
+  const ImageF allfocus = readImage(dir_ + "/quad.allfocus.exr");
+  const CommandResult same =
+      dofgraph("render " + graphFile("pinhole.json") + " --scene " + sourceDir() +
+               "/tests/fuzz/corpus/gltf/indexed_quad.gltf --size 64x48 "
+               "--set camera.position=[0,0,0] --set camera.target=[0,0,-1] "
+               "--set camera.focus_distance_m=2 --set camera.f_number=2 "
+               "--out " +
+               dir_ + "/pinhole.exr");
+  ASSERT_EQ(same.code, 0) << same.output;
+  EXPECT_EQ(allfocus.rgba, readImage(dir_ + "/pinhole.exr").rgba);
+  const nlohmann::json lens = nlohmann::json::parse(readTextFile(dir_ + "/quad.json"));
+  EXPECT_EQ(lens["aperture_diameter_mm"], 25.0);
+  EXPECT_EQ(lens["focus_distance_m"], 2.0);
+  EXPECT_EQ(lens["width_px"], 64);
+  EXPECT_EQ(lens["coc_model"], "physical");
+  EXPECT_EQ(lens["target"], nlohmann::json::array({0.0, 0.0, -1.0}));
+  // A name it does not know: exit 2, nothing written.
+  expectRenderFails(graphFile("pinhole.json") + " --aov depth,dpth",
+                    "--aov: unknown AOV 'dpth' (did you mean 'depth'?)");
+  EXPECT_FALSE(fs::exists(dir_ + "/out.depth.exr"));
+  expectRenderFails(graphFile("pinhole.json") + " --lens-json " + dir_ + "/lens.txt",
+                    "lens.txt: the file must end in .json");
 }
 
 TEST_F(Cli, BadScenes) {

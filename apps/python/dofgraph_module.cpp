@@ -12,9 +12,11 @@
 
 #include "base/error.h"
 #include "gl/context.h"
+#include "graph/aovs.h"
 #include "graph/renderer.h"
+#include "image/image_io.h"
 #include "image/metrics.h"
-#include "lens_summary.h"
+#include "lens/lens_summary.h"
 
 namespace py = pybind11;
 
@@ -65,6 +67,14 @@ py::array_t<float> toArray(const ImageF& image) {
   return array;
 }
 
+// A scalar image (the value in R, G and B) as H × W × 1.
+py::array_t<float> toScalarArray(const ImageF& image) {
+  py::array_t<float> array({image.height, image.width, 1});
+  float* dst = array.mutable_data();
+  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) dst[i] = image.rgba[i * 4];
+  return array;
+}
+
 // An H × W × 3 or 4 float array (row 0 at the top), alpha one where it has none.
 ImageF toImage(const py::array_t<float, py::array::c_style | py::array::forcecast>& array) {
   if (array.ndim() != 3 || (array.shape(2) != 3 && array.shape(2) != 4))
@@ -76,10 +86,6 @@ ImageF toImage(const py::array_t<float, py::array::c_style | py::array::forcecas
   for (size_t i = 0; i < size_t(w) * h; ++i)
     for (int k = 0; k < c; ++k) image.rgba[i * 4 + k] = src[i * c + k];
   return image;
-}
-
-double finiteOrInf(double v) {
-  return std::isfinite(v) ? v : INFINITY;
 }
 
 class PyRenderer {
@@ -100,21 +106,33 @@ class PyRenderer {
   ~PyRenderer() {
     const py::gil_scoped_release free;
     const GlTurn turn;
+    aovs_.reset();
     renderer_.reset();
   }
   PyRenderer(const PyRenderer&) = delete;
   PyRenderer& operator=(const PyRenderer&) = delete;
 
-  // The graph's outputs by slot name (PASS.SLOT where two share one), each H × W × 4 linear.
-  py::dict render(const py::dict& set) {
+  // The graph's outputs by slot name (PASS.SLOT where two share one), each H × W × 4 linear;
+  // and the AOVs asked for by name (allfocus H × W × 4, the others H × W × 1).
+  py::dict render(const py::dict& set, const std::vector<std::string>& aov) {
     std::vector<std::string> camera, others;
     for (const auto& a : assignments(set)) (isCameraField(a) ? camera : others).push_back(a);
+    std::string list;
+    for (const auto& name : aov) list += (list.empty() ? "" : ",") + name;
+    const std::vector<std::string> names =
+        aov.empty() ? std::vector<std::string>{} : parseAovList(list, "aov");
     if (others != passSet_) compile(others);
     std::vector<ImageF> images;
+    std::map<std::string, ImageF> buffers;
     {
       const py::gil_scoped_release free;
       const GlTurn turn;
       renderer_->setCameraOverrides(camera);
+      if (!names.empty()) {
+        if (!aovs_)
+          aovs_ = std::make_unique<AovRenderer>(*renderer_, request(passSet_), glContext());
+        buffers = aovs_->render(names, camera);
+      }
       renderer_->render(true);
       for (size_t i = 0; i < renderer_->graph().file.outputs.size(); ++i)
         images.push_back(renderer_->output(i));
@@ -126,37 +144,18 @@ class PyRenderer {
       for (const auto& o : outputs) sharing += o.slot == outputs[i].slot ? 1 : 0;
       result[py::str(sharing > 1 ? outputs[i].text() : outputs[i].slot)] = toArray(images[i]);
     }
+    for (const auto& [name, image] : buffers)
+      result[py::str(name)] = name == "allfocus" ? toArray(image) : toScalarArray(image);
     return result;
   }
 
+  // lensJson's fields, infinity (JSON's null) as inf.
   py::dict lens() const {
-    const LensSummary s = summarizeLens(renderer_->camera(), size_);
-    py::dict d;
-    d["width_px"] = s.image.x;
-    d["height_px"] = s.image.y;
-    d["focal_length_mm"] = s.focalLengthMm;
-    d["f_number"] = s.fNumber;
-    d["aperture_diameter_mm"] = s.apertureDiameterMm;
-    d["sensor_width_mm"] = s.sensorWidthMm;
-    d["horizontal_fov_deg"] = s.horizontalFovDeg;
-    d["vertical_fov_deg"] = s.verticalFovDeg;
-    d["focus_distance_m"] = finiteOrInf(s.focusDistanceM);
-    d["blades"] = s.blades;
-    d["aperture_rotation_deg"] = s.apertureRotationDeg;
-    d["coc_model"] = s.cocModel;
-    d["overscan_px"] = s.overscanPx;
-    if (s.cocModel == "linear") {
-      d["near_end_m"] = s.nearEndM;
-      d["near_start_m"] = s.nearStartM;
-      d["far_start_m"] = s.farStartM;
-      d["far_end_m"] = s.farEndM;
-      d["largest_coc_px"] = s.largestCocPx;
-    } else {
-      d["hyperfocal_m"] = finiteOrInf(s.hyperfocalM);
-      d["near_limit_m"] = finiteOrInf(s.nearLimitM);
-      d["far_limit_m"] = finiteOrInf(s.farLimitM);
-      d["coc_at_infinity_px"] = s.cocAtInfinityPx;
-    }
+    const nlohmann::json j =
+        lensJson(summarizeLens(renderer_->camera(), size_), renderer_->camera());
+    py::dict d = py::module_::import("json").attr("loads")(j.dump());
+    for (auto item : d)
+      if (item.second.is_none()) d[item.first] = INFINITY;
     return d;
   }
 
@@ -181,20 +180,25 @@ class PyRenderer {
  private:
   // The graph compiled again with `passSet` (assignments to passes or the background) over the
   // constructor's; the scene stays loaded.
-  void compile(const std::vector<std::string>& passSet) {
+  RenderRequest request(const std::vector<std::string>& passSet) {
     std::vector<std::string> overrides = base_;
     overrides.insert(overrides.end(), passSet.begin(), passSet.end());
-    const RenderRequest request{.graphPath = graph_,
-                                .scene = scene_,
-                                .size = size_,
-                                .overrides = overrides,
-                                .cameraIndex = cameraIndex_,
-                                .sceneCache = &scenes_};
+    return {.graphPath = graph_,
+            .scene = scene_,
+            .size = size_,
+            .overrides = overrides,
+            .cameraIndex = cameraIndex_,
+            .sceneCache = &scenes_};
+  }
+
+  void compile(const std::vector<std::string>& passSet) {
+    const RenderRequest made = request(passSet);
     const py::gil_scoped_release free;
     const GlTurn turn;
     // Made before the old one goes: a graph that fails leaves the renderer as it was.
-    auto made = std::make_unique<Renderer>(request, glContext());
-    renderer_ = std::move(made);
+    auto compiled = std::make_unique<Renderer>(made, glContext());
+    renderer_ = std::move(compiled);
+    aovs_.reset();  // the background may have changed with it
     passSet_ = passSet;
     ++compiles_;
   }
@@ -207,6 +211,7 @@ class PyRenderer {
   std::vector<std::string> passSet_;
   SceneCache scenes_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<AovRenderer> aovs_;  // made on the first frame that asks for AOVs
   int compiles_ = 0;
 };
 
@@ -239,9 +244,12 @@ PYBIND11_MODULE(dofgraph, m) {
            "own where None) at SIZE (width, height), with SET's assignments "
            "({'camera.f_number': 1.4, 'splat.spread': 'exact'})")
       .def("render", &PyRenderer::render, py::arg("set") = py::dict(),
+           py::arg("aov") = std::vector<std::string>{},
            "Renders a frame: the graph's outputs by slot name, float32 H x W x 4, linear, row 0 "
-           "at the top. SET's camera.* fields change the camera alone; any other field "
-           "compiles the graph again (the scene stays loaded)")
+           "at the top, and the AOVs AOV names (allfocus H x W x 4; depth in metres, inf for "
+           "the sky, coc in signed pixels, disparity in 1/m: H x W x 1). SET's camera.* fields "
+           "change the camera alone; any other field compiles the graph again (the scene stays "
+           "loaded)")
       .def("lens", &PyRenderer::lens, "The lens and camera as rendered (dofgraph lens)")
       .def("passes", &PyRenderer::passes, "The live passes in the order they run")
       .def("timings", &PyRenderer::timings, "The last render's milliseconds by pass and stage")
@@ -250,13 +258,18 @@ PYBIND11_MODULE(dofgraph, m) {
   m.def(
       "render",
       [](std::string graph, std::optional<std::string> scene, std::pair<int, int> size,
-         std::optional<int> cameraIndex, const py::dict& set) {
+         std::optional<int> cameraIndex, const py::dict& set, const std::vector<std::string>& aov) {
         return PyRenderer(std::move(graph), std::move(scene), size, cameraIndex, set)
-            .render(py::dict());
+            .render(py::dict(), aov);
       },
       py::arg("graph"), py::arg("scene") = py::none(),
       py::arg("size") = std::pair<int, int>(512, 512), py::arg("camera_index") = py::none(),
-      py::arg("set") = py::dict(), "One frame of GRAPH: Renderer(...).render()");
+      py::arg("set") = py::dict(), py::arg("aov") = std::vector<std::string>{},
+      "One frame of GRAPH: Renderer(...).render(aov=AOV)");
+  m.def(
+      "read_image",
+      [](const std::string& path) { return dof::python::toArray(dof::readImage(path)); },
+      py::arg("path"), "A .png, .exr, .pfm or .hdr as float32 H x W x 4, linear, row 0 at the top");
   m.def("compare", &dof::python::compare, py::arg("a"), py::arg("b"), py::arg("linear") = false,
         "PSNR, SSIM, mean and max error of B against A, as dofgraph compare measures them");
 }

@@ -18,7 +18,10 @@ GraphFile loadGraphFile(const std::string& path, const std::vector<std::string>&
 
 Renderer::Renderer(const RenderRequest& request, const GlContext& context)
     : registry_(PassRegistry::withBuiltins()), shaders_(ShaderLibrary::defaultDirectory()) {
-  GraphFile file = loadGraphFile(request.graphPath, request.overrides, registry_);
+  GraphFile file =
+      request.graphFile ? *request.graphFile : loadGraphFile(request.graphPath, {}, registry_);
+  if (request.graphFile) loadPlugins(file.plugins, registry_, file.where());
+  for (const auto& o : request.overrides) applyOverride(file, o);
   for (const auto& directory : registry_.shaderDirectories()) shaders_.addDirectory(directory);
   sceneSpec_ = request.scene.value_or(file.scene.value_or("builtin:cubes"));
   scene_ = request.sceneCache

@@ -23,7 +23,9 @@ struct RenderRequest {
   glm::ivec2 size{512, 512};
   std::vector<std::string> overrides{};  // --set assignments, in order
   int cameraIndex = 0;
-  bool keepIntermediates = false;    // no memory reuse: every resource readable after a run
+  bool keepIntermediates = false;  // no memory reuse: every resource readable after a run
+  // Where set, this graph instead of graphPath's file (overrides applied to it all the same).
+  std::optional<GraphFile> graphFile{};
   SceneCache* sceneCache = nullptr;  // where set, scenes come through it
 };
 

@@ -125,3 +125,35 @@ def test_the_gil_is_free_while_a_frame_renders():
         spins += 1
     worker.join()
     assert spins > 10000, spins  # the interpreter ran on while the frame rendered
+
+
+QUAD = os.path.join(SOURCE, "tests", "fuzz", "corpus", "gltf", "indexed_quad.gltf")
+QUAD_CAMERA = {"camera.position": [0, 0, 0], "camera.target": [0, 0, -1],
+               "camera.focus_distance_m": 2, "camera.f_number": 2}
+
+
+def test_aovs_are_worked_by_hand_and_the_command_lines(tmp_path):
+    # A 2 m square 3 m ahead, focus 2 m, f/2, 50 mm on 36 mm, 64 px wide: depth 3, CoC
+    # A·f·|Z−Zf| / (Z·Zf) · 64 px / 36 mm, disparity 1/3; the sky inf and 0.
+    out = dofgraph.render(PINHOLE, scene=QUAD, size=(64, 48), set=QUAD_CAMERA,
+                          aov=["allfocus", "depth", "coc", "disparity"])
+    assert out["depth"].shape == (48, 64, 1) and out["allfocus"].shape == (48, 64, 4)
+    assert out["depth"][24, 32, 0] == 3.0
+    assert np.isinf(out["depth"][0, 0, 0])
+    assert out["coc"][24, 32, 0] == pytest.approx(0.025 * 0.05 * 1 / (3 * 2) * 64 / 0.036, abs=1e-5)
+    assert out["disparity"][24, 32, 0] == pytest.approx(1 / 3)
+    assert out["disparity"][0, 0, 0] == 0.0
+    assert np.array_equal(out["allfocus"], out["color"])  # the pinhole graph is all in focus
+    png = str(tmp_path / "q.png")
+    args = ["--scene", QUAD, "--size", "64x48", "--aov", "allfocus,depth,coc,disparity"]
+    for key, value in QUAD_CAMERA.items():
+        args += ["--set", f"{key}={value}".replace(" ", "")]
+    run = subprocess.run([os.path.join(BINARY, "dofgraph"), "render", PINHOLE, "--out", png, *args],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    for name in ("depth", "coc", "disparity"):
+        cli = dofgraph.read_image(str(tmp_path / f"q.{name}.exr"))
+        assert np.array_equal(cli[..., 0], out[name][..., 0]), name  # bit for bit
+    assert np.array_equal(dofgraph.read_image(str(tmp_path / "q.allfocus.exr")), out["allfocus"])
+    with pytest.raises(dofgraph.InputError, match="unknown AOV 'dpth'"):
+        dofgraph.render(PINHOLE, size=(8, 8), aov=["dpth"])

@@ -2,6 +2,7 @@
 // The lens and camera as a render uses them, in the units people read: what `dofgraph lens`
 // prints and the Python module's Renderer.lens() returns.
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "lens/lens.h"
@@ -33,5 +34,8 @@ struct LensSummary {
 };
 
 LensSummary summarizeLens(const Camera& camera, glm::ivec2 image);
+// As JSON (render --lens-json, the Python module's lens()): snake_case keys, lengths in mm,
+// distances in m, null for infinity; with the camera's position, target and up.
+nlohmann::json lensJson(const LensSummary& lens, const Camera& camera);
 
 }  // namespace dof
