@@ -17,8 +17,11 @@ target_include_directories(dofgraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
 
-add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp device_info.cpp
-                        plot.cpp reference_cache.cpp render_command.cpp)
+add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp
+                        dataset_command.cpp dataset_spec.cpp device_info.cpp plot.cpp
+                        reference_cache.cpp render_command.cpp)
+# Where a dataset spec's default graph (the accumulation graph) is found.
+target_compile_definitions(dofgraph PRIVATE DOFGRAPH_GRAPH_DIR="${CMAKE_SOURCE_DIR}/graphs")
 target_compile_options(dofgraph PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph PRIVATE dofgraph_passes dofgraph_viewer dofgraph_core CLI11::CLI11 PkgConfig::STB)
 set_target_properties(dofgraph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -12,6 +12,7 @@
 #include "base/text.h"
 #include "bench.h"
 #include "cli_support.h"
+#include "dataset_command.h"
 #include "device_info.h"
 #include "graph/renderer.h"
 #include "image/metrics.h"
@@ -144,6 +145,15 @@ int main(int argc, char** argv) {
                        "where references are cached (out/bench-cache)");
   benchCmd->add_option("--device", benchOptions.device, "EGL device to run on (as render's)")
       ->check(CLI::NonNegativeNumber);
+  auto* datasetCmd = app.add_subcommand(
+      "dataset", "render a dataset spec's samples, each a folder with its AOVs and lens");
+  DatasetOptions datasetOptions;
+  datasetCmd->add_option("SPEC", datasetOptions.spec, "dataset spec (JSON)")->required();
+  datasetCmd->add_option("--out-dir", datasetOptions.outDir, "where the samples go")->required();
+  datasetCmd->add_option("--shard", datasetOptions.shard,
+                         "I/N: only the samples whose index mod N is I (0 <= I < N)");
+  datasetCmd->add_option("--device", datasetOptions.device, "EGL device to run on (as render's)")
+      ->check(CLI::NonNegativeNumber);
   auto* infoCmd = app.add_subcommand(
       "info", "list the EGL devices, each one's GL_RENDERER, and the one a render takes");
   auto* lensCmd = app.add_subcommand("lens", "print the lens math for a camera");
@@ -175,6 +185,7 @@ int main(int argc, char** argv) {
     if (*passesCmd) return listPasses(pluginPaths);
     if (*lensCmd) return printLens(lensOptions);
     if (*benchCmd) return runBench(benchOptions);
+    if (*datasetCmd) return runDataset(datasetOptions);
     if (*compareCmd) {
       const ImageF a = readImage(imageA), b = readImage(imageB);
       if (!heatmap.empty()) checkOutputPath(heatmap);

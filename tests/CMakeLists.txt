@@ -120,3 +120,8 @@ if(TARGET dofgraph_python)
     TIMEOUT 300)
   add_dependencies(dofgraph_tests dofgraph_python)
 endif()
+
+# dofgraph dataset: three shards under GNU parallel equal one run byte for byte, and resume.
+add_test(NAME dataset_shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dataset_shards.sh $<TARGET_FILE:dofgraph>
+                 ${CMAKE_SOURCE_DIR}/examples/dataset/tiny.json ${CMAKE_BINARY_DIR}/test-scratch/dataset-shards)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "base/text.h"
@@ -156,6 +157,76 @@ TEST_F(Cli, AovsAndTheLensAreWrittenBesideTheRender) {
   EXPECT_FALSE(fs::exists(dir_ + "/out.depth.exr"));
   expectRenderFails(graphFile("pinhole.json") + " --lens-json " + dir_ + "/lens.txt",
                     "lens.txt: the file must end in .json");
+}
+
+TEST_F(Cli, ADatasetSpecIsCheckedBeforeAnythingIsWritten) {
+  auto fails = [&](const std::string& spec, const std::string& message,
+                   const std::string& more = "") {
+    const std::string out = dir_ + "/never";
+    const CommandResult r =
+        dofgraph("dataset " + write("spec.json", spec) + " --out-dir " + out + more);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "a failed run wrote " << out;
+  };
+  const std::string scenes = R"("scenes": [{"name": "c", "scene": "builtin:cubes"}])";
+  fails("{" + scenes + R"(, "sweep": {"focus": [1]}})",
+        "spec.json: field 'sweep.focus': unknown field; known: focus_distance_m, disparity");
+  fails("{" + scenes + R"(, "sweep": {"focus_distance_m": [1], "disparity": [1]}})",
+        "field 'sweep.disparity': give focus_distance_m or disparity, not both");
+  fails("{" + scenes + R"(, "sweep": {"f_number": [2, -1]}})",
+        "field 'sweep.f_number': expected a number > 0, got -1");
+  fails("{" + scenes + R"(, "draws": 4})", "field 'seed': draws need a seed");
+  fails("{" + scenes + R"(, "draws": 4, "seed": 1, "sweep": {"f_number": [1, 2, 3]}})",
+        "field 'sweep.f_number': with draws, expected a range [low, high]");
+  fails(R"({"scenes": [{"name": "a b", "scene": "builtin:cubes"}]})",
+        "field 'scenes[0].name': 'a b': letters, digits, '_' and '-' only");
+  fails(R"({"scenes": [{"name": "n", "scene": "builtin:nope"}]})",
+        "builtin:nope: no such built-in scene");
+  fails("{" + scenes + R"(, "aovs": ["depht"]})", "unknown AOV 'depht' (did you mean 'depth'?)");
+  fails("{" + scenes + "}", "--shard 2/2: expected 0 <= I < N", " --shard 2/2");
+}
+
+TEST_F(Cli, ADatasetsDrawsAreTheSameWhateverTheShards) {
+  // Five draws of a seed: focus uniform in disparity between 1 and 4 m, f/1.4 to f/2.8, 5 to 7
+  // blades; the manifest every shard writes lists them all, the same for any shard count.
+  const std::string spec = write("draws.json", R"({"size": [16, 16], "aovs": [],
+      "set": ["accumulation.samples=4"], "draws": 5, "seed": 7,
+      "scenes": [{"name": "c", "scene": "builtin:cubes"}],
+      "sweep": {"focus_distance_m": [1, 4], "f_number": [1.4, 2.8], "aperture_blades": [5, 7]}})");
+  const CommandResult a = dofgraph("dataset " + spec + " --out-dir " + dir_ + "/a --shard 0/2");
+  const CommandResult b = dofgraph("dataset " + spec + " --out-dir " + dir_ + "/b --shard 2/3");
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string manifest = readTextFile(dir_ + "/a/manifest.csv");
+  EXPECT_EQ(manifest, readTextFile(dir_ + "/b/manifest.csv"));
+  std::istringstream rows(manifest);
+  std::string row;
+  std::getline(rows, row);
+  EXPECT_EQ(row, "index,folder,scene,focus_distance_m,f_number,focal_length_mm,aperture_blades");
+  int n = 0;
+  std::set<double> distinct;
+  for (; std::getline(rows, row); ++n) {
+    std::vector<std::string> f;
+    std::istringstream cells(row);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_EQ(f.size(), 7u) << row;
+    const double z = std::stod(f[3]), fNumber = std::stod(f[4]);
+    const int blades = std::stoi(f[6]);
+    EXPECT_GE(z, 1.0) << row;
+    EXPECT_LE(z, 4.0) << row;
+    EXPECT_GE(fNumber, 1.4) << row;
+    EXPECT_LE(fNumber, 2.8) << row;
+    EXPECT_TRUE(blades >= 5 && blades <= 7) << row;
+    distinct.insert(z);
+  }
+  EXPECT_EQ(n, 5);
+  EXPECT_EQ(distinct.size(), 5u);
+  // Shard 0 of 2 rendered samples 0, 2 and 4; shard 2 of 3, sample 2.
+  for (int i : {0, 2, 4}) EXPECT_TRUE(fs::exists(dir_ + "/a/c_0000" + std::to_string(i)));
+  EXPECT_FALSE(fs::exists(dir_ + "/a/c_00001"));
+  EXPECT_TRUE(fs::exists(dir_ + "/b/c_00002/image.exr"));
+  EXPECT_FALSE(fs::exists(dir_ + "/b/c_00000"));
 }
 
 TEST_F(Cli, BadScenes) {
