@@ -6,7 +6,8 @@ packages=(
   libglfw3-dev libglm-dev nlohmann-json3-dev libtinygltf-dev libepoxy-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libstb-dev libtinyexr-dev libcli11-dev libgtest-dev
-  python3 python3-dev python3-jsonschema python3-pybind11 python3-pytest python3-numpy parallel
+  python3 python3-dev python3-jsonschema python3-pybind11 python3-pytest python3-numpy
+  python3-matplotlib parallel
   xvfb xauth
   libclang-rt-14-dev
 )

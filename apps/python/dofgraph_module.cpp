@@ -75,6 +75,15 @@ py::array_t<float> toScalarArray(const ImageF& image) {
   return array;
 }
 
+// H × W × 1 as a scalar image: the value in R, G and B, alpha one.
+ImageF fromScalarArray(const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
+  const int h = int(a.shape(0)), w = int(a.shape(1));
+  ImageF image{w, h, std::vector<float>(size_t(w) * h * 4, 1.0f)};
+  for (size_t i = 0; i < size_t(w) * h; ++i)
+    image.rgba[i * 4] = image.rgba[i * 4 + 1] = image.rgba[i * 4 + 2] = a.data()[i];
+  return image;
+}
+
 // An H × W × 3 or 4 float array (row 0 at the top), alpha one where it has none.
 ImageF toImage(const py::array_t<float, py::array::c_style | py::array::forcecast>& array) {
   if (array.ndim() != 3 || (array.shape(2) != 3 && array.shape(2) != 4))
@@ -270,6 +279,19 @@ PYBIND11_MODULE(dofgraph, m) {
       "read_image",
       [](const std::string& path) { return dof::python::toArray(dof::readImage(path)); },
       py::arg("path"), "A .png, .exr, .pfm or .hdr as float32 H x W x 4, linear, row 0 at the top");
+  m.def(
+      "write_image",
+      [](const std::string& path,
+         const py::array_t<float, py::array::c_style | py::array::forcecast>& array) {
+        const dof::ImageF image = array.ndim() == 3 && array.shape(2) == 1
+                                      ? dof::python::fromScalarArray(array)
+                                      : dof::python::toImage(array);
+        dof::checkOutputPath(path);
+        dof::writeImage(path, image);
+      },
+      py::arg("path"), py::arg("image"),
+      "Writes an H x W x 1, 3 or 4 float array as render --out writes (.png sRGB 8-bit, .exr "
+      "or .pfm linear float), renamed into place whole");
   m.def("compare", &dof::python::compare, py::arg("a"), py::arg("b"), py::arg("linear") = false,
         "PSNR, SSIM, mean and max error of B against A, as dofgraph compare measures them");
 }
