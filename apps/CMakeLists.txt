@@ -36,6 +36,9 @@ if(pybind11_FOUND AND NOT DOFGRAPH_SANITIZE)
   pybind11_add_module(dofgraph_python python/dofgraph_module.cpp)
   target_compile_options(dofgraph_python PRIVATE ${DOFGRAPH_WARNINGS})
   target_link_libraries(dofgraph_python PRIVATE dofgraph_passes dofgraph_core)
-  set_target_properties(dofgraph_python PROPERTIES OUTPUT_NAME dofgraph
-                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  # A package: build/python/dofgraph/__init__.py over the extension _dofgraph.
+  set_target_properties(dofgraph_python PROPERTIES OUTPUT_NAME _dofgraph
+                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/dofgraph)
+  set(DOFGRAPH_PYTHON_VERSION "${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}")
+  configure_file(python/__init__.py.in ${CMAKE_BINARY_DIR}/python/dofgraph/__init__.py @ONLY)
 endif()

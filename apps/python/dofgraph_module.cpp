@@ -239,7 +239,7 @@ py::dict compare(const py::array_t<float, py::array::c_style | py::array::forcec
 }  // namespace
 }  // namespace dof::python
 
-PYBIND11_MODULE(dofgraph, m) {
+PYBIND11_MODULE(_dofgraph, m) {
   using dof::python::PyRenderer;
   m.doc() = "dofgraph: depth-of-field render graphs, from Python (docs/python.md)";
   py::register_exception<dof::InputError>(m, "InputError", PyExc_ValueError);
