@@ -91,6 +91,11 @@ int main(int argc, char** argv) {
                      "also write these buffers beside --out as OUT.NAME.exr: allfocus, depth "
                      "(metres, +inf for the sky), coc (signed, pixels), disparity (1/m), "
                      "comma-separated");
+  render->add_option("--shot", renderOptions.shot,
+                     "render every frame of this shot file (shots/*.json) with one compiled "
+                     "graph: --out a pattern (name_%04d.png) or a .mp4 / .webm video (ffmpeg)");
+  render->add_option("--frames", renderOptions.frames,
+                     "with --shot, frames A to B - 1 only (A:B, counted from 0)");
   render->add_option("--lens-json", renderOptions.lensJson,
                      "also write the lens and camera as rendered to this JSON file");
   render

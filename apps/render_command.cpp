@@ -10,6 +10,7 @@
 #include "base/text.h"
 #include "graph/aovs.h"
 #include "lens/lens_summary.h"
+#include "shot_command.h"
 
 namespace dof {
 namespace {
@@ -86,6 +87,13 @@ std::string aovPath(const std::string& out, const std::string& name) {
 }
 
 int runRender(const RenderRequest& request, const RenderOptions& options) {
+  if (!options.frames.empty() && options.shot.empty())
+    throw InputError("--frames " + options.frames + ": a frame range is a shot's (--shot)");
+  if (!options.shot.empty()) {
+    if (!options.aovs.empty() || !options.lensJson.empty() || options.timings)
+      throw InputError("--shot: --aov, --lens-json and --timings are a single frame's");
+    return runShot(request, {options.shot, options.out, options.frames, options.device});
+  }
   // Every output named and checked before anything renders: nothing half-written.
   checkOutputPath(options.out);
   const std::vector<std::string> aovs =

@@ -15,6 +15,8 @@ struct RenderOptions {
   std::optional<int> device;
   std::string aovs;      // "depth,coc": each written beside `out` as OUT.NAME.exr
   std::string lensJson;  // where set, the lens and camera as rendered
+  std::string shot;      // where set, every frame of this shot file (shot_command.h)
+  std::string frames;    // with a shot, "A:B"
 };
 
 // The path of AOV `name` beside `out`: x.png → x.NAME.exr.

@@ -19,6 +19,7 @@ add_library(dofgraph_core STATIC
   scene/autofocus.cpp
   scene/visible_depth.cpp
   scene/view_settings.cpp
+  scene/shot.cpp
   graph/aovs.cpp
   graph/executor.cpp
   graph/frame_timer.cpp

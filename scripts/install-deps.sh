@@ -7,7 +7,7 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libstb-dev libtinyexr-dev libcli11-dev libgtest-dev
   python3 python3-dev python3-jsonschema python3-pybind11 python3-pytest python3-numpy
-  python3-matplotlib parallel
+  python3-matplotlib parallel ffmpeg
   xvfb xauth
   libclang-rt-14-dev
 )

@@ -41,6 +41,7 @@ add_executable(dofgraph_tests
   title_test.cpp
   transparency_test.cpp
   # One suite a pass type, named after it (passes/<type>/, shaders/<type>/).
+  shot_test.cpp
   passes/accumulation_test.cpp
   passes/coc_test.cpp
   passes/depth_test.cpp

@@ -229,6 +229,67 @@ TEST_F(Cli, ADatasetsDrawsAreTheSameWhateverTheShards) {
   EXPECT_FALSE(fs::exists(dir_ + "/b/c_00000"));
 }
 
+TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
+  // f/2 to f/4 and 5 m to 4 m from the origin over three frames at 2 fps, linear: frame 1 is
+  // f/3 at z = 4.5. The accumulation graph at 8 lens samples is the same bit for bit run to run.
+  const std::string shotFile = write("three.json", R"({"fps": 2, "frames": 3,
+      "interpolation": "linear",
+      "keys": [{"t": 0, "f_number": 2, "position": [0, 0, 5]},
+               {"t": 1, "f_number": 4, "position": [0, 0, 4]}]})");
+  const std::string graph = graphFile("accumulation.json") +
+                            " --scene builtin:cubes --size 32x24 --set accumulation.samples=8 "
+                            "--set camera.target=[0,0,0] --set camera.focus_distance_m=4";
+  const CommandResult shot =
+      dofgraph("render " + graph + " --shot " + shotFile + " --out " + dir_ + "/f_%02d.exr");
+  ASSERT_EQ(shot.code, 0) << shot.output;
+  const std::vector<std::string> cameras = {
+      "--set camera.f_number=2 --set camera.position=[0,0,5]",
+      "--set camera.f_number=3 --set camera.position=[0,0,4.5]",
+      "--set camera.f_number=4 --set camera.position=[0,0,4]"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string single = dir_ + "/single.exr";
+    const CommandResult r =
+        dofgraph("render " + graph + " " + cameras[size_t(k)] + " --out " + single);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(readImage(dir_ + "/f_0" + std::to_string(k) + ".exr").rgba, readImage(single).rgba)
+        << "frame " << k;
+  }
+  EXPECT_NE(readImage(dir_ + "/f_00.exr").rgba, readImage(dir_ + "/f_02.exr").rgba);
+  // A range: frames 1 and 2 only, numbered as in the whole shot.
+  const CommandResult range = dofgraph("render " + graph + " --shot " + shotFile +
+                                       " --frames 1:3 --out " + dir_ + "/r_%d.png");
+  ASSERT_EQ(range.code, 0) << range.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/r_0.png"));
+  EXPECT_TRUE(fs::exists(dir_ + "/r_1.png") && fs::exists(dir_ + "/r_2.png"));
+  // A video: H.264 at the shot's rate, every frame.
+  const CommandResult video =
+      dofgraph("render " + graph + " --shot " + shotFile + " --out " + dir_ + "/three.mp4");
+  ASSERT_EQ(video.code, 0) << video.output;
+  const CommandResult probe = runCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,nb_read_frames,r_frame_rate -of csv=p=0 " +
+      dir_ + "/three.mp4");
+  EXPECT_EQ(probe.output, "h264,2/1,3\n");
+  for (const auto& f : fs::directory_iterator(dir_))
+    EXPECT_EQ(f.path().filename().string().rfind(".frames-", 0), std::string::npos)
+        << "left " << f.path();
+  // Mistakes: exit 2, no frame written.
+  auto fails = [&](const std::string& args, const std::string& message) {
+    const CommandResult r = dofgraph("render " + graph + " " + args);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ + "/bad_0.png"));
+  };
+  fails("--shot " + shotFile + " --frames 2:9 --out " + dir_ + "/bad_%d.png",
+        "--frames 2:9: the shot has frames 0 to 2");
+  fails("--shot " + shotFile + " --out " + dir_ + "/bad.png",
+        "a shot's frames need one frame number in the name");
+  fails("--shot " + write("bad.json", R"({"frames": 2, "keys": [{"t": 0, "fnumber": 2}]})") +
+            " --out " + dir_ + "/bad_%d.png",
+        "bad.json: field 'keys[0].fnumber': not a field a key may set");
+  fails("--frames 0:1 --out " + dir_ + "/bad_0.png", "--frames 0:1: a frame range is a shot's");
+}
+
 TEST_F(Cli, BadScenes) {
   expectRenderFails(graphFile("pinhole.json") + " --scene " + dir_ + "/missing.gltf",
                     "missing.gltf: scene file not found");

@@ -12,7 +12,7 @@ schema = json.loads((root / "graphs/graph.schema.json").read_text())
 jsonschema.Draft7Validator.check_schema(schema)
 validator = jsonschema.Draft7Validator(schema)
 files = sorted(p for d in ("graphs", "tests/graphs") for p in (root / d).glob("*.json")
-               if p.name != "graph.schema.json")
+               if not p.name.endswith(".schema.json"))
 failed = 0
 for path in files:
     errors = list(validator.iter_errors(json.loads(path.read_text())))
@@ -36,5 +36,18 @@ bad = {"passes": [{"name": "a", "type": "forward", "parms": {}}], "outputs": ["a
 if validator.is_valid(bad):
     print("schema accepted a pass with an unknown field 'parms'")
     failed += 1
-print(f"{len(files)} graph files and {len(benches)} bench files checked, {failed} failed")
-sys.exit(1 if failed or not files or not benches else 0)
+# Every shot file against graphs/shot.schema.json, which must reject a misspelt key field.
+shot_schema = json.loads((root / "graphs/shot.schema.json").read_text())
+jsonschema.Draft7Validator.check_schema(shot_schema)
+shot_validator = jsonschema.Draft7Validator(shot_schema)
+shots = sorted((root / "shots").glob("*.json"))
+for path in shots:
+    for e in shot_validator.iter_errors(json.loads(path.read_text())):
+        print(f"{path.relative_to(root)}: {'/'.join(map(str, e.path)) or '(top)'}: {e.message}")
+        failed += 1
+if shot_validator.is_valid({"frames": 2, "keys": [{"t": 0, "fnumber": 2}]}):
+    print("shot schema accepted a key with an unknown field 'fnumber'")
+    failed += 1
+print(f"{len(files)} graph files, {len(benches)} bench files and {len(shots)} shots checked, "
+      f"{failed} failed")
+sys.exit(1 if failed or not files or not benches or not shots else 0)
