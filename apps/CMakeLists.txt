@@ -11,6 +11,7 @@ add_library(dofgraph_viewer STATIC
   viewer/viewer_display.cpp
   viewer/viewer_input.cpp
   viewer/viewer_runs.cpp
+  viewer/viewer_shot.cpp
   viewer/window_context.cpp
 )
 target_include_directories(dofgraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -123,6 +123,8 @@ int main(int argc, char** argv) {
                    "negative: never)")
       ->capture_default_str();
   viewCmd->add_flag("--verbose", viewOptions.verbose, "print GL_RENDERER and GL debug messages");
+  viewCmd->add_option("--shot", viewOptions.shotPath,
+                      "play this shot file: space pauses, left and right step a frame");
   viewCmd->footer("controls:\n" + indented(viewer::controlsHelp()));
 
   auto* validateCmd = app.add_subcommand("validate", "check a graph file without rendering");

@@ -78,6 +78,28 @@ TEST_F(Viewer, ShowsWhatRenderWrites) {
   }
 }
 
+TEST_F(Viewer, PlaysAShotPausesAndStepsItsFrames) {
+  // Three frames dollying in: paused on the first, two steps on, each frame shown as render
+  // --shot writes it; the title's time and frame printed as it steps.
+  const std::string shot = write("dolly.json", R"({"fps": 10, "frames": 3, "keys": [
+      {"t": 0, "position": [0, 1, 9], "target": [0, 0, 0]}, {"t": 0.2, "position": [0, 1, 6]}]})");
+  const std::string events =
+      write("steps.txt", "key space\nwait 1\nscreenshot " + path("first.png") +
+                             "\nkey Right\nkey Right\nwait 1\nscreenshot " + path("third.png") +
+                             "\nquit\n");
+  const CommandResult v =
+      view(graphFile("pinhole.json") + " --size 80x64 --shot " + shot + " --events " + events);
+  ASSERT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find("paused at 0.00 s, frame 1/3, paused"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("0.20 s, frame 3/3, paused"), std::string::npos) << v.output;
+  const CommandResult r = dofgraph("render " + graphFile("pinhole.json") + " --size 80x64 --shot " +
+                                   shot + " --out " + path("f_%d.png"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_LE(largestStep(readPng(path("first.png")), readPng(path("f_0.png"))), 1);
+  EXPECT_LE(largestStep(readPng(path("third.png")), readPng(path("f_2.png"))), 1);
+  EXPECT_GT(largestStep(readPng(path("first.png")), readPng(path("third.png"))), 16);
+}
+
 TEST_F(Viewer, ABadGraphAtTheStartFailsAsRenderDoes) {
   const std::string bad = write("bad.json", R"({"passes": [{"name": "f", "type": "forwrd"}],
                                                "outputs": ["f.color"]})");

@@ -39,6 +39,8 @@ const HelpLine kHelp[] = {
     {"P", "save what is shown as a PNG"},
     {"H", "this help, in the window"},
     {"R", "reset the camera to the graph file's"},
+    {"space", "with --shot: pause / play"},
+    {"left, right", "with --shot: a frame back / forward (paused)"},
     {"Q, Escape", "quit"},
 };
 
@@ -56,6 +58,9 @@ std::optional<Action> actionForKey(int glfwKey, int glfwMods) {
   if (glfwKey == GLFW_KEY_TAB)
     return (glfwMods & GLFW_MOD_SHIFT) ? Action::PreviousResource : Action::NextResource;
   if (glfwKey == GLFW_KEY_ESCAPE) return Action::Quit;
+  if (glfwKey == GLFW_KEY_SPACE) return Action::ToggleShotPlaying;
+  if (glfwKey == GLFW_KEY_LEFT) return Action::ShotFrameBack;
+  if (glfwKey == GLFW_KEY_RIGHT) return Action::ShotFrameForward;
   return std::nullopt;
 }
 
@@ -63,6 +68,9 @@ std::optional<Action> actionForName(const std::string& name) {
   if (name == "Tab") return actionForKey(GLFW_KEY_TAB, 0);
   if (name == "shift+Tab") return actionForKey(GLFW_KEY_TAB, GLFW_MOD_SHIFT);
   if (name == "Escape") return actionForKey(GLFW_KEY_ESCAPE, 0);
+  if (name == "space") return actionForKey(GLFW_KEY_SPACE, 0);
+  if (name == "Left") return actionForKey(GLFW_KEY_LEFT, 0);
+  if (name == "Right") return actionForKey(GLFW_KEY_RIGHT, 0);
   if (name.size() == 1) return actionForCharacter(static_cast<unsigned char>(name[0]));
   return std::nullopt;
 }

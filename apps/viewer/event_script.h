@@ -10,7 +10,8 @@
 //   press left|middle|right X Y [shift]    a button down there (moves drag it while held)
 //   release left|middle|right X Y
 //   scroll STEPS               the wheel, positive toward the scene
-//   key NAME                   one character (f ] - = b p h r q) or Tab, shift+Tab, Escape
+//   key NAME                   one character (f ] - = b p h r q) or Tab, shift+Tab, Escape,
+//                              space, Left, Right
 //   screenshot FILE.png        the window's pixels once this frame is drawn
 //   wait-file PATH             frames go by until PATH exists (at most 60 s)
 //   quit

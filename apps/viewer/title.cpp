@@ -22,6 +22,7 @@ std::string viewerTitle(const TitleParts& p) {
     if (timing.stage.empty()) t << " " << timing.pass << " " << timing.milliseconds;
   t << " | " << double(p.allocatedBytes) / 1048576.0 << " MiB";
   if (p.refinement.total > 0) t << " | samples " << p.refinement.done << "/" << p.refinement.total;
+  if (!p.shot.empty()) t << " | shot " << p.shot;
   if (!p.error.empty()) t << " | ERROR: " << p.error;
   return t.str();
 }

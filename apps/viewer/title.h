@@ -18,6 +18,7 @@ struct TitleParts {
   size_t allocatedBytes = 0;  // the graph's GL memory
   Refinement refinement;
   std::string error;  // a broken edit's message, or empty
+  std::string shot;   // where a shot plays: its time and frame
 };
 
 std::string viewerTitle(const TitleParts& parts);

@@ -37,6 +37,7 @@ Viewer::Viewer(ViewOptions options)
   });
   glfwSetScrollCallback(w, [](GLFWwindow* win, double, double dy) { of(win).onScroll(dy); });
   glDisable(GL_DITHER);  // the window shows the 8-bit picture exactly
+  loadShot();
   reload(true);
 }
 
@@ -44,12 +45,13 @@ int Viewer::run() {
   GLFWwindow* w = window_->window();
   int frame = 0;
   while (!quit_ && !glfwWindowShouldClose(w)) {
-    if (dirty_ || refining() || scripted())
+    if (dirty_ || refining() || scripted() || shotPlaying())
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(kFilePollSeconds);
     if (scripted()) playScript();
     checkFiles();
+    advanceShot();
     renderIfDue();
     drawFrame();
     for (const auto& path : screenshots_) saveWindow(path);

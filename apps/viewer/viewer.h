@@ -18,6 +18,9 @@ struct ViewOptions {
   // negative: never.
   double previewMs = 150.0;
   bool verbose = false;
+  // A shot file to play (docs/shots.md): its camera each frame, in real time; in a bounded or
+  // scripted run (frames or eventsPath set) a shot frame a window frame, the same each run.
+  std::string shotPath;
 };
 
 // No window could open: no display, or no OpenGL 4.5 core context on it.

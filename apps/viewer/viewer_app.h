@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "graph/renderer.h"
 #include "overlay.h"
 #include "resource_view.h"
+#include "scene/shot.h"
 #include "viewer.h"
 #include "window_context.h"
 
@@ -67,6 +69,14 @@ class Viewer {
   static Viewer& of(GLFWwindow* window) {
     return *static_cast<Viewer*>(glfwGetWindowUserPointer(window));
   }
+
+  // The shot (viewer_shot.cpp): read (keeping the time; reload() makes its cameras), played
+  // on each loop, stepped, paused.
+  void loadShot();
+  void advanceShot();
+  void showShotFrame(int frame);
+  bool shotPlaying() const { return shot_ && shotPlaying_; }
+  std::string shotTitle() const;
 
   // Graph and picture.
   void reload(bool firstTime);
@@ -135,6 +145,13 @@ class Viewer {
   glm::dvec2 cursor_{0.0};
   int dragButton_ = -1;
   bool dragPans_ = false;
+
+  std::optional<Shot> shot_;
+  std::vector<Camera> shotCameras_;  // every frame's, for the graph as built
+  bool shotPlaying_ = true;
+  int shotFrame_ = 0;
+  double shotTime_ = 0.0;  // seconds into the shot
+  Clock::time_point shotTick_{};
 };
 
 }  // namespace dof::viewer

@@ -133,6 +133,7 @@ void Viewer::updateTitle() {
   parts.timings = renderer_->executor().timings();
   parts.allocatedBytes = renderer_->executor().memory().allocatedBytes;
   parts.refinement = renderer_->executor().refinement();
+  parts.shot = shotTitle();
   parts.error = error_;
   glfwSetWindowTitle(window_->window(), viewerTitle(parts).c_str());
 }

@@ -96,6 +96,20 @@ void Viewer::perform(Action action) {
     case Action::Reset:
       edits_ = {};
       return cameraChanged(fileCamera_, "camera reset to the graph file's");
+    case Action::ToggleShotPlaying:
+      if (!shot_) return;
+      shotPlaying_ = !shotPlaying_;
+      shotTick_ = Clock::now();
+      std::cout << (shotPlaying_ ? "playing from " : "paused at ") << shotTitle() << std::endl;
+      return updateTitle();
+    case Action::ShotFrameBack:
+    case Action::ShotFrameForward:
+      if (!shot_) return;
+      shotPlaying_ = false;
+      showShotFrame(shotFrame_ + (action == Action::ShotFrameForward ? 1 : -1));
+      shotTime_ = shot_->timeOf(shotFrame_);
+      std::cout << shotTitle() << std::endl;
+      return;
     case Action::Quit:
       quit_ = true;
       return;

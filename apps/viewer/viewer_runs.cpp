@@ -28,7 +28,12 @@ void Viewer::reload(bool firstTime) {
   try {
     next = std::make_unique<Renderer>(options_.request, *window_);
     const Camera file = next->camera();
-    const Camera camera = edits_.merge(file, camera_);
+    std::vector<Camera> shotCameras =
+        shot_ ? dof::shotCameras(*shot_, next->graph().file.camera, next->scene(),
+                                 options_.request.size, shot_->frames - 1)
+              : std::vector<Camera>{};
+    // A shot's frame is its camera; else the file's, with the mouse's and keys' edits kept.
+    const Camera camera = shot_ ? shotCameras[size_t(shotFrame_)] : edits_.merge(file, camera_);
     next->setCamera(camera);
     ++runs_;
     next->render(true, RunKind::ProgressiveStart);
@@ -40,6 +45,7 @@ void Viewer::reload(bool firstTime) {
     previewShown_ = false;
     fileCamera_ = file;
     camera_ = camera;
+    shotCameras_ = std::move(shotCameras);
     dirty_ = false;
     views_ = viewableTextures(renderer_->graph());
     shown_ = 0;
@@ -65,6 +71,7 @@ void Viewer::reload(bool firstTime) {
 // too, so fixing the file that broke it is seen).
 void Viewer::watchFiles(const Renderer* failed) {
   std::vector<std::string> paths = {options_.request.graphPath};
+  if (!options_.shotPath.empty()) paths.push_back(options_.shotPath);
   auto addShaders = [&](const Renderer* r) {
     if (!r) return;
     for (const auto& f : r->shaders().filesRead()) paths.push_back(f);
@@ -92,6 +99,14 @@ void Viewer::checkFiles() {
   if (changed.empty()) return;
   std::cout << "changed: " << join(changed, ", ") << std::endl;
   if (std::find(changed.begin(), changed.end(), scenePath_) != changed.end()) sceneCache_.forget();
+  if (std::find(changed.begin(), changed.end(), options_.shotPath) != changed.end()) {
+    try {
+      loadShot();  // at the time it was at
+    } catch (const InputError& e) {
+      setError(e.what());  // the shot as it was plays on
+      return;
+    }
+  }
   reload(false);
 }
 
