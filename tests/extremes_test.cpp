@@ -36,7 +36,8 @@ const std::vector<DofGraph>& dofGraphs() {
     std::vector<DofGraph> found;
     for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/graphs")) {
       const std::string name = entry.path().filename().string();
-      if (entry.path().extension() != ".json" || name == "graph.schema.json" ||
+      // The schemas beside the graphs (graph.schema.json, shot.schema.json) are no graphs.
+      if (entry.path().extension() != ".json" || name.ends_with(".schema.json") ||
           name == "pinhole.json")
         continue;
       std::ifstream in(entry.path());

@@ -28,7 +28,8 @@ std::string resolveError(const std::string& json, const Scene& scene) {
 
 TEST(SceneCamera, NoShippedGraphForcesAFocalLength) {
   for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/graphs")) {
-    if (entry.path().extension() != ".json" || entry.path().filename() == "graph.schema.json")
+    if (entry.path().extension() != ".json" ||
+        entry.path().filename().string().ends_with(".schema.json"))
       continue;
     const auto graph = nlohmann::json::parse(readTextFile(entry.path().string()));
     EXPECT_FALSE(graph.value("camera", nlohmann::json::object()).contains("focal_length_mm"))
