@@ -20,7 +20,7 @@ target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GL
 
 add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp
                         dataset_command.cpp dataset_spec.cpp device_info.cpp plot.cpp
-                        reference_cache.cpp render_command.cpp shot_command.cpp)
+                        reference_cache.cpp render_command.cpp shot_command.cpp spec_fields.cpp)
 # Where a dataset spec's default graph (the accumulation graph) is found.
 target_compile_definitions(dofgraph PRIVATE DOFGRAPH_GRAPH_DIR="${CMAKE_SOURCE_DIR}/graphs")
 target_compile_options(dofgraph PRIVATE ${DOFGRAPH_WARNINGS})

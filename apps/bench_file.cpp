@@ -5,34 +5,24 @@
 
 #include "base/error.h"
 #include "base/text.h"
-#include "scene/scene.h"
+#include "spec_fields.h"
 
 namespace dof {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<std::string> stringList(const nlohmann::json& j, const Where& at) {
-  std::vector<std::string> out;
-  if (j.is_null()) return out;
-  if (!j.is_array()) fail(at, "expected an array of strings");
-  for (const auto& s : j) {
-    if (!s.is_string()) fail(at, "expected a string, got " + s.dump());
-    out.push_back(s.get<std::string>());
-  }
-  return out;
-}
-
-std::string resolve(const std::string& file, const std::string& relative) {
-  if (isBuiltinSceneSpec(relative) || fs::path(relative).is_absolute()) return relative;
-  return (fs::path(file).parent_path() / relative).lexically_normal().string();
+// An entry's "set": none where it has none (or null).
+std::vector<std::string> setOf(const nlohmann::json& entry, const Where& at) {
+  const nlohmann::json set = entry.value("set", nlohmann::json());
+  return set.is_null() ? std::vector<std::string>{} : stringList(set, at);
 }
 
 BenchConfig parseConfig(const nlohmann::json& j, const std::string& path, const Where& at) {
   if (!j.is_object()) fail(at, "expected an object with graph, method, label and set");
   for (const char* key : {"graph", "method", "label"})
     if (!j.contains(key) || !j[key].is_string()) fail(at.withField(key), "missing or not a string");
-  BenchConfig c{j["method"], j["label"], resolve(path, j["graph"]),
-                stringList(j.value("set", nlohmann::json()), at.withField("set"))};
+  BenchConfig c{j["method"], j["label"], resolveAgainst(path, j["graph"]),
+                setOf(j, at.withField("set"))};
   if (j.contains("repeats")) {
     if (!j["repeats"].is_number_integer() || j["repeats"].get<int>() < 1)
       fail(at.withField("repeats"), "expected a whole number of at least 1");
@@ -53,13 +43,7 @@ BenchFile parseBenchFile(const std::string& path) {
   b.path = path;
   b.name = j.value("name", fs::path(path).stem().string());
   b.description = j.value("description", "");
-  if (j.contains("size")) {
-    const auto& s = j["size"];
-    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer() ||
-        s[0].get<int>() < 1 || s[1].get<int>() < 1)
-      fail(where.withField("size"), "expected [width, height]");
-    b.size = {s[0].get<int>(), s[1].get<int>()};
-  }
+  if (j.contains("size")) b.size = sizeField(j["size"], where.withField("size"));
   b.repeats = j.value("repeats", 3);
   if (b.repeats < 1) fail(where.withField("repeats"), "must be at least 1");
   if (!j.contains("reference")) fail(where.withField("reference"), "missing");
@@ -73,8 +57,8 @@ BenchFile parseBenchFile(const std::string& path) {
       fail(at, "expected {\"scene\": …}");
     if (s.contains("sweep") && !s["sweep"].is_string())
       fail(at.withField("sweep"), "expected the sweep's name");
-    b.scenes.push_back({s.value("name", s["scene"].get<std::string>()), resolve(path, s["scene"]),
-                        stringList(s.value("set", nlohmann::json()), at.withField("set")),
+    b.scenes.push_back({s.value("name", s["scene"].get<std::string>()),
+                        resolveAgainst(path, s["scene"]), setOf(s, at.withField("set")),
                         s.value("sweep", "")});
   }
   if (!j.contains("configs") || !j["configs"].is_array() || j["configs"].empty())

@@ -10,33 +10,18 @@
 #include "base/error.h"
 #include "base/text.h"
 #include "graph/aovs.h"
-#include "scene/scene.h"
+#include "spec_fields.h"
 
 namespace dof {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string resolve(const std::string& file, const std::string& relative) {
-  if (isBuiltinSceneSpec(relative) || fs::path(relative).is_absolute()) return relative;
-  return (fs::path(file).parent_path() / relative).lexically_normal().string();
-}
-
 void onlyKnownKeys(const json& j, const std::vector<std::string>& known, const Where& at) {
   for (const auto& [key, value] : j.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
       fail(at.withField(at.field.empty() ? key : at.field + "." + key),
            "unknown field" + suggestion(key, known) + "; known: " + join(known, ", "));
-}
-
-std::vector<std::string> strings(const json& j, const Where& at) {
-  std::vector<std::string> out;
-  if (!j.is_array()) fail(at, "expected an array of strings");
-  for (const auto& s : j) {
-    if (!s.is_string()) fail(at, "expected a string, got " + s.dump());
-    out.push_back(s.get<std::string>());
-  }
-  return out;
 }
 
 // Finite numbers, at least one, each > 0 (blades: whole, 0 or 3 to 16).
@@ -177,20 +162,14 @@ DatasetSpec parseDatasetSpec(const std::string& path, const std::string& default
   DatasetSpec spec;
   spec.path = path;
   spec.name = j.value("name", fs::path(path).stem().string());
-  if (j.contains("size")) {
-    const auto& s = j["size"];
-    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer() ||
-        s[0].get<int>() < 1 || s[1].get<int>() < 1)
-      fail(where.withField("size"), "expected [width, height]");
-    spec.size = {s[0].get<int>(), s[1].get<int>()};
-  }
+  if (j.contains("size")) spec.size = sizeField(j["size"], where.withField("size"));
   if (j.contains("graph") && !j["graph"].is_string())
     fail(where.withField("graph"), "expected a graph file");
-  spec.graph = j.contains("graph") ? resolve(path, j["graph"]) : defaultGraph;
-  if (j.contains("set")) spec.overrides = strings(j["set"], where.withField("set"));
+  spec.graph = j.contains("graph") ? resolveAgainst(path, j["graph"]) : defaultGraph;
+  if (j.contains("set")) spec.overrides = stringList(j["set"], where.withField("set"));
   spec.aovs = aovNames();
   if (j.contains("aovs")) {
-    const auto names = strings(j["aovs"], where.withField("aovs"));
+    const auto names = stringList(j["aovs"], where.withField("aovs"));
     spec.aovs = names.empty() ? names : parseAovList(join(names, ","), path + ": field 'aovs'");
   }
   if (!j.contains("scenes") || !j["scenes"].is_array() || j["scenes"].empty())
@@ -204,7 +183,7 @@ DatasetSpec parseDatasetSpec(const std::string& path, const std::string& default
     for (const char* key : {"name", "scene"})
       if (!s.contains(key) || !s[key].is_string())
         fail(at.withField(at.field + "." + key), "missing or not a string");
-    DatasetScene scene{s["name"], resolve(path, s["scene"]), 0, {}};
+    DatasetScene scene{s["name"], resolveAgainst(path, s["scene"]), 0, {}};
     if (!std::regex_match(scene.name, safe))
       fail(at.withField(at.field + ".name"), "'" + scene.name +
                                                  "': letters, digits, '_' and '-' only (it "
@@ -218,7 +197,7 @@ DatasetSpec parseDatasetSpec(const std::string& path, const std::string& default
       scene.cameraIndex = s["camera_index"];
     }
     if (s.contains("set")) {
-      scene.overrides = strings(s["set"], at.withField(at.field + ".set"));
+      scene.overrides = stringList(s["set"], at.withField(at.field + ".set"));
       for (const auto& o : scene.overrides)
         if (o.rfind("camera.", 0) != 0)
           fail(at.withField(at.field + ".set"), "'" + o +
