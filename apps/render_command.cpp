@@ -94,11 +94,11 @@ int runRender(const RenderRequest& request, const RenderOptions& options) {
       throw InputError("--shot: --aov, --lens-json and --timings are a single frame's");
     return runShot(request, {options.shot, options.out, options.frames, options.device});
   }
-  // Every output named and checked before anything renders: nothing half-written.
+  // Every output named and checked before anything renders (the AOVs' are .exr by their
+  // making): nothing half-written.
   checkOutputPath(options.out);
   const std::vector<std::string> aovs =
       options.aovs.empty() ? std::vector<std::string>{} : parseAovList(options.aovs, "--aov");
-  for (const auto& name : aovs) checkOutputPath(aovPath(options.out, name));
   if (!options.lensJson.empty() && std::filesystem::path(options.lensJson).extension() != ".json")
     throw InputError("--lens-json " + options.lensJson + ": the file must end in .json");
   auto context = createHeadlessContext(options.verbose, options.device);

@@ -114,10 +114,7 @@ int runShot(const RenderRequest& request, const ShotOptions& options) {
                                                    : parseFrameRange(options.frames, shot.frames);
   const bool video = isVideo(options.out);
   const std::string ffmpeg = video ? findFfmpeg() : "";
-  if (video)
-    checkOutputPath(fs::path(options.out).replace_extension(".png").string());
-  else
-    checkPattern(options.out);
+  if (!video) checkPattern(options.out);
   auto context = createHeadlessContext(false, options.device);
   Renderer renderer(request, *context);
   // Every frame's camera resolved before the first is drawn: a bad one writes nothing.

@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "gl/context.h"
 #include "graph/aovs.h"
 #include "graph/renderer.h"
@@ -126,10 +127,8 @@ class PyRenderer {
   py::dict render(const py::dict& set, const std::vector<std::string>& aov) {
     std::vector<std::string> camera, others;
     for (const auto& a : assignments(set)) (isCameraField(a) ? camera : others).push_back(a);
-    std::string list;
-    for (const auto& name : aov) list += (list.empty() ? "" : ",") + name;
     const std::vector<std::string> names =
-        aov.empty() ? std::vector<std::string>{} : parseAovList(list, "aov");
+        aov.empty() ? std::vector<std::string>{} : parseAovList(join(aov, ","), "aov");
     if (others != passSet_) compile(others);
     std::vector<ImageF> images;
     std::map<std::string, ImageF> buffers;
@@ -286,7 +285,6 @@ PYBIND11_MODULE(_dofgraph, m) {
         const dof::ImageF image = array.ndim() == 3 && array.shape(2) == 1
                                       ? dof::python::fromScalarArray(array)
                                       : dof::python::toImage(array);
-        dof::checkOutputPath(path);
         dof::writeImage(path, image);
       },
       py::arg("path"), py::arg("image"),

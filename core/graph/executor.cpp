@@ -203,17 +203,13 @@ namespace {
 Resource resolved(const Resource& texture) {
   Resource one = createTextureResource(texture.format, texture.width, texture.height);
   const bool depth = texture.format == Format::Depth32F;
-  GLuint from = 0, to = 0;
-  glCreateFramebuffers(1, &from);
-  glCreateFramebuffers(1, &to);
+  const GlFramebuffer from = createFramebuffer(), to = createFramebuffer();
   const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
-  glNamedFramebufferTexture(from, attachment, texture.texture.id(), 0);
-  glNamedFramebufferTexture(to, attachment, one.texture.id(), 0);
-  glBlitNamedFramebuffer(from, to, 0, 0, texture.width, texture.height, 0, 0, texture.width,
-                         texture.height, depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
-                         GL_NEAREST);
-  glDeleteFramebuffers(1, &from);
-  glDeleteFramebuffers(1, &to);
+  glNamedFramebufferTexture(from.id(), attachment, texture.texture.id(), 0);
+  glNamedFramebufferTexture(to.id(), attachment, one.texture.id(), 0);
+  glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, texture.width, texture.height, 0, 0,
+                         texture.width, texture.height,
+                         depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT, GL_NEAREST);
   return one;
 }
 
