@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "bench_file.h"
@@ -13,6 +15,7 @@
 #include "graph/renderer.h"
 #include "image/metrics.h"
 #include "reference_cache.h"
+#include "scene/shot.h"
 
 namespace dof {
 namespace {
@@ -55,14 +58,13 @@ double median(std::vector<double> v) {
                         : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
-                    const ImageF& reference, const GlContext& gl) {
-  RenderRequest request = requestFor(b, s, c);
-  Renderer renderer(request, gl);
-  renderer.render(false);  // warm-up: shaders compile, resources allocate
+// Frame times, per-pass times and the largest CoC reported, over every frame timed.
+struct Timings {
   std::vector<double> frames;
   std::map<std::string, std::vector<double>> passes;
-  for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) {
+  double largestCoc = -1;
+
+  void timeFrame(Renderer& renderer) {
     glFinish();
     const auto start = std::chrono::steady_clock::now();
     renderer.render(true);
@@ -71,25 +73,83 @@ BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& 
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
     for (const auto& t : renderer.executor().timings()) passes[t.name()].push_back(t.milliseconds);
+    // In output pixels: a pass at scale 2 reports its CoC in supersampled ones.
+    const CompiledGraph& graph = renderer.graph();
+    for (const auto& report : renderer.executor().reports()) {
+      const int pass = graph.findPass(report.pass);
+      if (report.key != "max_coc_px" || pass < 0) continue;
+      const double scale = double(graph.passes[pass].size.x) / graph.size.x;
+      largestCoc = std::max(largestCoc, report.value / scale);
+    }
   }
+};
+
+BenchResult resultOf(const BenchScene& s, const BenchConfig& c, const Timings& t,
+                     Renderer& renderer) {
   BenchResult r;
   r.scene = s.name;
   r.method = c.method;
   r.label = c.label;
-  r.medianMs = median(frames);
-  r.minMs = *std::min_element(frames.begin(), frames.end());
-  r.maxMs = *std::max_element(frames.begin(), frames.end());
-  for (auto& [pass, ms] : passes) r.passMs[pass] = median(ms);
+  r.medianMs = median(t.frames);
+  r.minMs = *std::min_element(t.frames.begin(), t.frames.end());
+  r.maxMs = *std::max_element(t.frames.begin(), t.frames.end());
+  for (auto& [pass, ms] : t.passes) r.passMs[pass] = median(ms);
   r.memoryBytes = renderer.executor().memory().allocatedBytes;
+  r.largestCoc = t.largestCoc;
+  return r;
+}
+
+BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
+                    const ImageF& reference, const GlContext& gl) {
+  Renderer renderer(requestFor(b, s, c), gl);
+  renderer.render(false);  // warm-up: shaders compile, resources allocate
+  Timings timings;
+  for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) timings.timeFrame(renderer);
+  BenchResult r = resultOf(s, c, timings, renderer);
   r.metrics = compareImages(renderer.output(), reference);
-  // In output pixels: a pass at scale 2 reports its CoC in supersampled ones.
-  const CompiledGraph& graph = renderer.graph();
-  for (const auto& report : renderer.executor().reports()) {
-    const int pass = graph.findPass(report.pass);
-    if (report.key != "max_coc_px" || pass < 0) continue;
-    const double scale = double(graph.passes[pass].size.x) / graph.size.x;
-    r.largestCoc = std::max(r.largestCoc, report.value / scale);
+  return r;
+}
+
+// Over a shot's frames: the PSNR of the mean squared error, SSIM and mean error averaged, the
+// largest error; and the worst frame's PSNR.
+ImageMetrics sequenceMetrics(const std::vector<ImageF>& frames,
+                             const std::vector<ImageF>& reference, double& worstPsnr) {
+  ImageMetrics sum;
+  double mse = 0;
+  worstPsnr = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const ImageMetrics m = compareImages(frames[k], reference[k]);
+    mse += std::pow(10.0, -m.psnr / 10.0) / double(frames.size());
+    sum.ssim += m.ssim / double(frames.size());
+    sum.mae += m.mae / double(frames.size());
+    sum.maxError = std::max(sum.maxError, m.maxError);
+    worstPsnr = std::min(worstPsnr, m.psnr);
   }
+  sum.psnr = mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
+  return sum;
+}
+
+// Each frame once, timed, after a warm-up on the first: as a shot renders, the pool sized from
+// the frame before.
+BenchResult measureShot(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
+                        const Shot& shot, const std::vector<ImageF>& reference,
+                        const GlContext& gl) {
+  Renderer renderer(requestFor(b, s, c), gl);
+  const std::vector<Camera> cameras =
+      shotCameras(shot, renderer.graph().file.camera, renderer.scene(), b.size, shot.frames - 1);
+  renderer.setCamera(cameras[0]);
+  renderer.render(false);
+  Timings timings;
+  std::vector<ImageF> frames;
+  for (const Camera& camera : cameras) {
+    renderer.setCamera(camera);
+    timings.timeFrame(renderer);
+    frames.push_back(renderer.output());
+  }
+  BenchResult r = resultOf(s, c, timings, renderer);
+  r.frames = shot.frames;
+  r.metrics = sequenceMetrics(frames, reference, r.worstPsnr);
+  r.temporalPsnr = temporalPsnr(frames, reference);
   return r;
 }
 
@@ -103,21 +163,40 @@ int runBench(const BenchOptions& options) {
   Progress progress(int(b.scenes.size() * (b.configs.size() + 1)));
   std::vector<BenchResult> results;
   std::map<std::string, ImageMetrics> referenceNoise;
+  std::map<std::string, double> referenceTemporal;
   for (const auto& scene : b.scenes) {
     RenderRequest refRequest = requestFor(b, scene, b.reference);
     refRequest.overrides.push_back("accumulation.progress=false");
-    const ImageF reference = cachedRender(refRequest, cacheDir, *gl);
-    refRequest.overrides.push_back("accumulation.seed=1");
-    referenceNoise[scene.name] = compareImages(reference, cachedRender(refRequest, cacheDir, *gl));
-    std::cout << scene.name << ": reference noise (seed 0 against seed 1): "
-              << formatMetrics(referenceNoise[scene.name]) << "\n";
+    RenderRequest otherSeed = refRequest;
+    otherSeed.overrides.push_back("accumulation.seed=1");
+    if (scene.shot.empty()) {
+      const ImageF reference = cachedRender(refRequest, cacheDir, *gl);
+      referenceNoise[scene.name] = compareImages(reference, cachedRender(otherSeed, cacheDir, *gl));
+      std::cout << scene.name << ": reference noise (seed 0 against seed 1): "
+                << formatMetrics(referenceNoise[scene.name]) << "\n";
+      progress.step(scene.name + ": reference");
+      for (const auto& config : b.configs) {
+        results.push_back(measure(b, scene, config, reference, *gl));
+        progress.step(scene.name + ": " + config.method + " " + config.label);
+      }
+      continue;
+    }
+    const Shot shot = parseShotFile(scene.shot);
+    const auto reference = cachedShotRender(refRequest, shot, cacheDir, *gl);
+    const auto seed1 = cachedShotRender(otherSeed, shot, cacheDir, *gl);
+    double worst = 0;
+    referenceNoise[scene.name] = sequenceMetrics(reference, seed1, worst);
+    referenceTemporal[scene.name] = temporalPsnr(seed1, reference);
+    std::cout << scene.name << ": reference noise (seed 0 against seed 1, " << shot.frames
+              << " frames): " << formatMetrics(referenceNoise[scene.name])
+              << " temporal=" << referenceTemporal[scene.name] << "\n";
     progress.step(scene.name + ": reference");
     for (const auto& config : b.configs) {
-      results.push_back(measure(b, scene, config, reference, *gl));
+      results.push_back(measureShot(b, scene, config, shot, reference, *gl));
       progress.step(scene.name + ": " + config.method + " " + config.label);
     }
   }
-  writeBenchOutputs(b, results, referenceNoise, outDir, gl->info(),
+  writeBenchOutputs(b, results, {referenceNoise, referenceTemporal}, outDir, gl->info(),
                     "dofgraph bench " + options.benchFile);
   std::cout << "wrote " << outDir << "/results.md, results.csv, plot_*.png and sweep_*.png\n";
   return 0;

@@ -5,6 +5,7 @@
 
 #include "base/error.h"
 #include "base/text.h"
+#include "scene/shot.h"
 #include "spec_fields.h"
 
 namespace dof {
@@ -20,12 +21,12 @@ std::vector<std::string> setOf(const nlohmann::json& entry, const Where& at) {
 BenchConfig parseConfig(const nlohmann::json& j, const std::string& path, const Where& at) {
   if (!j.is_object()) fail(at, "expected an object with graph, method, label and set");
   for (const char* key : {"graph", "method", "label"})
-    if (!j.contains(key) || !j[key].is_string()) fail(at.withField(key), "missing or not a string");
+    if (!j.contains(key) || !j[key].is_string()) fail(at.within(key), "missing or not a string");
   BenchConfig c{j["method"], j["label"], resolveAgainst(path, j["graph"]),
-                setOf(j, at.withField("set"))};
+                setOf(j, at.within("set"))};
   if (j.contains("repeats")) {
     if (!j["repeats"].is_number_integer() || j["repeats"].get<int>() < 1)
-      fail(at.withField("repeats"), "expected a whole number of at least 1");
+      fail(at.within("repeats"), "expected a whole number of at least 1");
     c.repeats = j["repeats"].get<int>();
     c.label += " (" + std::to_string(c.repeats) + (c.repeats == 1 ? " frame)" : " frames)");
   }
@@ -56,10 +57,17 @@ BenchFile parseBenchFile(const std::string& path) {
     if (!s.is_object() || !s.contains("scene") || !s["scene"].is_string())
       fail(at, "expected {\"scene\": …}");
     if (s.contains("sweep") && !s["sweep"].is_string())
-      fail(at.withField("sweep"), "expected the sweep's name");
-    b.scenes.push_back({s.value("name", s["scene"].get<std::string>()),
-                        resolveAgainst(path, s["scene"]), setOf(s, at.withField("set")),
-                        s.value("sweep", "")});
+      fail(at.within("sweep"), "expected the sweep's name");
+    if (s.contains("shot") && !s["shot"].is_string())
+      fail(at.within("shot"), "expected a shot file's path");
+    BenchScene scene{s.value("name", s["scene"].get<std::string>()),
+                     resolveAgainst(path, s["scene"]), setOf(s, at.within("set")),
+                     s.value("sweep", ""),
+                     s.contains("shot") ? resolveAgainst(path, s["shot"]) : ""};
+    // Read now, so a bad shot stops the bench before its first render.
+    if (!scene.shot.empty() && parseShotFile(scene.shot).frames < 2)
+      fail(at.within("shot"), scene.shot + " has one frame: a temporal figure needs two");
+    b.scenes.push_back(scene);
   }
   if (!j.contains("configs") || !j["configs"].is_array() || j["configs"].empty())
     fail(where.withField("configs"), "missing or empty");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -37,6 +38,14 @@ std::string fileSafe(std::string name) {
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
   return name;
+}
+
+// A point on the curve named `name`, which is made where there is none yet.
+void addPoint(std::vector<PlotCurve>& curves, const std::string& name, const PlotPoint& p) {
+  auto it = std::find_if(curves.begin(), curves.end(),
+                         [&](const PlotCurve& c) { return c.name == name; });
+  if (it == curves.end()) it = curves.insert(curves.end(), {name, {}});
+  it->points.push_back(p);
 }
 
 // Each scene's largest CoC, the same for every configuration that reports one; −1 where none
@@ -79,11 +88,7 @@ void writeSweepPlots(const BenchFile& b, const std::vector<BenchResult>& results
     auto& curves = sweeps[scene.sweep];
     for (const auto& r : results) {
       if (r.scene != scene.name) continue;
-      const std::string name = r.method + " " + r.label;
-      auto it = std::find_if(curves.begin(), curves.end(),
-                             [&](const PlotCurve& c) { return c.name == name; });
-      if (it == curves.end()) it = curves.insert(curves.end(), {name, {}});
-      it->points.push_back({coc, r.medianMs, ""});
+      addPoint(curves, r.method + " " + r.label, {coc, r.medianMs, ""});
     }
   }
   for (const auto& [sweep, curves] : sweeps) {
@@ -95,64 +100,97 @@ void writeSweepPlots(const BenchFile& b, const std::vector<BenchResult>& results
   }
 }
 
+// The shot's columns of results.csv: empty for a still.
+std::string shotColumns(const BenchResult& r, const ReferenceFloors& floors) {
+  if (r.frames == 0) return ",,,";
+  std::ostringstream s;
+  s << r.frames << "," << r.worstPsnr << "," << r.temporalPsnr << ","
+    << floors.temporal.at(r.scene);
+  return s.str();
+}
+
+std::string shotSentence(const BenchScene& scene, const std::vector<BenchResult>& results,
+                         const ReferenceFloors& floors) {
+  const auto r = std::find_if(results.begin(), results.end(),
+                              [&](const BenchResult& x) { return x.scene == scene.name; });
+  std::ostringstream s;
+  s << "\n\nA shot, `" << fs::path(scene.shot).filename().string()
+    << "`: " << (r == results.end() ? 0 : r->frames)
+    << " frames, each against its own reference. PSNR is over every frame (of the mean squared "
+       "error), \"worst frame\" the lowest frame's; \"temporal\" is the PSNR of the frames' "
+       "changes (each frame less the one before) against the reference's changes: what "
+       "shimmers, crawls or jumps where the reference moves smoothly. The reference's own "
+       "temporal figure (seed 1's changes against seed 0's), the floor of what it can tell: "
+    << std::fixed << std::setprecision(2) << floors.temporal.at(scene.name) << " dB.";
+  return s.str();
+}
+
 }  // namespace
 
 void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& results,
-                       const std::map<std::string, ImageMetrics>& referenceNoise,
-                       const std::string& dir, const GlInfo& gl, const std::string& command) {
+                       const ReferenceFloors& floors, const std::string& dir, const GlInfo& gl,
+                       const std::string& command) {
   fs::create_directories(dir);
   const LargestCocs largestCocs = largestCocsOf(results);
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
-         "ms,reference_seed_psnr_db,largest_coc_px\n";
+         "ms,reference_seed_psnr_db,largest_coc_px,frames,worst_frame_psnr_db,temporal_psnr_db,"
+         "reference_temporal_psnr_db\n";
   for (const auto& r : results)
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
         << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
-        << referenceNoise.at(r.scene).psnr << "," << csvLargestCoc(largestCocs.at(r.scene)) << "\n";
+        << floors.noise.at(r.scene).psnr << "," << csvLargestCoc(largestCocs.at(r.scene)) << ","
+        << shotColumns(r, floors) << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
      << b.description << (b.description.empty() ? "" : "\n\n") << "Measured on `" << gl.renderer
      << "` (" << gl.version << "), " << cpuModel() << ", " << b.size.x << "x" << b.size.y
      << ", median of " << b.repeats
-     << " frames after a warm-up. PSNR and SSIM are on sRGB-encoded values against the "
-        "accumulation-buffer reference (`"
+     << " frames after a warm-up (of a shot's frames, each timed once). PSNR and SSIM are on "
+        "sRGB-encoded values against the accumulation-buffer reference (`"
      << fs::path(b.reference.graph).filename().string() << "` with "
      << join(b.reference.overrides, " ")
      << "). The reference's own noise is that reference against the same one with another seed "
         "of its sample set (`accumulation.seed=1`): a method scoring near it is as close as the "
         "reference can tell.\n\nReproduce: `"
      << command << "`\n\n";
-  std::map<std::string, std::vector<PlotCurve>> plots;
   for (const auto& scene : b.scenes) {
+    const bool shot = !scene.shot.empty();
     md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
+       << (shot ? shotSentence(scene, results, floors) : "")
        << "\n\nReference noise (seed 0 against seed 1): "
-       << formatMetrics(referenceNoise.at(scene.name)) << "."
+       << formatMetrics(floors.noise.at(scene.name)) << "."
        << largestCocSentence(largestCocs.at(scene.name))
        << "\n\n| method | configuration | median ms | min–max ms | memory MiB | PSNR dB | SSIM "
           "| "
-          "per pass (median ms) |\n"
-       << "|---|---|---:|---:|---:|---:|---:|---|\n";
-    std::vector<PlotCurve> curves;
+       << (shot ? "worst frame dB | temporal dB | " : "") << "per pass (median ms) |\n"
+       << "|---|---|---:|---:|---:|---:|---:|" << (shot ? "---:|---:|" : "") << "---|\n";
+    std::vector<PlotCurve> curves, temporal;
     for (const auto& r : results) {
       if (r.scene != scene.name) continue;
       md << "| " << r.method << " | " << r.label << " | " << std::fixed << std::setprecision(1)
          << r.medianMs << " | " << r.minMs << "–" << r.maxMs << " | " << std::setprecision(2)
          << r.memoryBytes / 1048576.0 << " | " << r.metrics.psnr << " | " << std::setprecision(4)
-         << r.metrics.ssim << " | " << passList(r) << " |\n";
-      auto it = std::find_if(curves.begin(), curves.end(),
-                             [&](const PlotCurve& c) { return c.name == r.method; });
-      if (it == curves.end()) {
-        curves.push_back({r.method, {}});
-        it = curves.end() - 1;
-      }
-      it->points.push_back({r.medianMs, r.metrics.psnr, r.label});
+         << r.metrics.ssim << " | ";
+      if (shot) md << std::setprecision(2) << r.worstPsnr << " | " << r.temporalPsnr << " | ";
+      md << passList(r) << " |\n";
+      addPoint(curves, r.method, {r.medianMs, r.metrics.psnr, r.label});
+      if (shot && std::isfinite(r.temporalPsnr))
+        addPoint(temporal, r.method, {r.medianMs, r.temporalPsnr, r.label});
     }
+    const std::string title = b.name + " / " + scene.name + " (" + gl.renderer + ")";
     const std::string plot = "plot_" + fileSafe(scene.name) + ".png";
-    writeImage(dir + "/" + plot, plotCurves(b.name + " / " + scene.name + " (" + gl.renderer + ")",
-                                            "median frame time, ms (log)", "PSNR dB", curves));
+    writeImage(dir + "/" + plot, plotCurves(title, "median frame time, ms (log)",
+                                            shot ? "PSNR dB (all frames)" : "PSNR dB", curves));
     md << "\n![time against PSNR](" << plot << ")\n\n";
+    if (!shot) continue;
+    const std::string temporalPlot = "temporal_" + fileSafe(scene.name) + ".png";
+    writeImage(dir + "/" + temporalPlot,
+               plotCurves(title + ", temporal", "median frame time, ms (log)",
+                          "PSNR of the frames' changes, dB", temporal));
+    md << "![time against the temporal figure](" << temporalPlot << ")\n\n";
   }
   writeSweepPlots(b, results, largestCocs, dir, gl, md);
 }

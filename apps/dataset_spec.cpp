@@ -20,7 +20,7 @@ using nlohmann::json;
 void onlyKnownKeys(const json& j, const std::vector<std::string>& known, const Where& at) {
   for (const auto& [key, value] : j.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
-      fail(at.withField(at.field.empty() ? key : at.field + "." + key),
+      fail(at.within(key),
            "unknown field" + suggestion(key, known) + "; known: " + join(known, ", "));
 }
 
@@ -77,12 +77,11 @@ Sweep parseSweep(const json& j, const Where& at) {
   known.insert(known.begin() + 1, "disparity");
   onlyKnownKeys(j, known, at);
   if (j.contains("focus_distance_m") && j.contains("disparity"))
-    fail(at.withField(at.field + ".disparity"), "give focus_distance_m or disparity, not both");
+    fail(at.within("disparity"), "give focus_distance_m or disparity, not both");
   s.disparity = j.contains("disparity");
   for (size_t f = 0; f < sweptFields().size(); ++f) {
     const std::string key = f == 0 && s.disparity ? "disparity" : sweptFields()[f];
-    if (j.contains(key))
-      s.fields[f] = numbers(j[key], sweptFields()[f], at.withField(at.field + "." + key));
+    if (j.contains(key)) s.fields[f] = numbers(j[key], sweptFields()[f], at.within(key));
   }
   return s;
 }
@@ -181,28 +180,26 @@ DatasetSpec parseDatasetSpec(const std::string& path, const std::string& default
     if (!s.is_object()) fail(at, "expected an object with name and scene");
     onlyKnownKeys(s, {"name", "scene", "camera_index", "set"}, at);
     for (const char* key : {"name", "scene"})
-      if (!s.contains(key) || !s[key].is_string())
-        fail(at.withField(at.field + "." + key), "missing or not a string");
+      if (!s.contains(key) || !s[key].is_string()) fail(at.within(key), "missing or not a string");
     DatasetScene scene{s["name"], resolveAgainst(path, s["scene"]), 0, {}};
     if (!std::regex_match(scene.name, safe))
-      fail(at.withField(at.field + ".name"), "'" + scene.name +
-                                                 "': letters, digits, '_' and '-' only (it "
-                                                 "names folders)");
+      fail(at.within("name"), "'" + scene.name +
+                                  "': letters, digits, '_' and '-' only (it "
+                                  "names folders)");
     for (const auto& other : spec.scenes)
-      if (other.name == scene.name)
-        fail(at.withField(at.field + ".name"), "'" + scene.name + "' named twice");
+      if (other.name == scene.name) fail(at.within("name"), "'" + scene.name + "' named twice");
     if (s.contains("camera_index")) {
       if (!s["camera_index"].is_number_integer() || s["camera_index"].get<int>() < 0)
-        fail(at.withField(at.field + ".camera_index"), "expected a whole number >= 0");
+        fail(at.within("camera_index"), "expected a whole number >= 0");
       scene.cameraIndex = s["camera_index"];
     }
     if (s.contains("set")) {
-      scene.overrides = stringList(s["set"], at.withField(at.field + ".set"));
+      scene.overrides = stringList(s["set"], at.within("set"));
       for (const auto& o : scene.overrides)
         if (o.rfind("camera.", 0) != 0)
-          fail(at.withField(at.field + ".set"), "'" + o +
-                                                    "': a scene places its camera only "
-                                                    "(camera.FIELD=VALUE)");
+          fail(at.within("set"), "'" + o +
+                                     "': a scene places its camera only "
+                                     "(camera.FIELD=VALUE)");
     }
     spec.scenes.push_back(scene);
   }

@@ -91,4 +91,29 @@ ImageF cachedRender(const RenderRequest& request, const std::string& cacheDir,
   return image;
 }
 
+std::vector<ImageF> cachedShotRender(const RenderRequest& request, const Shot& shot,
+                                     const std::string& cacheDir, const GlContext& gl) {
+  const std::string key =
+      cacheDir + "/" + hashOf(referenceKey(request) + "\n" + readTextFile(shot.path));
+  auto frameFile = [&](int frame) { return key + "-" + std::to_string(frame) + ".exr"; };
+  std::vector<ImageF> frames;
+  if (shadersUnchanged(key + ".shaders")) {
+    for (int f = 0; f < shot.frames && fs::is_regular_file(frameFile(f)); ++f)
+      frames.push_back(readImage(frameFile(f)));
+    if (int(frames.size()) == shot.frames) return frames;
+  }
+  frames.clear();
+  Renderer renderer(request, gl);
+  const std::vector<Camera> cameras = shotCameras(shot, renderer.graph().file.camera,
+                                                  renderer.scene(), request.size, shot.frames - 1);
+  for (int f = 0; f < shot.frames; ++f) {
+    renderer.setCamera(cameras[size_t(f)]);
+    renderer.render(false);
+    frames.push_back(renderer.output());
+    writeImage(frameFile(f), frames.back());
+  }
+  std::ofstream(key + ".shaders") << shaderList(renderer.shaders().filesRead());
+  return frames;
+}
+
 }  // namespace dof

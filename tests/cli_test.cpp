@@ -41,6 +41,21 @@ class Cli : public ScratchTest {
   }
 };
 
+// A results.csv line's fields, quoted ones unquoted (a label, the pass list).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      fields.emplace_back();
+    else
+      fields.back() += c;
+  }
+  return fields;
+}
+
 TEST_F(Cli, RendersAPng) {
   const std::string out = dir_ + "/sub/cubes.png";
   const CommandResult r = dofgraph("render " + graphFile("pinhole.json") +
@@ -464,13 +479,19 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_TRUE(fs::is_regular_file(dir_ + "/heat.png"));
   EXPECT_EQ(dofgraph("compare " + a + " " + dir_ + "/none.pfm").code, 2);
 
-  // A tiny bench: its reference is cached, and a configuration equal to it measures inf dB.
+  // A tiny bench: its reference is cached, and a configuration equal to it measures inf dB. Its
+  // third scene is a shot of three frames: the camera moved sideways.
+  write("sideways.json", R"({"fps": 2, "frames": 3, "interpolation": "linear",
+      "keys": [{"t": 0, "position": [0, 0.3, 6], "target": [0, -0.45, -4]},
+               {"t": 1, "position": [0.05, 0.3, 6], "target": [0.05, -0.45, -4]}]})");
   const std::string bench = write("tiny.json", R"({"name": "tiny", "size": [32, 32], "repeats": 1,
     "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
                                                    graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]},
     "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]},
-               {"name": "sharp", "scene": "builtin:cubes", "set": ["camera.f_number=16"]}],
+               {"name": "sharp", "scene": "builtin:cubes", "set": ["camera.f_number=16"]},
+               {"name": "moving", "scene": "builtin:cubes", "shot": "sideways.json",
+                "set": ["camera.f_number=0.25"]}],
     "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
                                                    graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
@@ -482,14 +503,14 @@ TEST_F(Cli, CompareAndBench) {
   for (const char* f : {"results.md", "results.csv", "plot_cubes.png"})
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
   // Each scene's reference and the same with another seed, which measures the reference's own
-  // noise, each with the list of the shaders it read.
+  // noise, each with the list of the shaders it read; the shot's a frame at a time.
   int images = 0, lists = 0;
   for (const auto& f : fs::directory_iterator(cache)) {
     images += f.path().extension() == ".exr";
     lists += f.path().extension() == ".shaders";
   }
-  EXPECT_EQ(images, 4);
-  EXPECT_EQ(lists, 4);
+  EXPECT_EQ(images, 4 + 2 * 3);
+  EXPECT_EQ(lists, 6);
   const size_t noise = run.output.find("cubes: reference noise (seed 0 against seed 1): psnr=");
   ASSERT_NE(noise, std::string::npos) << run.output;
   const double noisePsnr = std::stod(run.output.substr(run.output.find("psnr=", noise) + 5));
@@ -504,19 +525,44 @@ TEST_F(Cli, CompareAndBench) {
             0u);
   EXPECT_EQ(ppll.rfind("cubes,ppll,\"K=2\",", 0), 0u) << ppll;
   EXPECT_NE(acc.find(",inf,1,0,0,"), std::string::npos) << acc;
-  EXPECT_EQ(header.substr(header.rfind(',', header.rfind(',') - 1) + 1),
-            "reference_seed_psnr_db,largest_coc_px");
-  const std::string accNoise = acc.substr(0, acc.rfind(','));
-  EXPECT_NEAR(std::stod(accNoise.substr(accNoise.rfind(',') + 1)), noisePsnr, 0.01 * noisePsnr);
-  // The scene's largest CoC, as ppll_sort reported it, on every line of the scene.
-  const double largest = std::stod(ppll.substr(ppll.rfind(',') + 1));
+  const std::vector<std::string> columns = csvFields(header);
+  ASSERT_EQ(columns.size(), 18u) << header;
+  EXPECT_EQ(join({columns.begin() + 12, columns.end()}, ","),
+            "reference_seed_psnr_db,largest_coc_px,frames,worst_frame_psnr_db,temporal_psnr_db,"
+            "reference_temporal_psnr_db");
+  const std::vector<std::string> ppllFields = csvFields(ppll), accFields = csvFields(acc);
+  EXPECT_NEAR(std::stod(accFields[12]), noisePsnr, 0.01 * noisePsnr);
+  // The scene's largest CoC, as ppll_sort reported it, on every line of the scene; a still has
+  // no shot's columns.
+  const double largest = std::stod(ppllFields[13]);
   EXPECT_GT(largest, 1.0);
-  EXPECT_EQ(std::stod(acc.substr(acc.rfind(',') + 1)), largest);
+  EXPECT_EQ(std::stod(accFields[13]), largest);
+  EXPECT_EQ(join({accFields.begin() + 14, accFields.end()}, ","), ",,,") << acc;
   // At f/16 on 32² no pixel is blurred by a pixel: nothing is splatted, and the page says so.
-  std::string sharpPpll;
+  std::string sharpPpll, sharpAcc, movingPpll, movingAcc;
   std::getline(csv, sharpPpll);
+  std::getline(csv, sharpAcc);
   EXPECT_EQ(sharpPpll.rfind("sharp,ppll,", 0), 0u) << sharpPpll;
-  EXPECT_EQ(sharpPpll.substr(sharpPpll.rfind(',') + 1), "0") << sharpPpll;
+  EXPECT_EQ(csvFields(sharpPpll)[13], "0") << sharpPpll;
+  // The shot: three frames; the reference's own configuration is the reference in every frame
+  // and changes as it does (inf dB, worst frame too), the splat does not; the reference's
+  // temporal figure against its other seed is finite and the same on every line.
+  std::getline(csv, movingPpll);
+  std::getline(csv, movingAcc);
+  const std::vector<std::string> mp = csvFields(movingPpll), ma = csvFields(movingAcc);
+  ASSERT_EQ(mp.size(), 18u) << movingPpll;
+  ASSERT_EQ(ma.size(), 18u) << movingAcc;
+  EXPECT_EQ(mp[0] + "," + mp[1] + "," + ma[1], "moving,ppll,accumulation");
+  EXPECT_EQ(mp[14], "3");
+  EXPECT_EQ(ma[7] + "," + ma[15] + "," + ma[16], "inf,inf,inf") << movingAcc;
+  const double worst = std::stod(mp[15]), temporal = std::stod(mp[16]), floor = std::stod(mp[17]);
+  EXPECT_GT(worst, 10.0);
+  EXPECT_LE(worst, std::stod(mp[7])) << "the worst frame is no better than all of them";
+  EXPECT_GT(temporal, 10.0);
+  EXPECT_LT(temporal, 80.0);
+  EXPECT_GT(floor, 10.0);
+  EXPECT_LT(floor, 80.0) << "two seeds give two sample sets";
+  EXPECT_EQ(ma[17], mp[17]);
   std::ostringstream page;
   page << std::ifstream(out + "/results.md").rdbuf();
   char cubesCoc[64];
@@ -525,10 +571,29 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_NE(page.str().find("Largest CoC: nothing splatted (every pixel resolved in place)."),
             std::string::npos)
       << page.str();
+  EXPECT_NE(page.str().find("| worst frame dB | temporal dB |"), std::string::npos) << page.str();
+  EXPECT_TRUE(fs::is_regular_file(out + "/temporal_moving.png"));
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)
       << bad.output;
+  // A shot of one frame has no changes to measure: the bench stops before its first render.
+  write("still.json", R"({"frames": 1, "keys": [{"t": 0, "f_number": 2}]})");
+  const CommandResult still = dofgraph(
+      "bench " +
+      write("still_bench.json", R"({"reference": {"method": "a", "label": "b", "graph": ")" +
+                                    graphFile("accumulation.json") + R"("},
+        "scenes": [{"scene": "builtin:cubes", "shot": "still.json"}],
+        "configs": [{"method": "a", "label": "b", "graph": ")" +
+                                    graphFile("accumulation.json") + R"("}]})") +
+      " --out-dir " + dir_ + "/still_out");
+  EXPECT_EQ(still.code, 2);
+  EXPECT_NE(still.output.find("still_bench.json: field 'scenes[0]"), std::string::npos)
+      << still.output;
+  EXPECT_NE(still.output.find("still.json has one frame: a temporal figure needs two"),
+            std::string::npos)
+      << still.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/still_out"));
 }
 
 TEST_F(Cli, BenchReferencesOutliveEditsToShadersTheyDoNotRead) {

@@ -147,6 +147,24 @@ TEST(GltfLoading, AnUnknownComponentTypeIsNamed) {
       << error;
 }
 
+TEST(GltfLoading, NamedNodesKeepTheCentreOfWhatTheyHold) {
+  // The quad is 2 m square about its node. Group at (2, 0, −5) holds Quad one metre along x and
+  // Marker, without a mesh, one metre up; two nodes are named Twin; the file's animation turns
+  // Spinner, and so moves the Spun beneath it.
+  const Scene s = loadGltfSceneFromMemory(
+      readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/named_nodes.gltf"), "named.gltf");
+  ASSERT_EQ(s.nodes.size(), 6u);
+  const auto centre = [&](const char* name) { return s.nodes.at(name).centre; };
+  EXPECT_EQ(centre("Quad"), glm::vec3(3, 0, -5));
+  EXPECT_EQ(centre("Group"), glm::vec3(3, 0, -5)) << "its box is the quad's: Marker adds none";
+  EXPECT_EQ(centre("Marker"), glm::vec3(2, 1, -5)) << "no mesh: the node's origin";
+  EXPECT_EQ(s.nodes.at("Twin").count, 2);
+  EXPECT_EQ(s.nodes.at("Quad").count, 1);
+  EXPECT_TRUE(s.nodes.at("Spinner").animated);
+  EXPECT_TRUE(s.nodes.at("Spun").animated);
+  EXPECT_FALSE(s.nodes.at("Quad").animated);
+}
+
 TEST(GltfLoading, FromMemoryReadsEmbeddedBuffersAndRefusesFiles) {
   const std::string text = readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/indexed_quad.gltf");
   const Scene s = loadGltfSceneFromMemory(text, "quad.gltf");

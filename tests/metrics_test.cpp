@@ -30,6 +30,31 @@ TEST(Metrics, PsnrOfOneChangedValue) {
   EXPECT_NEAR(m.maxError, 0.1, 1e-6);
 }
 
+TEST(Metrics, TheTemporalFigureComparesChangesNotFrames) {
+  // Values binary fractions hold exactly, so that equal changes are equal.
+  const std::vector<ImageF> reference = {constant(10, 10, 0.25f), constant(10, 10, 0.5f),
+                                         constant(10, 10, 0.75f)};
+  // Identical sequences, and one wrong by the same amount in every frame: no change differs.
+  EXPECT_TRUE(std::isinf(temporalPsnr(reference, reference, true)));
+  const std::vector<ImageF> biased = {constant(10, 10, 0.375f), constant(10, 10, 0.625f),
+                                      constant(10, 10, 0.875f)};
+  EXPECT_TRUE(std::isinf(temporalPsnr(biased, reference, true)));
+  // A frame late: changes 0 and 0.25 where the reference changes 0.25 and 0.25, so the squared
+  // error is 0.0625 over half the values: MSE 0.03125, 10·log10(32) = 15.0515 dB.
+  const std::vector<ImageF> late = {constant(10, 10, 0.25f), constant(10, 10, 0.25f),
+                                    constant(10, 10, 0.5f)};
+  EXPECT_NEAR(temporalPsnr(late, reference, true), 10.0 * std::log10(32.0), 1e-9);
+  // One pixel of one pair: its green changes by 0.1 where the reference's holds (of 600 values
+  // over two pairs), the same figure as PsnrOfOneChangedValue's over twice the values.
+  std::vector<ImageF> still = {constant(20, 10, 0.5f), constant(20, 10, 0.5f),
+                               constant(20, 10, 0.5f)};
+  std::vector<ImageF> flicker = still;
+  flicker[2].at(3, 4)[1] = 0.6f;
+  EXPECT_NEAR(temporalPsnr(flicker, still, true), 10.0 * std::log10(1200.0 / 0.01), 1e-4);
+  EXPECT_THROW(temporalPsnr({reference[0]}, {reference[0]}), InputError);
+  EXPECT_THROW(temporalPsnr(late, still), InputError);
+}
+
 TEST(Metrics, SsimOfConstantImages) {
   // No variance: SSIM = (2ab + C1) / (a² + b² + C1), C1 = 0.01² — in every window alike.
   const ImageMetrics m = compareImages(constant(32, 32, 0.2f), constant(32, 32, 0.3f), true);

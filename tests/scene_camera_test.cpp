@@ -78,7 +78,8 @@ TEST(SceneCamera, FocusMistakesAreNamed) {
                 .find("field 'camera.focus': pixel [64,3] is outside the 64x64 image"),
             std::string::npos);
   EXPECT_NE(resolveError(R"({"focus": "near"})", s)
-                .find("field 'camera.focus': expected \"auto\" or a pixel [x, y], got \"near\""),
+                .find("field 'camera.focus': expected \"auto\", a pixel [x, y] or {\"node\": "
+                      "NAME}, got \"near\""),
             std::string::npos);
   EXPECT_NE(resolveError(R"({"focus": "auto", "focus_distance_m": 3})", s)
                 .find("field 'camera.focus': give focus or focus_distance_m, not both"),
@@ -135,6 +136,37 @@ TEST(SceneCamera, ASampleModelsOwnCameraFramesItAsAuthoredAndInFocus) {
   EXPECT_DOUBLE_EQ(c.focusDistanceM, *centre);
   EXPECT_LT(std::abs(Lens::of(c, 128).signedCocPixels(*centre)), 1e-6);
   EXPECT_GT(c.focusDistanceM, 1.5);  // not 1 m: the spheres stand 1.77 m away
+}
+
+TEST(SceneCamera, AFocusOnANodeIsItsCentresDepthAlongTheView) {
+  Scene s = quadScene({{{-0.5f, -0.5f}, {0.5f, 0.5f}, -2.0f, glm::vec3(1)}});
+  s.camera = SceneCamera{.position = {0, 0, 0}, .target = {0, 0, -1}};
+  s.nodes["Pot"] = NamedNode{{1, 0, -3}};
+  // Planar depth, as the autofocus': 3 m, not the 3.16 m to the centre.
+  EXPECT_DOUBLE_EQ(resolve(R"({"focus": {"node": "Pot"}})", s).focusDistanceM, 3.0);
+  EXPECT_DOUBLE_EQ(
+      resolve(R"({"focus": {"node": "Pot"}, "position": [0, 0, 1]})", s).focusDistanceM, 4.0);
+  EXPECT_NE(resolveError(R"({"focus": {"node": "Car"}})", s)
+                .find("field 'camera.focus': the scene has no node named 'Car' (named: Pot)"),
+            std::string::npos)
+      << resolveError(R"({"focus": {"node": "Car"}})", s);
+  EXPECT_NE(
+      resolveError(R"({"focus": {"node": "Pot"}, "position": [0, 0, -5], "target": [0, 0, -6]})", s)
+          .find("node 'Pot' is behind the camera (-2 m along its view)"),
+      std::string::npos)
+      << resolveError(R"({"focus": {"node": "Pot"}, "position": [0, 0, -5], "target": [0, 0, -6]})",
+                      s);
+  EXPECT_NE(resolveError(R"({"focus": {"node": 3}})", s)
+                .find("field 'camera.focus': expected {\"node\": NAME}, got {\"node\":3}"),
+            std::string::npos);
+  s.nodes["Pot"].count = 2;
+  EXPECT_NE(resolveError(R"({"focus": {"node": "Pot"}})", s)
+                .find("2 nodes are named 'Pot': a focus follows one"),
+            std::string::npos);
+  s.nodes["Pot"] = NamedNode{{1, 0, -3}, 1, true};
+  EXPECT_NE(resolveError(R"({"focus": {"node": "Pot"}})", s)
+                .find("node 'Pot' is moved by the file's animation, which dofgraph does not play"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "base/text.h"
 #include "input_error.h"
 #include "scene/shot.h"
 #include "scene/view_settings.h"
@@ -78,6 +79,30 @@ TEST(Shot, AnAutofocusFollowsItsTargetAtItsSpeed) {
               bar > target ? 0.1 : -0.1, 1e-9);
 }
 
+TEST(Shot, AFocusOnANodeFollowsItAsTheCameraMoves) {
+  // A dolly from z = 0 to z = −2 toward Quad, whose centre is at (3, 0, −5): its depth along the
+  // view is 5, 4 and 3 m over the three frames; then the focus is handed to Marker (2, 1, −5).
+  const Scene scene = loadGltfSceneFromMemory(
+      readTextFile(sourceDir() + "/tests/fuzz/corpus/gltf/named_nodes.gltf"), "named.gltf");
+  const Shot dolly = shot(R"({"fps": 1, "frames": 4, "interpolation": "linear",
+      "keys": [{"t": 0, "position": [0, 0, 0], "target": [0, 0, -1], "focus": {"node": "Quad"}},
+               {"t": 2, "position": [0, 0, -2], "target": [0, 0, -3]},
+               {"t": 3, "focus": {"node": "Marker"}}]})");
+  const std::vector<Camera> cameras = shotCameras(dolly, {{"f_number", 2.0}}, scene, {64, 64}, 3);
+  EXPECT_NEAR(cameras[0].focusDistanceM, 5.0, 1e-6);
+  EXPECT_NEAR(cameras[1].focusDistanceM, 4.0, 1e-6);
+  EXPECT_NEAR(cameras[2].focusDistanceM, 3.0, 1e-6);
+  EXPECT_NEAR(cameras[3].focusDistanceM, 3.0, 1e-6) << "Marker lies at the same depth";
+  // A node the scene does not have is named with the frame, before anything is drawn.
+  const Shot missing = shot(R"({"frames": 2, "keys": [{"t": 0, "focus": {"node": "Car"}}]})");
+  const std::string error = inputErrorOf([&] {
+    shotCameras(missing, nlohmann::json::object(), scene, {64, 64}, 1);
+  });
+  EXPECT_NE(error.find("s.json: frame 0: field 'camera.focus': the scene has no node named 'Car'"),
+            std::string::npos)
+      << error;
+}
+
 TEST(Shot, EveryMistakeIsNamed) {
   auto error = [](const std::string& text) { return inputErrorOf([&] { shot(text); }); };
   EXPECT_EQ(error(R"({"frames": 2, "keys": [{"t": 0, "fnumber": 2}]})"),
@@ -99,9 +124,9 @@ TEST(Shot, EveryMistakeIsNamed) {
   EXPECT_EQ(error(R"({"frames": 3, "keys": [{"t": 0, "focus": "auto"},
                                            {"t": 0.01, "focus_distance_m": 2}]})"),
             "s.json: field 'keys': give focus or focus_distance_m keys, not both");
-  EXPECT_NE(error(R"({"frames": 3, "keys": [{"t": 0, "focus": {"node": "Car"}}]})")
-                .find("field 'keys[0].focus': focus on a node needs the scene's animation"),
-            std::string::npos);
+  EXPECT_EQ(error(R"({"frames": 3, "keys": [{"t": 0, "focus": {"name": "Car"}}]})"),
+            "s.json: field 'keys[0].focus': expected \"auto\", a pixel [x, y] or {\"node\": "
+            "NAME}, got {\"name\":\"Car\"}");
   EXPECT_EQ(error(R"({"frames": 3, "lenght": 2, "keys": []})"),
             "s.json: field 'lenght': unknown field");
 }

@@ -40,7 +40,7 @@ if validator.is_valid(bad):
 shot_schema = json.loads((root / "graphs/shot.schema.json").read_text())
 jsonschema.Draft7Validator.check_schema(shot_schema)
 shot_validator = jsonschema.Draft7Validator(shot_schema)
-shots = sorted((root / "shots").glob("*.json"))
+shots = sorted(p for d in ("shots", "bench/shots") for p in (root / d).glob("*.json"))
 for path in shots:
     for e in shot_validator.iter_errors(json.loads(path.read_text())):
         print(f"{path.relative_to(root)}: {'/'.join(map(str, e.path)) or '(top)'}: {e.message}")

@@ -26,6 +26,10 @@ struct Where {
   }
   Where withPass(std::string p) const { return {file, std::move(p), field}; }
   Where withField(std::string f) const { return {file, pass, std::move(f)}; }
+  // A field inside this one: "scenes[2]" then "set" is "scenes[2].set".
+  Where within(const std::string& f) const {
+    return withField(field.empty() ? f : field + "." + f);
+  }
 };
 
 [[noreturn]] inline void fail(const Where& where, const std::string& message) {

@@ -124,6 +124,34 @@ ImageMetrics compareImages(const ImageF& a, const ImageF& b, bool linear) {
   return m;
 }
 
+double temporalPsnr(const std::vector<ImageF>& frames, const std::vector<ImageF>& reference,
+                    bool linear) {
+  if (frames.size() != reference.size() || frames.size() < 2)
+    throw InputError(
+        "a temporal figure needs two sequences of the same length, two frames or "
+        "more (" +
+        std::to_string(frames.size()) + " and " + std::to_string(reference.size()) + " frames)");
+  double se = 0;
+  size_t values = 0;
+  checkSameSize(frames[0], reference[0]);
+  auto previous = planes(frames[0], linear), previousRef = planes(reference[0], linear);
+  for (size_t k = 1; k < frames.size(); ++k) {
+    checkSameSize(frames[k], frames[0]);
+    checkSameSize(reference[k], frames[0]);
+    auto current = planes(frames[k], linear), currentRef = planes(reference[k], linear);
+    for (int c = 0; c < 3; ++c)
+      for (size_t i = 0; i < current[c].size(); ++i) {
+        const double d = (current[c][i] - previous[c][i]) - (currentRef[c][i] - previousRef[c][i]);
+        se += d * d;
+      }
+    values += 3 * current[0].size();
+    previous = std::move(current);
+    previousRef = std::move(currentRef);
+  }
+  const double mse = se / double(values);
+  return mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
+}
+
 std::string formatMetrics(const ImageMetrics& m) {
   std::ostringstream s;
   s.precision(6);

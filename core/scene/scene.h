@@ -3,6 +3,7 @@
 // lights, and the camera the file names, if any.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +98,16 @@ struct SceneCamera {
   std::optional<double> farM{};
 };
 
+// A named glTF node, which a camera's focus may follow: the centre of the world box of its
+// meshes and its children's (its origin where it has none). `count` > 1 where several nodes
+// share the name; `animated` where the file's animation moves it or a parent, which dofgraph
+// does not play: the centre is its rest position's.
+struct NamedNode {
+  glm::vec3 centre{0.0f};
+  int count = 1;
+  bool animated = false;
+};
+
 struct Scene {
   std::string name;
   std::vector<Vertex> vertices;
@@ -106,6 +117,7 @@ struct Scene {
   std::vector<ImageRGBA8> images;
   std::vector<Light> lights;
   std::optional<SceneCamera> camera;
+  std::map<std::string, NamedNode> nodes;
   SceneSummary summary;
   glm::vec3 boundsMin{0.0f};
   glm::vec3 boundsMax{0.0f};

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -83,6 +84,9 @@ class GltfFlattener {
     if (!model_.scenes.empty()) {
       if (static_cast<size_t>(sceneIndex) >= model_.scenes.size())
         reader_.bad("scene index out of range");
+      for (const auto& animation : model_.animations)
+        for (const auto& channel : animation.channels)
+          if (channel.target_path != "weights") animatedNodes_.insert(channel.target_node);
       for (int node : model_.scenes[sceneIndex].nodes) visit(node, glm::dmat4(1.0), 0);
     }
     if (options_.cameraIndex > 0 && camerasSeen_ <= options_.cameraIndex && camerasSeen_ > 0)
@@ -127,17 +131,36 @@ class GltfFlattener {
     scene_.images.push_back(std::move(converted));
   }
 
-  void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
+  // The node's centre from the vertices it and its children added (from `firstVertex` on).
+  void nameNode(const std::string& name, const glm::dmat4& world, size_t firstVertex, bool moves) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (size_t v = firstVertex; v < scene_.vertices.size(); ++v) {
+      lo = glm::min(lo, scene_.vertices[v].position);
+      hi = glm::max(hi, scene_.vertices[v].position);
+    }
+    const glm::vec3 centre = firstVertex < scene_.vertices.size()
+                                 ? 0.5f * (lo + hi)
+                                 : glm::vec3(world * glm::dvec4(0, 0, 0, 1));
+    const auto [it, added] = scene_.nodes.emplace(name, NamedNode{centre});
+    if (!added) ++it->second.count;
+    it->second.animated = it->second.animated || moves;
+  }
+
+  // `parentMoves`: the file's animation moves a node above this one.
+  void visit(int nodeIndex, const glm::dmat4& parent, int depth, bool parentMoves = false) {
     if (nodeIndex < 0 || static_cast<size_t>(nodeIndex) >= model_.nodes.size() || depth > 64)
       reader_.bad("node " + std::to_string(nodeIndex) + " is out of range or the hierarchy loops");
     const auto& node = model_.nodes[nodeIndex];
     const glm::dmat4 world = parent * localTransform(node);
+    const size_t firstVertex = scene_.vertices.size();
     if (node.mesh >= 0) addMesh(node.mesh, world);
     scene_.summary.meshes += node.mesh >= 0;
     if (node.camera >= 0) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end())
       addLight(it->second.Get("light").GetNumberAsInt(), world);
-    for (int child : node.children) visit(child, world, depth + 1);
+    const bool moves = parentMoves || animatedNodes_.count(nodeIndex) > 0;
+    for (int child : node.children) visit(child, world, depth + 1, moves);
+    if (!node.name.empty()) nameNode(node.name, world, firstVertex, moves);
   }
 
   void addMesh(int meshIndex, const glm::dmat4& world) {
@@ -298,6 +321,7 @@ class GltfFlattener {
   Scene scene_;
   std::vector<std::string> warnings_;
   int camerasSeen_ = 0;
+  std::set<int> animatedNodes_;  // moved by a translation, rotation or scale channel
 };
 
 }  // namespace

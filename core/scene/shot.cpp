@@ -23,12 +23,9 @@ bool isVectorField(const std::string& f) {
 void checkKeyField(const std::string& field, const json& v, const Where& at) {
   if (field == "focus") {
     if (v == "auto") return;
-    if (v.is_object() && v.contains("node"))
-      fail(at,
-           "focus on a node needs the scene's animation, which dofgraph does not read: "
-           "give \"auto\", a pixel [x, y] or focus_distance_m keys");
+    if (v.is_object() && v.size() == 1 && v.contains("node") && v["node"].is_string()) return;
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      fail(at, "expected \"auto\" or a pixel [x, y], got " + v.dump());
+      fail(at, "expected \"auto\", a pixel [x, y] or {\"node\": NAME}, got " + v.dump());
     return;
   }
   const bool vector = isVectorField(field);

@@ -101,6 +101,40 @@ LinearCoc resolveLinearCoc(const BlockReader& r, double focusM) {
   return l;
 }
 
+// The planar depth of a named node's centre ({"node": NAME}): a focus that follows it as the
+// camera moves.
+double nodeFocus(const BlockReader& r, const nlohmann::json& v, const Scene& scene,
+                 const Camera& c) {
+  if (v.size() != 1 || !v.contains("node") || !v["node"].is_string())
+    fail(r.at("focus"), "expected {\"node\": NAME}, got " + v.dump());
+  const std::string name = v["node"];
+  const auto it = scene.nodes.find(name);
+  if (it == scene.nodes.end()) {
+    // A file may name thousands: the first 20 in order, and how many more.
+    std::vector<std::string> names;
+    for (const auto& [n, node] : scene.nodes)
+      if (names.size() < 20) names.push_back(n);
+    if (scene.nodes.size() > 20)
+      names.push_back("and " + std::to_string(scene.nodes.size() - 20) + " more");
+    fail(r.at("focus"),
+         "the scene has no node named '" + name + "' (" +
+             (names.empty() ? std::string("it names none") : "named: " + join(names, ", ")) + ")");
+  }
+  if (it->second.count > 1)
+    fail(r.at("focus"),
+         std::to_string(it->second.count) + " nodes are named '" + name + "': a focus follows one");
+  if (it->second.animated)
+    fail(r.at("focus"), "node '" + name +
+                            "' is moved by the file's animation, which dofgraph does not play: "
+                            "a focus on it would follow where it rests");
+  const glm::dvec3 forward = glm::normalize(c.target - c.position);
+  const double depth = glm::dot(glm::dvec3(it->second.centre) - c.position, forward);
+  if (!(depth > 0))
+    fail(r.at("focus"),
+         "node '" + name + "' is behind the camera (" + formatNumber(depth) + " m along its view)");
+  return depth;
+}
+
 // The focus: focus_distance_m where given; else the scene's own (a built-in scene's); else what
 // the ray through `focus` (a pixel, or "auto": the centre) meets, the camera's target distance
 // where that ray sees only sky. A pixel the user names that sees only sky is their mistake.
@@ -110,11 +144,12 @@ double resolveFocus(const BlockReader& r, const nlohmann::json& block, const Sce
     fail(r.at("focus"), "give focus or focus_distance_m, not both");
   if (r.has("focus_distance_m")) return r.number("focus_distance_m", 0.0, 0.0, true);
   glm::dvec2 pixel = glm::dvec2(size) * 0.5;
+  if (r.has("focus") && block["focus"].is_object()) return nodeFocus(r, block["focus"], scene, c);
   if (r.has("focus")) {
     const auto& v = block["focus"];
     const bool isPixel = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
     if (!(v == "auto") && !isPixel)
-      fail(r.at("focus"), "expected \"auto\" or a pixel [x, y], got " + v.dump());
+      fail(r.at("focus"), "expected \"auto\", a pixel [x, y] or {\"node\": NAME}, got " + v.dump());
     if (isPixel) {
       pixel = glm::dvec2(v[0].get<double>(), v[1].get<double>()) + 0.5;
       if (!(pixel.x > 0 && pixel.x < size.x && pixel.y > 0 && pixel.y < size.y))
