@@ -270,6 +270,25 @@ TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
         << "frame " << k;
   }
   EXPECT_NE(readImage(dir_ + "/f_00.exr").rgba, readImage(dir_ + "/f_02.exr").rgba);
+  // The default graph too, the pool sized from the frame before: the same as a single render
+  // but for the order in which the pyramid's float atomics add a block's sources (llvmpipe's
+  // threads, under load, add them in any order: a few ulps, 2.4e-7 at most seen at 256²).
+  const std::string ppll = graphFile("ppll_dof.json") +
+                           " --scene builtin:cubes --size 48x32 --set camera.target=[0,0,0] "
+                           "--set camera.focus_distance_m=4";
+  ASSERT_EQ(dofgraph("render " + ppll + " --shot " + shotFile + " --out " + dir_ + "/p_%d.exr")
+                .code,
+            0);
+  for (int k = 0; k < 3; ++k) {
+    const std::string single = dir_ + "/single.exr";
+    ASSERT_EQ(dofgraph("render " + ppll + " " + cameras[size_t(k)] + " --out " + single).code, 0);
+    const ImageF a = readImage(dir_ + "/p_" + std::to_string(k) + ".exr"), b = readImage(single);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    float largest = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+      largest = std::max(largest, std::abs(a.rgba[i] - b.rgba[i]));
+    EXPECT_LE(largest, 1e-6f) << "frame " << k;
+  }
   // A range: frames 1 and 2 only, numbered as in the whole shot.
   const CommandResult range = dofgraph("render " + graph + " --shot " + shotFile +
                                        " --frames 1:3 --out " + dir_ + "/r_%d.png");
