@@ -18,7 +18,7 @@ target_include_directories(dofgraph_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dofgraph_viewer PRIVATE ${DOFGRAPH_WARNINGS})
 target_link_libraries(dofgraph_viewer PUBLIC dofgraph_core PRIVATE PkgConfig::GLFW PkgConfig::STB)
 
-add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp
+add_executable(dofgraph dofgraph.cpp bench.cpp bench_file.cpp bench_report.cpp cli_support.cpp memory_check.cpp
                         dataset_command.cpp dataset_spec.cpp device_info.cpp plot.cpp
                         reference_cache.cpp render_command.cpp shot_command.cpp spec_fields.cpp)
 # Where a dataset spec's default graph (the accumulation graph) is found.

@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
                      "graph: --out a pattern (name_%04d.png) or a .mp4 / .webm video (ffmpeg)");
   render->add_option("--frames", renderOptions.frames,
                      "with --shot, frames A to B - 1 only (A:B, counted from 0)");
+  render
+      ->add_option("--max-memory-mib", renderOptions.maxMemoryMib,
+                   "refuse, before anything is made, a frame whose memory estimate passes this "
+                   "(the GL's free memory is checked too, where it reports it)")
+      ->check(CLI::PositiveNumber);
   render->add_option("--lens-json", renderOptions.lensJson,
                      "also write the lens and camera as rendered to this JSON file");
   render

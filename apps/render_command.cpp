@@ -10,13 +10,14 @@
 #include "base/text.h"
 #include "graph/aovs.h"
 #include "lens/lens_summary.h"
+#include "memory_check.h"
 #include "shot_command.h"
 
 namespace dof {
 namespace {
 
 // Each pass' time and the memory its outputs and internal slots hold, its stages under it.
-void printStatistics(Renderer& renderer) {
+void printStatistics(Renderer& renderer, const MemoryEstimate& estimate) {
   const GraphExecutor& executor = renderer.executor();
   std::map<std::string, PassMemory> memory;
   for (const PassMemory& m : executor.passMemory()) memory[m.pass] = m;
@@ -42,6 +43,9 @@ void printStatistics(Renderer& renderer) {
             << m.objects << " GL objects for " << m.resources << " resources, "
             << mib(m.internalBytes) << " MiB of it internal to passes (" << mib(m.withoutReuseBytes)
             << " MiB without reuse)\n";
+  std::cout << "  estimated before the frame: " << mib(estimate.total()) << " MiB ("
+            << mib(estimate.plannedBytes) << " planned, " << mib(estimate.runSizedBytes)
+            << " for buffers sized as the frame runs)\n";
   for (const auto& r : executor.reports())
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
 }
@@ -92,7 +96,8 @@ int runRender(const RenderRequest& request, const RenderOptions& options) {
   if (!options.shot.empty()) {
     if (!options.aovs.empty() || !options.lensJson.empty() || options.timings)
       throw InputError("--shot: --aov, --lens-json and --timings are a single frame's");
-    return runShot(request, {options.shot, options.out, options.frames, options.device});
+    return runShot(
+        request, {options.shot, options.out, options.frames, options.device, options.maxMemoryMib});
   }
   // Every output named and checked before anything renders (the AOVs' are .exr by their
   // making): nothing half-written.
@@ -106,6 +111,8 @@ int runRender(const RenderRequest& request, const RenderOptions& options) {
   RenderRequest cached = request;
   cached.sceneCache = &scenes;
   Renderer renderer(cached, *context);
+  const MemoryEstimate estimate = renderer.executor().estimate();
+  checkMemoryEstimate(estimate, request.size, options.maxMemoryMib, context->info());
   if (options.verbose) std::cout << describeScene(renderer.scene());
   std::map<std::string, ImageF> buffers;
   if (!aovs.empty()) buffers = AovRenderer(renderer, cached, *context).render(aovs);
@@ -125,7 +132,7 @@ int runRender(const RenderRequest& request, const RenderOptions& options) {
     std::cout << "GL_RENDERER: " << context->info().renderer << "\n";
     if (context->info().eglDevice >= 0)
       std::cout << "EGL device: " << context->info().eglDevice << "\n";
-    printStatistics(renderer);
+    printStatistics(renderer, estimate);
     if (options.verbose) printResources(renderer);
   }
   return 0;

@@ -13,10 +13,11 @@ struct RenderOptions {
   bool timings = false;
   bool verbose = false;
   std::optional<int> device;
-  std::string aovs;      // "depth,coc": each written beside `out` as OUT.NAME.exr
-  std::string lensJson;  // where set, the lens and camera as rendered
-  std::string shot;      // where set, every frame of this shot file (shot_command.h)
-  std::string frames;    // with a shot, "A:B"
+  std::string aovs;         // "depth,coc": each written beside `out` as OUT.NAME.exr
+  std::string lensJson;     // where set, the lens and camera as rendered
+  std::string shot;         // where set, every frame of this shot file (shot_command.h)
+  std::string frames;       // with a shot, "A:B"
+  double maxMemoryMib = 0;  // where > 0, a frame whose memory estimate passes it is refused
 };
 
 // The path of AOV `name` beside `out`: x.png → x.NAME.exr.

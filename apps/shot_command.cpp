@@ -13,6 +13,7 @@
 
 #include "base/error.h"
 #include "base/text.h"
+#include "memory_check.h"
 #include "scene/shot.h"
 
 namespace dof {
@@ -117,6 +118,8 @@ int runShot(const RenderRequest& request, const ShotOptions& options) {
   if (!video) checkPattern(options.out);
   auto context = createHeadlessContext(false, options.device);
   Renderer renderer(request, *context);
+  checkMemoryEstimate(renderer.executor().estimate(), request.size, options.maxMemoryMib,
+                      context->info());
   // Every frame's camera resolved before the first is drawn: a bad one writes nothing.
   const std::vector<Camera> cameras =
       shotCameras(shot, renderer.graph().file.camera, renderer.scene(), request.size, end - 1);

@@ -14,6 +14,7 @@ struct ShotOptions {
   std::string out;     // a pattern with one %d (%04d...), or a .mp4 / .webm
   std::string frames;  // "A:B", frames A to B − 1; empty: all of them
   std::optional<int> device;
+  double maxMemoryMib = 0;  // as render's
 };
 
 // The frame range "A:B" (A < B ≤ frames; either side may be left out) → {A, B}.

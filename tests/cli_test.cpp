@@ -126,6 +126,32 @@ TEST_F(Cli, TimingsShowEachPassMemoryAndStagesAndVerboseEachResource) {
                           "internal to passes"),
             std::string::npos)
       << r.output;
+  // Nothing of the pinhole's is sized as it runs: the estimate is what it plans, the same 16 128 B.
+  EXPECT_NE(r.output.find("  estimated before the frame: 0.02 MiB (0.02 planned, 0.00 for "
+                          "buffers sized as the frame runs)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(Cli, AFrameWhoseMemoryEstimatePassesTheLimitIsRefusedBeforeAnythingIsMade) {
+  const std::string graph = graphFile("ppll_dof.json") + " --scene builtin:cubes --size 256x256";
+  for (const std::string& out : {dir_ + "/big.png", dir_ + "/big_%02d.png"}) {
+    const std::string shot = out.find('%') != std::string::npos
+                                 ? " --shot " + sourceDir() + "/shots/rack_focus.json"
+                                 : "";
+    const CommandResult r = dofgraph("render " + graph + shot + " --max-memory-mib 8 --out " + out);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--size 256x256: the graph's memory estimate is "), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(" for buffers sized as the frame runs), past --max-memory-mib 8.0"),
+              std::string::npos)
+        << r.output;
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+  const CommandResult fits =
+      dofgraph("render " + graph + " --max-memory-mib 64 --out " + dir_ + "/fits.png");
+  EXPECT_EQ(fits.code, 0) << fits.output;
+  EXPECT_EQ(dofgraph("render " + graph + " --max-memory-mib -3 --out " + dir_ + "/x.png").code, 2);
 }
 
 TEST_F(Cli, AovsAndTheLensAreWrittenBesideTheRender) {
@@ -276,9 +302,8 @@ TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
   const std::string ppll = graphFile("ppll_dof.json") +
                            " --scene builtin:cubes --size 48x32 --set camera.target=[0,0,0] "
                            "--set camera.focus_distance_m=4";
-  ASSERT_EQ(dofgraph("render " + ppll + " --shot " + shotFile + " --out " + dir_ + "/p_%d.exr")
-                .code,
-            0);
+  ASSERT_EQ(
+      dofgraph("render " + ppll + " --shot " + shotFile + " --out " + dir_ + "/p_%d.exr").code, 0);
   for (int k = 0; k < 3; ++k) {
     const std::string single = dir_ + "/single.exr";
     ASSERT_EQ(dofgraph("render " + ppll + " " + cameras[size_t(k)] + " --out " + single).code, 0);

@@ -88,6 +88,22 @@ TEST(DofGraphs, PpllNodePoolIsSizedFromTheScene) {
   EXPECT_EQ(pool, needed * 16.0);
 }
 
+TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
+  // Before the frame: what is planned, and the declared estimate a pixel of what passes size as
+  // they run (the node pool, the splat list, the pyramid's cells). The plant's lists are deeper
+  // than the cubes', its CoC wider (the pyramid at work): neither passes the estimate, nor is
+  // it more than a quarter over.
+  for (const char* f_number : {"1", "0.25"}) {
+    Renderer ppll(plant("ppll_dof.json", {std::string("camera.f_number=") + f_number}), gl());
+    const MemoryEstimate estimate = ppll.executor().estimate();
+    EXPECT_GT(estimate.runSizedBytes, 0u);
+    ppll.render();
+    const size_t made = ppll.executor().memory().allocatedBytes;
+    EXPECT_GE(estimate.total(), made) << "f/" << f_number;
+    EXPECT_LE(double(estimate.total()), 1.25 * double(made)) << "f/" << f_number;
+  }
+}
+
 TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {
   // ppll_sort counts the pixels the pinhole parted where it walks lists; on a frame with
   // nothing blurred it walks none and reports no count. The count must not outlive its frame.

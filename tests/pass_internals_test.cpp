@@ -26,7 +26,7 @@ class ScratchyPass : public Pass {
     return {SlotDecl::textureIn("in", Format::R32F, ""),
             SlotDecl::textureInternal("scratch", Format::R32F, "the pass' own"),
             SlotDecl::textureOut("out", Format::R32F, ""),
-            SlotDecl::textureInternal("atlas", Format::RGBA32F, "", TextureSize::atRun())};
+            SlotDecl::textureInternal("atlas", Format::RGBA32F, "", TextureSize::atRun(16))};
   }
   void execute(PassContext& ctx) override {
     ctx.beginStage("first");

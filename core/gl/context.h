@@ -15,6 +15,9 @@ struct GlInfo {
   bool software = false;  // llvmpipe/softpipe: GL_TIME_ELAPSED under-reports, time on the CPU
   int maxTextureSize = 0;
   int eglDevice = -1;  // the EGL device it runs on; -1: none named (surfaceless, or a window)
+  // Video memory free when the context was made, where the implementation says
+  // (GL_NVX_gpu_memory_info, GL_ATI_meminfo); 0 where it does not (llvmpipe, a window).
+  size_t freeMemoryBytes = 0;
 };
 
 class GlContext {

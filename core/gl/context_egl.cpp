@@ -1,6 +1,8 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <cstring>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -124,6 +126,32 @@ class EglContext : public GlContext {
 
 }  // namespace
 
+namespace {
+
+bool glExtensionListed(const char* name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i)
+    if (std::strcmp(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i))), name) ==
+        0)
+      return true;
+  return false;
+}
+
+// Both report KiB: NVIDIA's what is available now, AMD's the texture pool's free total.
+size_t freeVideoMemoryBytes() {
+  constexpr GLenum kNvxAvailable = 0x9049;    // GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX
+  constexpr GLenum kAtiTextureFree = 0x87FC;  // TEXTURE_FREE_MEMORY_ATI
+  GLint kib[4] = {0, 0, 0, 0};
+  if (glExtensionListed("GL_NVX_gpu_memory_info"))
+    glGetIntegerv(kNvxAvailable, kib);
+  else if (glExtensionListed("GL_ATI_meminfo"))
+    glGetIntegerv(kAtiTextureFree, kib);
+  return size_t(std::max(kib[0], 0)) * 1024;
+}
+
+}  // namespace
+
 void GlContext::onCurrent(bool verbose, int eglDevice) {
   info_.eglDevice = eglDevice;
   auto str = [](GLenum e) {
@@ -136,6 +164,7 @@ void GlContext::onCurrent(bool verbose, int eglDevice) {
   info_.software = info_.renderer.find("llvmpipe") != std::string::npos ||
                    info_.renderer.find("softpipe") != std::string::npos;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info_.maxTextureSize);
+  info_.freeMemoryBytes = freeVideoMemoryBytes();
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(logDebugMessage, verbose ? this : nullptr);

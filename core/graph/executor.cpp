@@ -159,6 +159,28 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
   if (timed) timings_ = timer.finish();
 }
 
+MemoryEstimate GraphExecutor::estimate() {
+  if (physical_.empty()) plan();
+  MemoryEstimate e;
+  std::vector<bool> counted(physical_.size(), false);
+  for (const auto& r : graph_.resources) {
+    if (counted[r.physical]) continue;
+    counted[r.physical] = true;
+    const glm::ivec2 size = graph_.passes[r.producer].size;
+    const bool runSized = r.decl.kind == ResourceKind::Texture2D
+                              ? r.decl.textureSize.rule == TextureSize::Rule::AtRun
+                              : r.decl.bufferSize.rule == BufferSize::Rule::Dynamic;
+    const size_t perPixel = r.decl.kind == ResourceKind::Texture2D
+                                ? r.decl.textureSize.estimatePerPixel
+                                : r.decl.bufferSize.bytes;
+    if (runSized)
+      e.runSizedBytes += perPixel * size_t(size.x) * size_t(size.y);
+    else
+      e.plannedBytes += physical_[r.physical]->bytes;
+  }
+  return e;
+}
+
 MemoryReport GraphExecutor::memory() const {
   MemoryReport m;
   m.resources = static_cast<int>(graph_.resources.size());

@@ -21,6 +21,15 @@ struct PassReport {
   double value = 0.0;
 };
 
+// What a frame will take before anything is made: the planned objects' bytes (as reused; an
+// upper bound, as scratch a frame never touches is never made) and, for those a pass sizes as
+// it runs, the estimate its declaration gives a pixel of its output.
+struct MemoryEstimate {
+  size_t plannedBytes = 0;
+  size_t runSizedBytes = 0;
+  size_t total() const { return plannedBytes + runSizedBytes; }
+};
+
 struct MemoryReport {
   size_t allocatedBytes = 0;     // GL objects created so far, internal slots included
   size_t internalBytes = 0;      // of those, the objects behind internal slots alone
@@ -91,6 +100,7 @@ class GraphExecutor {
   const std::vector<PassTiming>& timings() const { return timings_; }
   const std::vector<PassReport>& reports() const { return reports_; }
   MemoryReport memory() const;
+  MemoryEstimate estimate();
   std::vector<PassMemory> passMemory() const;
   // Created where it was not yet (a texture sized while running must have been sized).
   Resource& resource(int virtualIndex);

@@ -16,7 +16,9 @@
 // 3: DofgraphPluginInfo::shader_dir; headers by part ("graph/registry.h").
 // 4: internal slots (SlotDir::Internal) in place of the "scratch_bytes" report;
 //    PassContext::resizeTexture and beginStage.
-#define DOFGRAPH_PLUGIN_API_VERSION 4u
+// 5: a slot sized as the pass runs declares its estimate a pixel (BufferSize::dynamic(n),
+//    TextureSize::atRun(n)), which the memory check counts before anything is made.
+#define DOFGRAPH_PLUGIN_API_VERSION 5u
 
 extern "C" {
 struct DofgraphPluginInfo {

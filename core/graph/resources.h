@@ -31,6 +31,9 @@ struct TextureSize {
   int height = 0;
   int tilePx = 0;  // Tiles
   int most = 0;    // where > 0, no side larger than this many texels
+  // AtRun: about how many bytes a pixel of the pass' output it takes in a typical frame, what
+  // the memory estimate counts before anything is made (GraphExecutor::estimate).
+  size_t estimatePerPixel = 0;
 
   static TextureSize ofOutput(double s = 1.0) { return {Rule::Relative, s}; }
   // The same, no side over `texels` (a tile of a larger image).
@@ -41,7 +44,11 @@ struct TextureSize {
   }
   static TextureSize absolute(int w, int h) { return {Rule::Absolute, 1.0, w, h}; }
   static TextureSize tiles(int px) { return {Rule::Tiles, 1.0, 0, 0, px}; }
-  static TextureSize atRun() { return {Rule::AtRun}; }
+  static TextureSize atRun(size_t estimatePerPixel) {
+    TextureSize t{Rule::AtRun};
+    t.estimatePerPixel = estimatePerPixel;
+    return t;
+  }
   bool relative() const { return rule == Rule::Relative; }
 
   // {0, 0} for AtRun: the pass gives it a size.
@@ -71,11 +78,13 @@ struct TextureSize {
 // (a linked-list pool sized from the fragments it counted).
 struct BufferSize {
   enum class Rule { Fixed, PerPixel, Dynamic } rule = Rule::Fixed;
-  size_t bytes = 0;
+  size_t bytes = 0;  // Dynamic: the estimate a pixel, as TextureSize::estimatePerPixel
 
   static BufferSize fixed(size_t b) { return {Rule::Fixed, b}; }
   static BufferSize perPixel(size_t b) { return {Rule::PerPixel, b}; }
-  static BufferSize dynamic() { return {Rule::Dynamic, 0}; }
+  // Sized by the pass as it runs; about `estimatePerPixel` bytes a pixel of its output in a
+  // typical frame.
+  static BufferSize dynamic(size_t estimatePerPixel) { return {Rule::Dynamic, estimatePerPixel}; }
 
   // Bytes for a graph output of `output` pixels; 0 for Dynamic (the pass sizes it).
   size_t bytesFor(glm::ivec2 output) const {

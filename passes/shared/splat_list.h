@@ -13,6 +13,9 @@ namespace dof {
 
 constexpr size_t kSplatHeaderBytes = 32;  // the indirect draw command, the largest |CoC|, ...
 constexpr size_t kSplatBytes = 16;
+// For the memory estimate: about one splat a pixel (builtin:cubes at 1920x1080, f/1: 1.04), and
+// a margin.
+constexpr size_t kSplatEstimatePerPixel = 20;
 constexpr int kSplatListRows = 1 << 14;  // a splat's row has 14 bits, its column 15
 
 // The parameters every producer of a splat list takes.
@@ -34,7 +37,7 @@ inline ParamDecl maxCocParam() {
 }
 
 inline SlotDecl splatListSlot() {
-  return SlotDecl::bufferOut("splats", BufferSize::dynamic(),
+  return SlotDecl::bufferOut("splats", BufferSize::dynamic(kSplatEstimatePerPixel),
                              "splat list: a header with the count, then 16 B a blurred node");
 }
 inline SlotDecl sharpSlot() {

@@ -10,7 +10,7 @@ constexpr int kTilePx = 8;  // kFlatTilePx in shaders/splat/flat_background.glsl
 }  // namespace
 
 std::vector<SlotDecl> FlatBackground::slots() {
-  return {SlotDecl::bufferInternal("flat_tiles", BufferSize::dynamic(),
+  return {SlotDecl::bufferInternal("flat_tiles", BufferSize::dynamic(1),
                                    "by 8-px tile: the background splats' reach, everything "
                                    "else's, and whether the tile is flat (3 words)"),
           SlotDecl::bufferInternal("flat_count", BufferSize::fixed(sizeof(uint32_t)),

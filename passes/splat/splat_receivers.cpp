@@ -11,7 +11,7 @@ std::vector<SlotDecl> SplatReceivers::slots() {
           SlotDecl::textureInternal("coarse_receivers", Format::R32UI,
                                     "the same for each coarse pyramid level drawn on (the "
                                     "farthest of its pixels'), an atlas as wide as those levels",
-                                    TextureSize::atRun())};
+                                    TextureSize::atRun(1))};
 }
 
 SplatReceivers::Level SplatReceivers::level(PassContext& ctx, int level) const {

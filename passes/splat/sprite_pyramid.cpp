@@ -18,29 +18,35 @@ constexpr size_t kCellBytes = 40;             // cellOffset in shaders/splat/pyr
 constexpr size_t kPsfSpreadBytes = 4;         // shaders/splat/psf_spread.comp
 constexpr size_t kBlockStatsBytes = 8;        // shaders/splat/coarse_source.glsl
 constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
+// For the memory estimate, a pixel of the frame: a cell of each of three kinds over levels of
+// a quarter, a sixteenth... of the pixels (about one cell a pixel, the atlas' rows padded:
+// builtin:cubes at 1920x1080, f/1, 45 B), its block stats and its sums atlas (18 B).
+constexpr size_t kCellsEstimatePerPixel = 48;
+constexpr size_t kBlockStatsEstimatePerPixel = 10;
+constexpr size_t kSumsEstimatePerPixel = 20;
 
 }  // namespace
 
 std::vector<SlotDecl> SpritePyramid::slots() const {
   if (limit_ <= 0.0f) return {};
   std::vector<SlotDecl> slots = {
-      SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamic(),
+      SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamic(kCellsEstimatePerPixel),
                                "the merged sources: 10 floats a cell of each coarse level, of "
                                "each kind (behind, hidden front, near)"),
       SlotDecl::textureInternal("pyramid_sums", Format::RGBA32F,
                                 "the coarse levels' sums, an atlas: a row each of far, near and "
                                 "(where apart) behind the focus plane",
-                                TextureSize::atRun()),
+                                TextureSize::atRun(kSumsEstimatePerPixel)),
       SlotDecl::bufferInternal("psf_spread", BufferSize::fixed(kPsfSpreadBytes),
                                "the PSF's variance, which merged sprites are narrowed by")};
   if (apart_.any()) {
     slots.push_back(SlotDecl::bufferInternal(
-        "block_stats", BufferSize::dynamic(),
+        "block_stats", BufferSize::dynamic(kBlockStatsEstimatePerPixel),
         "a cell's Σ weight and Σ luminance × weight, for the contrast that keeps a source apart"));
     slots.push_back(SlotDecl::bufferInternal("apart_histogram",
                                              BufferSize::fixed(kApartHistogramBytes),
                                              "sources by contrast, for unmerged_budget"));
-    slots.push_back(SlotDecl::bufferInternal("unmerged", BufferSize::dynamic(),
+    slots.push_back(SlotDecl::bufferInternal("unmerged", BufferSize::dynamic(1),
                                              "the sources kept apart: a count, then indices"));
   }
   return slots;
