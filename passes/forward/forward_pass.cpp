@@ -338,7 +338,7 @@ PassType makeForwardPassType() {
                              "at most half of a box that is not the whole frame"},
                      {.name = "tile_px",
                       .type = ParamType::Int,
-                      .defaultValue = 512,
+                      .defaultValue = 256,
                       .min = 8.0,
                       .max = 16384.0,
                       .doc = "the anti-aliased render is drawn and resolved a tile of this many "
