@@ -24,7 +24,7 @@ RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchCon
   RenderRequest r;
   r.graphPath = c.graph;
   r.scene = s.scene;
-  r.size = b.size;
+  r.size = s.size.x > 0 ? s.size : b.size;
   r.overrides = s.overrides;
   r.overrides.insert(r.overrides.end(), c.overrides.begin(), c.overrides.end());
   return r;
@@ -106,6 +106,7 @@ BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& 
   Timings timings;
   for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) timings.timeFrame(renderer);
   BenchResult r = resultOf(s, c, timings, renderer);
+  r.size = requestFor(b, s, c).size;
   r.metrics = compareImages(renderer.output(), reference);
   return r;
 }
@@ -147,6 +148,7 @@ BenchResult measureShot(const BenchFile& b, const BenchScene& s, const BenchConf
     frames.push_back(renderer.output());
   }
   BenchResult r = resultOf(s, c, timings, renderer);
+  r.size = requestFor(b, s, c).size;
   r.frames = shot.frames;
   r.metrics = sequenceMetrics(frames, reference, r.worstPsnr);
   r.temporalPsnr = temporalPsnr(frames, reference);

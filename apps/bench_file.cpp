@@ -61,9 +61,18 @@ BenchFile parseBenchFile(const std::string& path) {
     if (s.contains("shot") && !s["shot"].is_string())
       fail(at.within("shot"), "expected a shot file's path");
     BenchScene scene{s.value("name", s["scene"].get<std::string>()),
-                     resolveAgainst(path, s["scene"]), setOf(s, at.within("set")),
+                     resolveAgainst(path, s["scene"]),
+                     setOf(s, at.within("set")),
                      s.value("sweep", ""),
-                     s.contains("shot") ? resolveAgainst(path, s["shot"]) : ""};
+                     s.contains("shot") ? resolveAgainst(path, s["shot"]) : "",
+                     glm::ivec2(0),
+                     ""};
+    if (s.contains("size")) scene.size = sizeField(s["size"], at.within("size"));
+    if (s.contains("resolution_sweep")) {
+      if (!s["resolution_sweep"].is_string())
+        fail(at.within("resolution_sweep"), "expected the sweep's name");
+      scene.resolutionSweep = s["resolution_sweep"];
+    }
     // Read now, so a bad shot stops the bench before its first render.
     if (!scene.shot.empty() && parseShotFile(scene.shot).frames < 2)
       fail(at.within("shot"), scene.shot + " has one frame: a temporal figure needs two");

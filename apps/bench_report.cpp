@@ -125,6 +125,55 @@ std::string shotSentence(const BenchScene& scene, const std::vector<BenchResult>
   return s.str();
 }
 
+// For each resolution sweep, frame time and memory against the pixels (log-log), a curve a
+// configuration, and a table of how each grows from the smallest size to the largest: time and
+// memory a pixel at the largest over the smallest (1: linear in the pixels).
+void writeResolutionPlots(const BenchFile& b, const std::vector<BenchResult>& results,
+                          const std::string& dir, const GlInfo& gl, std::ostream& md) {
+  std::map<std::string, std::vector<const BenchResult*>> sweeps;
+  for (const auto& scene : b.scenes)
+    if (!scene.resolutionSweep.empty())
+      for (const auto& r : results)
+        if (r.scene == scene.name) sweeps[scene.resolutionSweep].push_back(&r);
+  for (const auto& [sweep, runs] : sweeps) {
+    std::vector<PlotCurve> time, memory;
+    std::map<std::string, std::pair<const BenchResult*, const BenchResult*>> ends;
+    for (const BenchResult* r : runs) {
+      const std::string name = r->method + " " + r->label;
+      const double pixels = double(r->size.x) * r->size.y;
+      addPoint(time, name, {pixels, r->medianMs, ""});
+      addPoint(memory, name, {pixels, r->memoryBytes / 1048576.0, ""});
+      auto [it, added] = ends.emplace(name, std::pair{r, r});
+      auto pixelsOf = [](const BenchResult* x) { return double(x->size.x) * x->size.y; };
+      if (pixelsOf(r) < pixelsOf(it->second.first)) it->second.first = r;
+      if (pixelsOf(r) > pixelsOf(it->second.second)) it->second.second = r;
+    }
+    const std::string stem = "resolution_" + fileSafe(sweep);
+    writeImage(dir + "/" + stem + "_time.png",
+               plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")", "pixels (log)",
+                          "median frame ms (log)", time, 900, 600, true));
+    writeImage(dir + "/" + stem + "_memory.png",
+               plotCurves(b.name + " / " + sweep + " (" + gl.renderer + ")", "pixels (log)",
+                          "memory MiB (log)", memory, 900, 600, true));
+    md << "## Resolution: " << sweep
+       << "\n\nFrom the smallest size to the largest, time and memory a pixel at the largest over "
+          "the smallest (1: linear in the pixels).\n\n| configuration | sizes | time a pixel | "
+          "memory a pixel | memory at the largest, MiB |\n|---|---|---:|---:|---:|\n";
+    for (const auto& [name, e] : ends) {
+      const auto [small, large] = e;
+      const double pixels =
+          double(large->size.x) * large->size.y / (double(small->size.x) * small->size.y);
+      md << "| " << name << " | " << small->size.x << "x" << small->size.y << " to "
+         << large->size.x << "x" << large->size.y << " | " << std::fixed << std::setprecision(2)
+         << large->medianMs / small->medianMs / pixels << " | "
+         << double(large->memoryBytes) / double(small->memoryBytes) / pixels << " | "
+         << std::setprecision(1) << large->memoryBytes / 1048576.0 << " |\n";
+    }
+    md << "\n![frame time against pixels](" << stem << "_time.png)\n\n![memory against pixels]("
+       << stem << "_memory.png)\n\n";
+  }
+}
+
 }  // namespace
 
 void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& results,
@@ -135,13 +184,13 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,label,median_ms,min_ms,max_ms,memory_bytes,psnr_db,ssim,mae,max_error,pass_"
          "ms,reference_seed_psnr_db,largest_coc_px,frames,worst_frame_psnr_db,temporal_psnr_db,"
-         "reference_temporal_psnr_db\n";
+         "reference_temporal_psnr_db,width,height\n";
   for (const auto& r : results)
     csv << r.scene << "," << r.method << ",\"" << r.label << "\"," << r.medianMs << "," << r.minMs
         << "," << r.maxMs << "," << r.memoryBytes << "," << r.metrics.psnr << "," << r.metrics.ssim
         << "," << r.metrics.mae << "," << r.metrics.maxError << ",\"" << passList(r) << "\","
         << floors.noise.at(r.scene).psnr << "," << csvLargestCoc(largestCocs.at(r.scene)) << ","
-        << shotColumns(r, floors) << "\n";
+        << shotColumns(r, floors) << "," << r.size.x << "," << r.size.y << "\n";
 
   std::ofstream md(dir + "/results.md");
   md << "# Benchmark: " << b.name << "\n\n"
@@ -158,8 +207,11 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
      << command << "`\n\n";
   for (const auto& scene : b.scenes) {
     const bool shot = !scene.shot.empty();
-    md << "## " << scene.name << "\n\n`" << scene.scene << "` " << join(scene.overrides, " ")
-       << (shot ? shotSentence(scene, results, floors) : "")
+    md << "## " << scene.name << "\n\n`" << scene.scene << "` "
+       << (scene.size.x > 0
+               ? std::to_string(scene.size.x) + "x" + std::to_string(scene.size.y) + " "
+               : "")
+       << join(scene.overrides, " ") << (shot ? shotSentence(scene, results, floors) : "")
        << "\n\nReference noise (seed 0 against seed 1): "
        << formatMetrics(floors.noise.at(scene.name)) << "."
        << largestCocSentence(largestCocs.at(scene.name))
@@ -193,6 +245,7 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
     md << "![time against the temporal figure](" << temporalPlot << ")\n\n";
   }
   writeSweepPlots(b, results, largestCocs, dir, gl, md);
+  writeResolutionPlots(b, results, dir, gl, md);
 }
 
 }  // namespace dof

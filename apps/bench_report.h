@@ -1,6 +1,7 @@
 #pragma once
 // What dofgraph bench writes: results.csv, results.md with a table and a plot of time against
 // PSNR a scene, and for each sweep a plot of frame time against the largest CoC.
+#include <glm/glm.hpp>
 #include <limits>
 #include <map>
 #include <string>
@@ -20,6 +21,7 @@ struct BenchResult {
   ImageMetrics metrics;
   // The largest CoC a pass reported (max_coc_px: of the pixels it splatted), −1 if none did.
   double largestCoc = -1;
+  glm::ivec2 size{0};  // the image's
   // A shot's: its frames, the worst frame's PSNR and the temporal figure (temporalPsnr); 0 and
   // NaN for a still.
   int frames = 0;

@@ -14,6 +14,7 @@
 
 #include "base/text.h"
 #include "image/image_io.h"
+#include "render_helpers.h"
 #include "run_command.h"
 #include "scratch_test.h"
 #include "test_paths.h"
@@ -307,12 +308,10 @@ TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
   for (int k = 0; k < 3; ++k) {
     const std::string single = dir_ + "/single.exr";
     ASSERT_EQ(dofgraph("render " + ppll + " " + cameras[size_t(k)] + " --out " + single).code, 0);
-    const ImageF a = readImage(dir_ + "/p_" + std::to_string(k) + ".exr"), b = readImage(single);
-    ASSERT_EQ(a.rgba.size(), b.rgba.size());
-    float largest = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i)
-      largest = std::max(largest, std::abs(a.rgba[i] - b.rgba[i]));
-    EXPECT_LE(largest, 1e-6f) << "frame " << k;
+    EXPECT_LE(
+        maxAbsDifference(readImage(dir_ + "/p_" + std::to_string(k) + ".exr"), readImage(single)),
+        1e-6)
+        << "frame " << k;
   }
   // A range: frames 1 and 2 only, numbered as in the whole shot.
   const CommandResult range = dofgraph("render " + graph + " --shot " + shotFile +
@@ -532,10 +531,13 @@ TEST_F(Cli, CompareAndBench) {
     "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
                                                    graphFile("accumulation.json") +
                                                    R"(", "set": ["accumulation.samples=16"]},
-    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]},
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"],
+                "resolution_sweep": "cubes sizes"},
                {"name": "sharp", "scene": "builtin:cubes", "set": ["camera.f_number=16"]},
                {"name": "moving", "scene": "builtin:cubes", "shot": "sideways.json",
-                "set": ["camera.f_number=0.25"]}],
+                "set": ["camera.f_number=0.25"]},
+               {"name": "cubes 16", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"],
+                "size": [16, 16], "resolution_sweep": "cubes sizes"}],
     "configs": [{"method": "ppll", "label": "K=2", "graph": ")" +
                                                    graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
@@ -553,8 +555,8 @@ TEST_F(Cli, CompareAndBench) {
     images += f.path().extension() == ".exr";
     lists += f.path().extension() == ".shaders";
   }
-  EXPECT_EQ(images, 4 + 2 * 3);
-  EXPECT_EQ(lists, 6);
+  EXPECT_EQ(images, 6 + 2 * 3);
+  EXPECT_EQ(lists, 8);
   const size_t noise = run.output.find("cubes: reference noise (seed 0 against seed 1): psnr=");
   ASSERT_NE(noise, std::string::npos) << run.output;
   const double noisePsnr = std::stod(run.output.substr(run.output.find("psnr=", noise) + 5));
@@ -570,10 +572,10 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_EQ(ppll.rfind("cubes,ppll,\"K=2\",", 0), 0u) << ppll;
   EXPECT_NE(acc.find(",inf,1,0,0,"), std::string::npos) << acc;
   const std::vector<std::string> columns = csvFields(header);
-  ASSERT_EQ(columns.size(), 18u) << header;
+  ASSERT_EQ(columns.size(), 20u) << header;
   EXPECT_EQ(join({columns.begin() + 12, columns.end()}, ","),
             "reference_seed_psnr_db,largest_coc_px,frames,worst_frame_psnr_db,temporal_psnr_db,"
-            "reference_temporal_psnr_db");
+            "reference_temporal_psnr_db,width,height");
   const std::vector<std::string> ppllFields = csvFields(ppll), accFields = csvFields(acc);
   EXPECT_NEAR(std::stod(accFields[12]), noisePsnr, 0.01 * noisePsnr);
   // The scene's largest CoC, as ppll_sort reported it, on every line of the scene; a still has
@@ -581,7 +583,7 @@ TEST_F(Cli, CompareAndBench) {
   const double largest = std::stod(ppllFields[13]);
   EXPECT_GT(largest, 1.0);
   EXPECT_EQ(std::stod(accFields[13]), largest);
-  EXPECT_EQ(join({accFields.begin() + 14, accFields.end()}, ","), ",,,") << acc;
+  EXPECT_EQ(join({accFields.begin() + 14, accFields.end()}, ","), ",,,,32,32") << acc;
   // At f/16 on 32² no pixel is blurred by a pixel: nothing is splatted, and the page says so.
   std::string sharpPpll, sharpAcc, movingPpll, movingAcc;
   std::getline(csv, sharpPpll);
@@ -594,8 +596,8 @@ TEST_F(Cli, CompareAndBench) {
   std::getline(csv, movingPpll);
   std::getline(csv, movingAcc);
   const std::vector<std::string> mp = csvFields(movingPpll), ma = csvFields(movingAcc);
-  ASSERT_EQ(mp.size(), 18u) << movingPpll;
-  ASSERT_EQ(ma.size(), 18u) << movingAcc;
+  ASSERT_EQ(mp.size(), 20u) << movingPpll;
+  ASSERT_EQ(ma.size(), 20u) << movingAcc;
   EXPECT_EQ(mp[0] + "," + mp[1] + "," + ma[1], "moving,ppll,accumulation");
   EXPECT_EQ(mp[14], "3");
   EXPECT_EQ(ma[7] + "," + ma[15] + "," + ma[16], "inf,inf,inf") << movingAcc;
@@ -607,6 +609,12 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_GT(floor, 10.0);
   EXPECT_LT(floor, 80.0) << "two seeds give two sample sets";
   EXPECT_EQ(ma[17], mp[17]);
+  // The scene of its own size: 16², on the resolution sweep's plots and table with the 32² one.
+  std::string smallPpll;
+  std::getline(csv, smallPpll);
+  const std::vector<std::string> sp = csvFields(smallPpll);
+  ASSERT_EQ(sp.size(), 20u) << smallPpll;
+  EXPECT_EQ(sp[0] + " " + sp[18] + "x" + sp[19], "cubes 16 16x16");
   std::ostringstream page;
   page << std::ifstream(out + "/results.md").rdbuf();
   char cubesCoc[64];
@@ -617,6 +625,11 @@ TEST_F(Cli, CompareAndBench) {
       << page.str();
   EXPECT_NE(page.str().find("| worst frame dB | temporal dB |"), std::string::npos) << page.str();
   EXPECT_TRUE(fs::is_regular_file(out + "/temporal_moving.png"));
+  EXPECT_NE(page.str().find("## Resolution: cubes sizes"), std::string::npos) << page.str();
+  EXPECT_NE(page.str().find("| ppll K=2 | 16x16 to 32x32 | "), std::string::npos) << page.str();
+  for (const char* plot :
+       {"/resolution_cubes_sizes_time.png", "/resolution_cubes_sizes_memory.png"})
+    EXPECT_TRUE(fs::is_regular_file(out + plot)) << plot;
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)

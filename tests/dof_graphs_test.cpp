@@ -94,7 +94,9 @@ TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
   // than the cubes', its CoC wider (the pyramid at work): neither passes the estimate, nor is
   // it more than a quarter over.
   for (const char* f_number : {"1", "0.25"}) {
-    Renderer ppll(plant("ppll_dof.json", {std::string("camera.f_number=") + f_number}), gl());
+    Renderer ppll(graphRequest("ppll_dof.json", "builtin:plant", {256, 256},
+                               {std::string("camera.f_number=") + f_number}),
+                  gl());
     const MemoryEstimate estimate = ppll.executor().estimate();
     EXPECT_GT(estimate.runSizedBytes, 0u);
     ppll.render();
@@ -102,6 +104,18 @@ TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
     EXPECT_GE(estimate.total(), made) << "f/" << f_number;
     EXPECT_LE(double(estimate.total()), 1.25 * double(made)) << "f/" << f_number;
   }
+}
+
+TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsItsCeiling) {
+  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 517.05 MiB on 2026-12-22
+  // (562.05 with 512-px pinhole tiles, 1030 untiled). Issue 33 asks 300; until then this keeps
+  // what the frame makes from growing unseen.
+  Renderer ppll(graphRequest("ppll_dof.json", "builtin:cubes", {1920, 1080}, {"camera.f_number=1"}),
+                gl());
+  ppll.render();
+  const double made = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
+  EXPECT_LE(made, 520.0);
+  EXPECT_GT(made, 100.0) << "a frame of 2 million pixels holds more than that";
 }
 
 TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {

@@ -3,6 +3,7 @@
 // (shaders/include/splat_list.glsl): a 32-byte header laid out as a DrawArraysIndirectCommand
 // {6, count, 0, 0} (splat reads the count back and draws six vertices a splat), then 16 bytes a
 // splat: pixel (x | y << 15 | part << 29 | behind << 31), half-float rgb and weight, signed CoC.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -98,6 +99,16 @@ inline SplatListStats reportSplatList(PassContext& ctx) {
 
 inline void dispatchPerPixel(glm::ivec2 size) {
   glDispatchCompute((size.x + 7) / 8, (size.y + 7) / 8, 1);  // shaders use 8×8 groups
+}
+
+// A thread a splat in groups of 64 (shaders/include/splat_dispatch.glsl): as many groups along
+// x as GL promises an axis (65535), the rest in rows along y, the last row's spare threads
+// idle (each shader stops past the count).
+inline void dispatchOverSplats(GLuint splats) {
+  constexpr GLuint kMostGroups = 65535;
+  const GLuint groups = (splats + 63) / 64;
+  const GLuint x = std::min(std::max(groups, 1u), kMostGroups);
+  glDispatchCompute(x, (groups + x - 1) / x, 1);
 }
 
 }  // namespace dof

@@ -52,7 +52,7 @@ void FlatBackground::classify(PassContext& ctx, const SpritePyramid& pyramid,
   const GLuint reach = program("splat/flat_reach.comp");
   glProgramUniform1ui(reach, uniformLocation(reach, "u_splatCount"), frame.splatCount);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-  glDispatchCompute((frame.splatCount + 63) / 64, 1, 1);
+  dispatchOverSplats(frame.splatCount);
   program("splat/flat_sharp.comp");
   glBindTextureUnit(0, frame.sharp);
   dispatchPerPixel(image_);

@@ -43,7 +43,7 @@ void SplatReceivers::build(PassContext& ctx, const SpritePyramid& pyramid, uint3
   glUseProgram(nearest);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindImageTexture(0, pixels, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  glDispatchCompute((splatCount + 63) / 64, 1, 1);
+  dispatchOverSplats(splatCount);
   const GLuint farthest = ctx.program({"splat/receivers_farthest.comp"});
   glUseProgram(farthest);
   for (int l = 1; l < levels; ++l) {

@@ -166,7 +166,7 @@ void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
     setUp(program);
     glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
     glUseProgram(program);
-    glDispatchCompute((splatCount + 63) / 64, 1, 1);
+    dispatchOverSplats(splatCount);
   };
   if (apart_.any()) {
     // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp

@@ -4,16 +4,16 @@
 // (quarter octaves, the last one open), so apart_threshold.comp can raise the contrast until
 // those kept apart fit the budget.
 #include "include/splat_list.glsl"
+#include "include/splat_dispatch.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
 
-layout(local_size_x = 64) in;
 uniform uint u_splatCount;
 uniform float u_mergeContrast;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c)) return;

@@ -3,15 +3,15 @@
 // cell, so gather_sources.comp can tell the sources that do not agree with their block.
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
+#include "include/splat_dispatch.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
 
-layout(local_size_x = 64) in;
 uniform uint u_splatCount;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c)) return;

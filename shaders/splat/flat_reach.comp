@@ -2,14 +2,14 @@
 // splat (flat background), first: each splat widens its tile's reach, the background's or the
 // rest's, to its own.
 #include "include/splat_list.glsl"
+#include "include/splat_dispatch.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 
-layout(local_size_x = 64) in;
 uniform uint u_splatCount;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = splatInvocation();
   if (i >= u_splatCount) return;
   uvec4 s = splats[i];
   float coc = splatCoc(s);

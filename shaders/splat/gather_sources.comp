@@ -8,11 +8,10 @@
 // highlight would lose its position, shape and rim to its dim neighbours.
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
+#include "include/splat_dispatch.glsl"
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
-
-layout(local_size_x = 64) in;
 
 layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
 uniform uint u_splatCount;
@@ -26,7 +25,7 @@ bool keptApart(CoarseSource c) {
 }
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c)) return;

@@ -5,14 +5,14 @@
 // rest), a translucent one (weight its opacity) and one that shares its pixel with an in-focus
 // part hide nothing.
 #include "include/splat_list.glsl"
+#include "include/splat_dispatch.glsl"
 #include "splat/receivers.glsl"
 
-layout(local_size_x = 64) in;
 layout(r32ui, binding = 0) uniform uimage2D u_surface;
 uniform uint u_splatCount;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = splatInvocation();
   if (i >= u_splatCount) return;
   uvec4 s = splats[i];
   float coc = splatCoc(s);

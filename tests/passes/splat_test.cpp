@@ -4,9 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <string>
 
+#include "shared/splat_list.h"
+#include "gl_environment.h"
 #include "splat_harness.h"
+#include "test_paths.h"
 
 namespace dof::test {
 namespace {
@@ -339,6 +343,39 @@ TEST(SplatPass, APyramidNearFieldLayerSpreadsWithTheDiscsProfile) {
   }
   EXPECT_LT(worst, 0.025);
   EXPECT_NEAR(glPixel(layered, 32, 32)[0], 576.0 / (M_PI * 400.0), 0.02);  // the disc on the square
+}
+
+TEST(SplatLists, AListOfMillionsIsDispatchedWholeAThreadASplat) {
+  // 3840x2160 lists hold ~8.7 million splats: groups of 64 past the 65535 of one axis. Every
+  // index below the count is reached once, none past it.
+  gl();  // current on this thread
+  const std::string dir = scratchDir("splat-dispatch");
+  std::ofstream(dir + "/count_splats.comp") << R"(#version 450 core
+#include "include/splat_dispatch.glsl"
+layout(std430, binding = 0) buffer Seen { uint seen; uint largest; };
+uniform uint u_count;
+void main() {
+  uint i = splatInvocation();
+  if (i >= u_count) return;
+  atomicAdd(seen, 1u);
+  atomicMax(largest, i);
+})";
+  ShaderLibrary shaders(ShaderLibrary::defaultDirectory());
+  shaders.addDirectory(dir);
+  const GLuint program = shaders.program({"count_splats.comp"});
+  for (const GLuint count : {1u, 64u * 65535u + 7u}) {
+    const GLuint zero[2] = {0, 0};
+    GlBuffer seen = createBuffer(sizeof zero, zero);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, seen.id());
+    glProgramUniform1ui(program, glGetUniformLocation(program, "u_count"), count);
+    glUseProgram(program);
+    dispatchOverSplats(count);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint result[2] = {0, 0};
+    glGetNamedBufferSubData(seen.id(), 0, sizeof result, result);
+    EXPECT_EQ(result[0], count);
+    EXPECT_EQ(result[1], count - 1);
+  }
 }
 
 }  // namespace
