@@ -9,6 +9,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "bench_file.h"
 #include "bench_report.h"
@@ -85,8 +86,9 @@ struct Timings {
 };
 
 BenchResult resultOf(const BenchScene& s, const BenchConfig& c, const Timings& t,
-                     Renderer& renderer) {
+                     Renderer& renderer, glm::ivec2 size) {
   BenchResult r;
+  r.size = size;
   r.scene = s.name;
   r.method = c.method;
   r.label = c.label;
@@ -101,12 +103,12 @@ BenchResult resultOf(const BenchScene& s, const BenchConfig& c, const Timings& t
 
 BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
                     const ImageF& reference, const GlContext& gl) {
-  Renderer renderer(requestFor(b, s, c), gl);
+  const RenderRequest request = requestFor(b, s, c);
+  Renderer renderer(request, gl);
   renderer.render(false);  // warm-up: shaders compile, resources allocate
   Timings timings;
   for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) timings.timeFrame(renderer);
-  BenchResult r = resultOf(s, c, timings, renderer);
-  r.size = requestFor(b, s, c).size;
+  BenchResult r = resultOf(s, c, timings, renderer, request.size);
   r.metrics = compareImages(renderer.output(), reference);
   return r;
 }
@@ -135,9 +137,9 @@ ImageMetrics sequenceMetrics(const std::vector<ImageF>& frames,
 BenchResult measureShot(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
                         const Shot& shot, const std::vector<ImageF>& reference,
                         const GlContext& gl) {
-  Renderer renderer(requestFor(b, s, c), gl);
-  const std::vector<Camera> cameras =
-      shotCameras(shot, renderer.graph().file.camera, renderer.scene(), b.size, shot.frames - 1);
+  const RenderRequest request = requestFor(b, s, c);
+  Renderer renderer(request, gl);
+  const std::vector<Camera> cameras = renderer.shotCameras(shot, shot.frames - 1);
   renderer.setCamera(cameras[0]);
   renderer.render(false);
   Timings timings;
@@ -147,8 +149,7 @@ BenchResult measureShot(const BenchFile& b, const BenchScene& s, const BenchConf
     timings.timeFrame(renderer);
     frames.push_back(renderer.output());
   }
-  BenchResult r = resultOf(s, c, timings, renderer);
-  r.size = requestFor(b, s, c).size;
+  BenchResult r = resultOf(s, c, timings, renderer, request.size);
   r.frames = shot.frames;
   r.metrics = sequenceMetrics(frames, reference, r.worstPsnr);
   r.temporalPsnr = temporalPsnr(frames, reference);
@@ -171,30 +172,29 @@ int runBench(const BenchOptions& options) {
     refRequest.overrides.push_back("accumulation.progress=false");
     RenderRequest otherSeed = refRequest;
     otherSeed.overrides.push_back("accumulation.seed=1");
-    if (scene.shot.empty()) {
-      const ImageF reference = cachedRender(refRequest, cacheDir, *gl);
-      referenceNoise[scene.name] = compareImages(reference, cachedRender(otherSeed, cacheDir, *gl));
-      std::cout << scene.name << ": reference noise (seed 0 against seed 1): "
-                << formatMetrics(referenceNoise[scene.name]) << "\n";
-      progress.step(scene.name + ": reference");
-      for (const auto& config : b.configs) {
-        results.push_back(measure(b, scene, config, reference, *gl));
-        progress.step(scene.name + ": " + config.method + " " + config.label);
-      }
-      continue;
-    }
-    const Shot shot = parseShotFile(scene.shot);
-    const auto reference = cachedShotRender(refRequest, shot, cacheDir, *gl);
-    const auto seed1 = cachedShotRender(otherSeed, shot, cacheDir, *gl);
+    // A still is a shot of one frame without a temporal figure.
+    const std::optional<Shot> shot =
+        scene.shot.empty() ? std::nullopt : std::optional(parseShotFile(scene.shot));
+    const std::vector<ImageF> reference =
+        shot ? cachedShotRender(refRequest, *shot, cacheDir, *gl)
+             : std::vector<ImageF>{cachedRender(refRequest, cacheDir, *gl)};
+    const std::vector<ImageF> seed1 =
+        shot ? cachedShotRender(otherSeed, *shot, cacheDir, *gl)
+             : std::vector<ImageF>{cachedRender(otherSeed, cacheDir, *gl)};
     double worst = 0;
     referenceNoise[scene.name] = sequenceMetrics(reference, seed1, worst);
-    referenceTemporal[scene.name] = temporalPsnr(seed1, reference);
-    std::cout << scene.name << ": reference noise (seed 0 against seed 1, " << shot.frames
-              << " frames): " << formatMetrics(referenceNoise[scene.name])
-              << " temporal=" << referenceTemporal[scene.name] << "\n";
+    std::cout << scene.name << ": reference noise (seed 0 against seed 1"
+              << (shot ? ", " + std::to_string(shot->frames) + " frames" : "")
+              << "): " << formatMetrics(referenceNoise[scene.name]);
+    if (shot) {
+      referenceTemporal[scene.name] = temporalPsnr(seed1, reference);
+      std::cout << " temporal=" << referenceTemporal[scene.name];
+    }
+    std::cout << "\n";
     progress.step(scene.name + ": reference");
     for (const auto& config : b.configs) {
-      results.push_back(measureShot(b, scene, config, shot, reference, *gl));
+      results.push_back(shot ? measureShot(b, scene, config, *shot, reference, *gl)
+                             : measure(b, scene, config, reference[0], *gl));
       progress.step(scene.name + ": " + config.method + " " + config.label);
     }
   }

@@ -11,7 +11,7 @@ struct BenchScene {
   std::string name;
   std::string scene;
   std::vector<std::string> overrides;
-  std::string sweep;   // scenes of one sweep share a plot of frame time against largest CoC
+  std::string sweep;  // scenes of one sweep share a plot of frame time against largest CoC
   // A shot file (shot.schema.json): every frame rendered, each against its own reference, and
   // the frames' changes against the reference's (the temporal figure). Empty: one still.
   std::string shot;

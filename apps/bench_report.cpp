@@ -138,13 +138,12 @@ void writeResolutionPlots(const BenchFile& b, const std::vector<BenchResult>& re
   for (const auto& [sweep, runs] : sweeps) {
     std::vector<PlotCurve> time, memory;
     std::map<std::string, std::pair<const BenchResult*, const BenchResult*>> ends;
+    auto pixelsOf = [](const BenchResult* x) { return double(x->size.x) * x->size.y; };
     for (const BenchResult* r : runs) {
       const std::string name = r->method + " " + r->label;
-      const double pixels = double(r->size.x) * r->size.y;
-      addPoint(time, name, {pixels, r->medianMs, ""});
-      addPoint(memory, name, {pixels, r->memoryBytes / 1048576.0, ""});
+      addPoint(time, name, {pixelsOf(r), r->medianMs, ""});
+      addPoint(memory, name, {pixelsOf(r), r->memoryBytes / 1048576.0, ""});
       auto [it, added] = ends.emplace(name, std::pair{r, r});
-      auto pixelsOf = [](const BenchResult* x) { return double(x->size.x) * x->size.y; };
       if (pixelsOf(r) < pixelsOf(it->second.first)) it->second.first = r;
       if (pixelsOf(r) > pixelsOf(it->second.second)) it->second.second = r;
     }
@@ -161,8 +160,7 @@ void writeResolutionPlots(const BenchFile& b, const std::vector<BenchResult>& re
           "memory a pixel | memory at the largest, MiB |\n|---|---|---:|---:|---:|\n";
     for (const auto& [name, e] : ends) {
       const auto [small, large] = e;
-      const double pixels =
-          double(large->size.x) * large->size.y / (double(small->size.x) * small->size.y);
+      const double pixels = pixelsOf(large) / pixelsOf(small);
       md << "| " << name << " | " << small->size.x << "x" << small->size.y << " to "
          << large->size.x << "x" << large->size.y << " | " << std::fixed << std::setprecision(2)
          << large->medianMs / small->medianMs / pixels << " | "

@@ -7,6 +7,15 @@
 
 namespace dof {
 
+std::string describeEstimate(const MemoryEstimate& estimate, int decimals) {
+  const double mib = 1048576.0;
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << estimate.total() / mib << " MiB ("
+    << estimate.plannedBytes / mib << " planned, " << estimate.runSizedBytes / mib
+    << " for buffers sized as the frame runs)";
+  return s.str();
+}
+
 void checkMemoryEstimate(const MemoryEstimate& estimate, glm::ivec2 size, double maxMiB,
                          const GlInfo& gl) {
   const double mib = 1048576.0, need = double(estimate.total()) / mib;
@@ -16,9 +25,7 @@ void checkMemoryEstimate(const MemoryEstimate& estimate, glm::ivec2 size, double
   if (!overUser && !overFree) return;
   std::ostringstream s;
   s << std::fixed << std::setprecision(1) << "--size " << size.x << "x" << size.y
-    << ": the graph's memory estimate is " << need << " MiB (" << estimate.plannedBytes / mib
-    << " planned, " << estimate.runSizedBytes / mib << " for buffers sized as the frame runs), "
-    << "past ";
+    << ": the graph's memory estimate is " << describeEstimate(estimate, 1) << ", past ";
   if (overUser && (!overFree || maxMiB <= free))
     s << "--max-memory-mib " << maxMiB;
   else

@@ -104,8 +104,7 @@ std::vector<ImageF> cachedShotRender(const RenderRequest& request, const Shot& s
   }
   frames.clear();
   Renderer renderer(request, gl);
-  const std::vector<Camera> cameras = shotCameras(shot, renderer.graph().file.camera,
-                                                  renderer.scene(), request.size, shot.frames - 1);
+  const std::vector<Camera> cameras = renderer.shotCameras(shot, shot.frames - 1);
   for (int f = 0; f < shot.frames; ++f) {
     renderer.setCamera(cameras[size_t(f)]);
     renderer.render(false);

@@ -43,9 +43,7 @@ void printStatistics(Renderer& renderer, const MemoryEstimate& estimate) {
             << m.objects << " GL objects for " << m.resources << " resources, "
             << mib(m.internalBytes) << " MiB of it internal to passes (" << mib(m.withoutReuseBytes)
             << " MiB without reuse)\n";
-  std::cout << "  estimated before the frame: " << mib(estimate.total()) << " MiB ("
-            << mib(estimate.plannedBytes) << " planned, " << mib(estimate.runSizedBytes)
-            << " for buffers sized as the frame runs)\n";
+  std::cout << "  estimated before the frame: " << describeEstimate(estimate, 2) << "\n";
   for (const auto& r : executor.reports())
     std::cout << "  " << r.pass << "." << r.key << " = " << formatNumber(r.value) << "\n";
 }

@@ -121,8 +121,7 @@ int runShot(const RenderRequest& request, const ShotOptions& options) {
   checkMemoryEstimate(renderer.executor().estimate(), request.size, options.maxMemoryMib,
                       context->info());
   // Every frame's camera resolved before the first is drawn: a bad one writes nothing.
-  const std::vector<Camera> cameras =
-      shotCameras(shot, renderer.graph().file.camera, renderer.scene(), request.size, end - 1);
+  const std::vector<Camera> cameras = renderer.shotCameras(shot, end - 1);
   const fs::path frames =
       video ? fs::path(options.out).parent_path() / (".frames-" + std::to_string(::getpid()))
             : fs::path();

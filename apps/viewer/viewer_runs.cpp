@@ -29,9 +29,7 @@ void Viewer::reload(bool firstTime) {
     next = std::make_unique<Renderer>(options_.request, *window_);
     const Camera file = next->camera();
     std::vector<Camera> shotCameras =
-        shot_ ? dof::shotCameras(*shot_, next->graph().file.camera, next->scene(),
-                                 options_.request.size, shot_->frames - 1)
-              : std::vector<Camera>{};
+        shot_ ? next->shotCameras(*shot_, shot_->frames - 1) : std::vector<Camera>{};
     // A shot's frame is its camera; else the file's, with the mouse's and keys' edits kept.
     const Camera camera = shot_ ? shotCameras[size_t(shotFrame_)] : edits_.merge(file, camera_);
     next->setCamera(camera);

@@ -167,14 +167,8 @@ MemoryEstimate GraphExecutor::estimate() {
     if (counted[r.physical]) continue;
     counted[r.physical] = true;
     const glm::ivec2 size = graph_.passes[r.producer].size;
-    const bool runSized = r.decl.kind == ResourceKind::Texture2D
-                              ? r.decl.textureSize.rule == TextureSize::Rule::AtRun
-                              : r.decl.bufferSize.rule == BufferSize::Rule::Dynamic;
-    const size_t perPixel = r.decl.kind == ResourceKind::Texture2D
-                                ? r.decl.textureSize.estimatePerPixel
-                                : r.decl.bufferSize.bytes;
-    if (runSized)
-      e.runSizedBytes += perPixel * size_t(size.x) * size_t(size.y);
+    if (r.decl.sizedAtRun())
+      e.runSizedBytes += r.decl.estimatePerPixel() * size_t(size.x) * size_t(size.y);
     else
       e.plannedBytes += physical_[r.physical]->bytes;
   }

@@ -275,9 +275,7 @@ class GraphCompiler {
   // Sized before the run: a format, a texture size or a buffer size the pass picks while it runs
   // keeps its own object.
   bool shareable(const VirtualResource& r) const {
-    return options_.aliasTransients && !r.decl.formatChosenAtRun &&
-           r.decl.bufferSize.rule != BufferSize::Rule::Dynamic &&
-           r.decl.textureSize.rule != TextureSize::Rule::AtRun;
+    return options_.aliasTransients && !r.decl.formatChosenAtRun && !r.decl.sizedAtRun();
   }
 
   // An image-sized texture input is the size its pass renders at, unless the slot takes any

@@ -12,6 +12,7 @@
 #include "graph/graph.h"
 #include "graph/registry.h"
 #include "scene/scene.h"
+#include "scene/shot.h"
 #include "scene/view_settings.h"
 
 namespace dof {
@@ -59,6 +60,11 @@ class Renderer {
   // on top: the same graph, scene and resources, nothing compiled or loaded again. InputError
   // naming the field where one is wrong, the camera unchanged.
   void setCameraOverrides(const std::vector<std::string>& overrides);
+  // The cameras of `shot`'s frames up to `last`: the graph's camera block with the shot's fields
+  // on top, resolved against this scene at this image size (scene/shot.h's shotCameras).
+  std::vector<Camera> shotCameras(const Shot& shot, int last) const {
+    return dof::shotCameras(shot, graph_.file.camera, *scene_, image_, last);
+  }
   const Scene& scene() const { return *scene_; }
   // The scene as named: --scene, else the graph's, else builtin:cubes.
   const std::string& sceneSpec() const { return sceneSpec_; }

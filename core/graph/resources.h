@@ -120,6 +120,17 @@ struct SlotDecl {
   int mipLevels = 1;
   int samples = 1;
 
+  // Sized by its pass as it runs (a dynamic buffer, a texture sized at run): it keeps its own
+  // object, and the memory estimate counts it by estimatePerPixel.
+  bool sizedAtRun() const {
+    return bufferSize.rule == BufferSize::Rule::Dynamic ||
+           textureSize.rule == TextureSize::Rule::AtRun;
+  }
+  // Its declared bytes a pixel of its pass' output in a typical frame (where sizedAtRun).
+  size_t estimatePerPixel() const {
+    return kind == ResourceKind::Texture2D ? textureSize.estimatePerPixel : bufferSize.bytes;
+  }
+
   // The format an output texture is allocated with: a format chosen while running starts at
   // the largest it may take.
   Format allocationFormat() const { return formatChosenAtRun ? Format::RGBA32F : format; }

@@ -131,36 +131,46 @@ class GltfFlattener {
     scene_.images.push_back(std::move(converted));
   }
 
-  // The node's centre from the vertices it and its children added (from `firstVertex` on).
-  void nameNode(const std::string& name, const glm::dmat4& world, size_t firstVertex, bool moves) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (size_t v = firstVertex; v < scene_.vertices.size(); ++v) {
-      lo = glm::min(lo, scene_.vertices[v].position);
-      hi = glm::max(hi, scene_.vertices[v].position);
+  // A world box of vertices; empty (lo past hi) where it holds none.
+  struct Box {
+    glm::vec3 lo{std::numeric_limits<float>::max()};
+    glm::vec3 hi{-std::numeric_limits<float>::max()};
+    bool empty() const { return lo.x > hi.x; }
+    void add(const Box& b) {
+      lo = glm::min(lo, b.lo);
+      hi = glm::max(hi, b.hi);
     }
-    const glm::vec3 centre = firstVertex < scene_.vertices.size()
-                                 ? 0.5f * (lo + hi)
-                                 : glm::vec3(world * glm::dvec4(0, 0, 0, 1));
+  };
+
+  // The node's centre: of the box of its mesh and its children's, else of its origin.
+  void nameNode(const std::string& name, const glm::dmat4& world, const Box& box, bool moves) {
+    const glm::vec3 centre =
+        box.empty() ? glm::vec3(world * glm::dvec4(0, 0, 0, 1)) : 0.5f * (box.lo + box.hi);
     const auto [it, added] = scene_.nodes.emplace(name, NamedNode{centre});
     if (!added) ++it->second.count;
     it->second.animated = it->second.animated || moves;
   }
 
-  // `parentMoves`: the file's animation moves a node above this one.
-  void visit(int nodeIndex, const glm::dmat4& parent, int depth, bool parentMoves = false) {
+  // `parentMoves`: the file's animation moves a node above this one. Returns the world box of
+  // the vertices the node and its children added, each vertex read once however deep the tree.
+  Box visit(int nodeIndex, const glm::dmat4& parent, int depth, bool parentMoves = false) {
     if (nodeIndex < 0 || static_cast<size_t>(nodeIndex) >= model_.nodes.size() || depth > 64)
       reader_.bad("node " + std::to_string(nodeIndex) + " is out of range or the hierarchy loops");
     const auto& node = model_.nodes[nodeIndex];
     const glm::dmat4 world = parent * localTransform(node);
     const size_t firstVertex = scene_.vertices.size();
     if (node.mesh >= 0) addMesh(node.mesh, world);
+    Box box;
+    for (size_t v = firstVertex; v < scene_.vertices.size(); ++v)
+      box.add({scene_.vertices[v].position, scene_.vertices[v].position});
     scene_.summary.meshes += node.mesh >= 0;
     if (node.camera >= 0) addCamera(node.camera, world);
     if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end())
       addLight(it->second.Get("light").GetNumberAsInt(), world);
     const bool moves = parentMoves || animatedNodes_.count(nodeIndex) > 0;
-    for (int child : node.children) visit(child, world, depth + 1, moves);
-    if (!node.name.empty()) nameNode(node.name, world, firstVertex, moves);
+    for (int child : node.children) box.add(visit(child, world, depth + 1, moves));
+    if (!node.name.empty()) nameNode(node.name, world, box, moves);
+    return box;
   }
 
   void addMesh(int meshIndex, const glm::dmat4& world) {
