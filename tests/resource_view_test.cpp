@@ -33,9 +33,8 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
   for (const auto& v : viewer::viewableTextures(graph)) names.push_back(v.name);
   const std::vector<std::string> expected = {
       "normalize.color", "depth.linear_depth", "depth.depth", "occlusion.occlusion", "build.heads",
-      "pinhole.color", "pinhole.depth", "pinhole.near_part", "pinhole.part_cocs",
-      "pinhole.near_shape", "pinhole.far_shape", "sort.sharp", "sort.complexity", "psf.psf",
-      "psf.psf_sat", "splat.accum", "splat.focus_accum", "splat.near_accum",
+      "pinhole.color", "pinhole.depth", "pinhole.part_index", "sort.sharp", "sort.complexity",
+      "psf.psf", "psf.psf_sat", "splat.accum", "splat.focus_accum", "splat.near_accum",
       // the passes' scratch, declared as internal slots
       "build.early_depth", "pinhole.ms_color", "pinhole.ms_depth", "pinhole.ss_color",
       "pinhole.ss_depth", "splat.pyramid_sums", "splat.receivers", "splat.coarse_receivers"};
@@ -43,11 +42,11 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
   const auto views = viewer::viewableTextures(graph);
   EXPECT_TRUE(views[0].output);
   EXPECT_FALSE(views[1].output);
-  EXPECT_FALSE(views[17].internal);
-  EXPECT_TRUE(views[18].internal);
-  EXPECT_TRUE(views[18].image);   // early_depth: the pass' image size
-  EXPECT_FALSE(views[23].image);  // pyramid_sums: an atlas sized while running
-  EXPECT_FALSE(views[13].image);  // psf.psf: a table of its own size, not cropped
+  EXPECT_FALSE(views[14].internal);
+  EXPECT_TRUE(views[15].internal);
+  EXPECT_TRUE(views[15].image);   // early_depth: the pass' image size
+  EXPECT_FALSE(views[20].image);  // pyramid_sums: an atlas sized while running
+  EXPECT_FALSE(views[10].image);  // psf.psf: a table of its own size, not cropped
 }
 
 TEST(ResourceView, ScalarsSpanTheirRangeInFalseColour) {

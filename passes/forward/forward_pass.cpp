@@ -1,8 +1,8 @@
 // forward: the pinhole render of the scene, shaded (glTF PBR: lights and environment, emissive;
 // translucent surfaces far to near over the opaque ones),
 // multisampled and supersampled where asked, resolved to one sample a pixel; with part_coc_px
-// each pixel's samples parted by their CoC as well (the near part's colour × coverage, coverage
-// and each part's CoC: shaders/forward/resolve_parts.comp).
+// each pixel's samples parted by their CoC as well (a record a parted pixel: the near part's
+// colour × coverage, coverage, each part's CoC and shape: shaders/forward/resolve_parts.comp).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
 #include "shared/pinhole_render.h"
+#include "shared/pixel_parts.h"
 #include "shared/visible_coc.h"
 
 namespace dof {
@@ -39,20 +40,15 @@ class ForwardPass : public Pass {
           "planar depth (the depth pass): where its CoC is under aa_coc_px, anti-aliased"));
     if (partCocPx_ > 0) {
       slots.push_back(SlotDecl::textureOut(
-          "near_part", Format::RGBA16F,
-          "where a pixel's samples' CoCs span part_coc_px or more, those nearer than the span's "
-          "middle: their colour × the share of the pixel they cover, and that share (zero "
-          "elsewhere)"));
-      slots.push_back(SlotDecl::textureOut(
-          "part_cocs", Format::RG32F, "the mean signed CoC of the near part, of the far part"));
-      slots.push_back(SlotDecl::textureOut(
-          "near_shape", Format::RGBA16F,
-          "where the near part lies in its pixel: its samples' mean position (pixels from the "
-          "centre) and the sides of the box of their variance"));
-      slots.push_back(SlotDecl::textureOut("far_shape", Format::RGBA16F, "the far part's"));
-      slots.push_back(SlotDecl::counterOut("parted",
-                                           "pixels parted (near_part's coverage "
-                                           "between zero and one)"));
+          "part_index", Format::R32UI,
+          "where a pixel's samples' CoCs span part_coc_px or more: one more than its record in "
+          "`parts` (zero elsewhere)"));
+      slots.push_back(SlotDecl::bufferOut(
+          "parts", BufferSize::dynamic(kPixelPartsEstimatePerPixel),
+          "a record a parted pixel (a count, then 32 B each): the samples nearer than the span's "
+          "middle, their colour × the share of the pixel they cover and that share; the mean "
+          "signed CoC of the near part and of the far part; where each lies in the pixel (its "
+          "samples' mean position from the centre, the sides of the box of their variance)"));
     }
     // The render before its resolve, a tile of it at a time: memory bounded by the tile, not
     // the frame; created on the first frame that draws into it.
@@ -76,7 +72,11 @@ class ForwardPass : public Pass {
     return slots;
   }
 
-  void execute(PassContext& ctx) override { render(ctx); }
+  void execute(PassContext& ctx) override {
+    render(ctx);
+    // The list as long as the pixels parted, where the tiles grew it as they went.
+    if (partCocPx_ > 0) fitPartsList(ctx, partsListed_);
+  }
 
  private:
   void render(PassContext& ctx) {
@@ -166,22 +166,37 @@ class ForwardPass : public Pass {
     glClearTexImage(ctx.resource("depth").id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, zero);
   }
 
-  // Coverage zero: no pixel parted until resolveParts says otherwise.
-  static void clearParts(PassContext& ctx) {
-    const float zero[4] = {0, 0, 0, 0};
-    glClearTexImage(ctx.resource("near_part").id(), 0, GL_RGBA, GL_FLOAT, zero);
-    glClearTexImage(ctx.resource("part_cocs").id(), 0, GL_RG, GL_FLOAT, zero);
-    glClearTexImage(ctx.resource("near_shape").id(), 0, GL_RGBA, GL_FLOAT, zero);
-    glClearTexImage(ctx.resource("far_shape").id(), 0, GL_RGBA, GL_FLOAT, zero);
-    const uint32_t none = 0;
-    glNamedBufferSubData(ctx.resource("parted").buffer.id(), 0, 4, &none);
+  // Index zero and an empty list: no pixel parted until resolveParts says otherwise.
+  void clearParts(PassContext& ctx) {
+    const uint32_t zero[4] = {0, 0, 0, 0};
+    glClearTexImage(ctx.resource("part_index").id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
+    partsListed_ = 0;
+    if (ctx.resource("parts").bytes < kPixelPartsHeaderBytes)
+      ctx.resizeBuffer("parts", kPixelPartsHeaderBytes);
+    glNamedBufferSubData(ctx.resource("parts").buffer.id(), 0, sizeof(zero), zero);
   }
 
-  // The parts' outputs (near_part, part_cocs, near_shape, far_shape, the count parted) over
-  // `box`, from the samples of the render before its resolve: `color` and `depth` a tile of
-  // the supersampled image from `origin`, multisampled where `multisampled`.
+  // The parts list resized to `records` records, keeping the first partsListed_ (a GL buffer
+  // keeps nothing when it is made again: they are copied out and back).
+  void fitPartsList(PassContext& ctx, size_t records) const {
+    const size_t bytes = kPixelPartsHeaderBytes + records * kPixelPartsRecordBytes;
+    const size_t kept = kPixelPartsHeaderBytes + partsListed_ * kPixelPartsRecordBytes;
+    if (ctx.resource("parts").bytes == bytes) return;
+    const GlBuffer copy = createBuffer(kept);
+    glCopyNamedBufferSubData(ctx.resource("parts").buffer.id(), copy.id(), 0, 0, GLsizeiptr(kept));
+    ctx.resizeBuffer("parts", bytes);
+    glCopyNamedBufferSubData(copy.id(), ctx.resource("parts").buffer.id(), 0, 0, GLsizeiptr(kept));
+  }
+
+  // The parts of the pixels of `box` (records and their index), from the samples of the render
+  // before its resolve: `color` and `depth` a tile of the supersampled image from `origin`,
+  // multisampled where `multisampled`. The list first grows to hold every pixel of the box.
   void resolveParts(PassContext& ctx, PixelBox box, glm::ivec2 origin, GLuint color, GLuint depth,
                     bool multisampled) {
+    const size_t room =
+        (ctx.resource("parts").bytes - kPixelPartsHeaderBytes) / kPixelPartsRecordBytes;
+    const size_t wanted = partsListed_ + size_t(box.area());
+    if (wanted > room) fitPartsList(ctx, std::max(wanted, 2 * room));
     const GLuint program =
         ctx.program({"forward/resolve_parts.comp"}, multisampled ? "#define MULTISAMPLED" : "");
     setLensUniforms(program, ctx.lens(), 1e30);
@@ -200,18 +215,16 @@ class ForwardPass : public Pass {
                         multisampled ? samplePositions_.data() : centre);
     glBindTextureUnit(0, color);
     glBindTextureUnit(1, depth);
-    glBindImageTexture(0, ctx.resource("near_part").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA16F);
-    glBindImageTexture(1, ctx.resource("part_cocs").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
-    glBindImageTexture(2, ctx.resource("near_shape").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA16F);
-    glBindImageTexture(3, ctx.resource("far_shape").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA16F);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("parted").buffer.id());
+    glBindImageTexture(0, ctx.resource("part_index").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
+    const GLuint list = ctx.resource("parts").buffer.id();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list);
     glUseProgram(program);
     glDispatchCompute((box.size().x + 7) / 8, (box.size().y + 7) / 8, 1);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
-                    GL_BUFFER_UPDATE_BARRIER_BIT);
+                    GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    uint32_t listed = 0;
+    glGetNamedBufferSubData(list, 0, 4, &listed);
+    partsListed_ = listed;
   }
 
   // The render over `box` (output pixels, scissored to it) at `big`'s size, multisampled and
@@ -275,6 +288,7 @@ class ForwardPass : public Pass {
   int samples_;
   int supersample_;
   float partCocPx_;
+  size_t partsListed_ = 0;  // records in the parts list so far this frame
   float aaCocPx_;
   float msCocPx_;
   int tilePx_;
@@ -309,13 +323,12 @@ PassType makeForwardPassType() {
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1024.0,
-                      .doc = "> 0: also the outputs `near_part`, `part_cocs`, `near_shape`, "
-                             "`far_shape` and `parted`: where a pixel's samples' CoCs span this "
-                             "many pixels or more, they are parted at the span's middle: the near "
-                             "part's colour × coverage and coverage, the mean CoC of each part "
-                             "(for ppll_sort's edge_parts), where each lies in the pixel (for "
-                             "splat's part_shapes), how many pixels; zero outside the "
-                             "anti-aliased box"},
+                      .doc = "> 0: also the outputs `part_index` and `parts`: where a pixel's "
+                             "samples' CoCs span this many pixels or more, they are parted at the "
+                             "span's middle, and the pixel gets a record: the near part's colour "
+                             "× coverage and coverage, the mean CoC of each part (for ppll_sort's "
+                             "edge_parts), where each lies in the pixel (for splat's "
+                             "part_shapes); none outside the anti-aliased box"},
                      {.name = "aa_coc_px",
                       .type = ParamType::Float,
                       .defaultValue = 0.0,

@@ -5,6 +5,7 @@
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
 #include "scene/gpu_scene.h"
+#include "shared/pixel_parts.h"
 #include "shared/ppll_node.h"
 #include "shared/splat_list.h"
 
@@ -38,14 +39,13 @@ class PpllSortPass : public Pass {
                              "list length per pixel (depth complexity)")};
     if (edgeParts_) {
       slots.push_back(SlotDecl::textureIn(
-          "pinhole_near_part", Format::Any,
-          "the same render's near part of each pixel its samples' CoCs part (forward's "
-          "near_part): colour × coverage, coverage"));
-      slots.push_back(SlotDecl::textureIn(
-          "pinhole_part_cocs", Format::Any,
-          "the mean CoC of each pixel's near part and far part (forward's part_cocs)"));
-      slots.push_back(SlotDecl::counterIn(
-          "pinhole_parted", "pixels parted (forward's parted): a splat each at most"));
+          "pinhole_part_index", Format::R32UI,
+          "the same render's record of each pixel its samples' CoCs part (forward's part_index)"));
+      slots.push_back(
+          SlotDecl::bufferIn("pinhole_parts",
+                             "the records (forward's parts): each pixel's near part, colour × "
+                             "coverage and coverage, and the mean CoC of each part; a splat each "
+                             "at most"));
     }
     return slots;
   }
@@ -60,7 +60,7 @@ class PpllSortPass : public Pass {
     // A parted pixel adds the splat of the part its centre is not on.
     uint32_t parted = 0;
     if (edgeParts_)
-      glGetNamedBufferSubData(ctx.resource("pinhole_parted").buffer.id(), 0, 4, &parted);
+      glGetNamedBufferSubData(ctx.resource("pinhole_parts").buffer.id(), 0, 4, &parted);
     const uint64_t capacity =
         std::min<uint64_t>(stored, uint64_t(slots) * size.x * size.y) + parted;
 
@@ -89,8 +89,8 @@ class PpllSortPass : public Pass {
     glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
     glProgramUniform1i(program, glGetUniformLocation(program, "u_edgeParts"), edgeParts_);
     if (edgeParts_) {
-      glBindTextureUnit(4, ctx.resource("pinhole_near_part").texture.id());
-      glBindTextureUnit(5, ctx.resource("pinhole_part_cocs").texture.id());
+      glBindTextureUnit(4, ctx.resource("pinhole_part_index").texture.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ctx.resource("pinhole_parts").buffer.id());
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("nodes").buffer.id());
     glUseProgram(program);
@@ -152,8 +152,8 @@ PassType makePpllSortPassType() {
                  {.name = "edge_parts",
                   .type = ParamType::Bool,
                   .defaultValue = false,
-                  .doc = "true: inputs `pinhole_near_part` and `pinhole_part_cocs` (forward's "
-                         "near_part and part_cocs) part each pixel whose samples lie at CoCs "
+                  .doc = "true: inputs `pinhole_part_index` and `pinhole_parts` (forward's "
+                         "part_index and parts) part each pixel whose samples lie at CoCs "
                          "apart (an edge): the part its centre is on goes with its nodes, the "
                          "other is a splat of its own coverage, colour and CoC (in place where "
                          "sharp; with nearest_color pinhole)"},

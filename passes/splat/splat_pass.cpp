@@ -53,10 +53,11 @@ class SplatPass : public Pass {
                                     : "zero: near_field mixed keeps every splat in accum")};
     if (partShapes_) {
       slots.push_back(SlotDecl::textureIn(
-          "near_shape", Format::Any,
-          "where a parted pixel's near part lies in it (forward's near_shape), for the splats "
-          "ppll_sort marks as that part"));
-      slots.push_back(SlotDecl::textureIn("far_shape", Format::Any, "the far part's"));
+          "part_index", Format::R32UI,
+          "each parted pixel's record in `parts` (forward's part_index), for the splats of its "
+          "parts (ppll_sort's edge_parts)"));
+      slots.push_back(SlotDecl::bufferIn(
+          "parts", "the records (forward's parts): where each part of the pixel lies in it"));
     }
     auto add = [&](std::vector<SlotDecl> internals) {
       for (SlotDecl& s : internals) slots.push_back(std::move(s));
@@ -145,8 +146,8 @@ class SplatPass : public Pass {
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
     glProgramUniform1i(program, uniformLocation(program, "u_partShapes"), partShapes_);
     if (partShapes_) {
-      glBindTextureUnit(6, ctx.resource("near_shape").id());
-      glBindTextureUnit(7, ctx.resource("far_shape").id());
+      glBindTextureUnit(6, ctx.resource("part_index").id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("parts").buffer.id());
     }
     enableAdditiveBlending();
     glUseProgram(program);
@@ -276,7 +277,7 @@ PassType makeSplatPassType() {
                      {.name = "part_shapes",
                       .type = ParamType::Bool,
                       .defaultValue = false,
-                      .doc = "true: inputs `near_shape` and `far_shape` (forward's): a splat of "
+                      .doc = "true: inputs `part_index` and `parts` (forward's): a splat of "
                              "part of a parted pixel (ppll_sort's edge_parts) is drawn where that "
                              "part lies in the pixel, over the box it fills, not from the pixel's "
                              "centre over the whole pixel (the exact sprites of level 0)"}},

@@ -11,18 +11,18 @@ namespace {
 
 constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
 constexpr int kSourceKinds = 3;
-constexpr int kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
+constexpr int kKindBehind = 0, kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
 constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
 constexpr size_t kCellBytes = 40;             // cellOffset in shaders/splat/pyramid.glsl
 constexpr size_t kPsfSpreadBytes = 4;         // shaders/splat/psf_spread.comp
 constexpr size_t kBlockStatsBytes = 8;        // shaders/splat/coarse_source.glsl
 constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
-// For the memory estimate, a pixel of the frame: a cell of each of three kinds over levels of
-// a quarter, a sixteenth... of the pixels (about one cell a pixel, the atlas' rows padded:
-// builtin:cubes at 1920x1080, f/1, 45 B), its block stats and its sums atlas (18 B).
-constexpr size_t kCellsEstimatePerPixel = 48;
-constexpr size_t kBlockStatsEstimatePerPixel = 10;
+// For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
+// a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel), the block stats
+// of all three kinds (a cell a pixel) and its sums atlas (18 B).
+constexpr size_t kCellsEstimatePerPixel = 14;
+constexpr size_t kBlockStatsEstimatePerPixel = 8;
 constexpr size_t kSumsEstimatePerPixel = 20;
 
 }  // namespace
@@ -31,8 +31,8 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
   if (limit_ <= 0.0f) return {};
   std::vector<SlotDecl> slots = {
       SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamic(kCellsEstimatePerPixel),
-                               "the merged sources: 10 floats a cell of each coarse level, of "
-                               "each kind (behind, hidden front, near)"),
+                               "the merged sources of one kind at a time (behind, hidden front, "
+                               "near): 10 floats a cell of each coarse level"),
       SlotDecl::textureInternal("pyramid_sums", Format::RGBA32F,
                                 "the coarse levels' sums, an atlas: a row each of far, near and "
                                 "(where apart) behind the focus plane",
@@ -42,7 +42,8 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
   if (apart_.any()) {
     slots.push_back(SlotDecl::bufferInternal(
         "block_stats", BufferSize::dynamic(kBlockStatsEstimatePerPixel),
-        "a cell's Σ weight and Σ luminance × weight, for the contrast that keeps a source apart"));
+        "a cell's Σ weight and Σ luminance × weight, of each kind, for the contrast that keeps a "
+        "source apart"));
     slots.push_back(SlotDecl::bufferInternal("apart_histogram",
                                              BufferSize::fixed(kApartHistogramBytes),
                                              "sources by contrast, for unmerged_budget"));
@@ -66,30 +67,36 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
   levels_ = levels;
   behindApart_ = splitBehind;
   levelX_.assign(kMaxLevels, 0);
+  cellBase_.assign(kMaxLevels, 0);
   levelSize_.assign(kMaxLevels, image);
   int x = 0;
+  int cells = 0;
   for (int level = 1; level < levels; ++level) {
     const int texel = 1 << level;
     levelSize_[level] = {(image.x + texel - 1) / texel, (image.y + texel - 1) / texel};
     levelX_[level] = x;
     x += levelSize_[level].x;
+    cellBase_[level] = cells;
+    cells += levelSize_[level].x * levelSize_[level].y;
   }
+  cellsPerKind_ = cells;
   rowHeight_ = levels > 1 ? levelSize_[1].y : 0;
-  atlas_ = {x, rowHeight_};
+  // Sums only for the levels drawn on: the coarser ones merge sources, drawn finer.
+  const int lastDrawn = drawnLevels() - 1;
+  sumsAtlas_ = {levelX_[lastDrawn] + levelSize_[lastDrawn].x, sumRows() * rowHeight_};
   if (limit_ <= 0.0f) return;
-  // One level needs none of it: a frame without wide CoCs holds nothing.
-  const size_t cells = size_t(x) * kSourceKinds * size_t(rowHeight_);
-  ctx.resizeBuffer("pyramid_cells", cells * kCellBytes);
+  // One level needs none of it: a frame without wide CoCs holds nothing. The cells hold one
+  // kind at a time, gathered and drawn before the next (a third of the memory of holding all).
+  ctx.resizeBuffer("pyramid_cells", size_t(cells) * kCellBytes);
   if (apart_.any()) {
-    ctx.resizeBuffer("block_stats", cells * kBlockStatsBytes);
+    ctx.resizeBuffer("block_stats", size_t(cells) * kSourceKinds * kBlockStatsBytes);
     if (levels == 1) {
       ctx.resizeBuffer("unmerged", 0);
       unmergedCapacity_ = 0;
     }
   }
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
-  ctx.resizeTexture("pyramid_sums",
-                    drawnLevels() > 1 ? glm::ivec2(x, sumRows() * rowHeight_) : glm::ivec2(0));
+  ctx.resizeTexture("pyramid_sums", lastDrawn > 0 ? sumsAtlas_ : glm::ivec2(0));
 }
 
 float SpritePyramid::widestTexels(int level, float largestCoc) const {
@@ -106,7 +113,9 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform2iv(program, uniformLocation(program, "u_levelSize"), kMaxLevels,
                       &levelSize_[0].x);
   glProgramUniform1i(program, uniformLocation(program, "u_rowHeight"), rowHeight_);
-  glProgramUniform1i(program, uniformLocation(program, "u_atlasWidth"), atlas_.x);
+  glProgramUniform1iv(program, uniformLocation(program, "u_cellBase"), kMaxLevels,
+                      cellBase_.data());
+  glProgramUniform1i(program, uniformLocation(program, "u_cellsPerKind"), cellsPerKind_);
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
   glProgramUniform1f(program, uniformLocation(program, "u_unmergedPx"), apart_.unmergedPx);
 }
@@ -116,21 +125,26 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
                           const std::function<void(GLuint, int)>& setUpDraw) {
   unmergedCount_ = 0;
   if (levels_ == 1) return;
-  gatherSources(ctx, splatCount, setUpGather);
   const float zero[4] = {0, 0, 0, 0};
   if (drawnLevels() > 1)
     glClearTexImage(ctx.resource("pyramid_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   measurePsfSpread(ctx);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  if (apart_.any())
-    glGetNamedBufferSubData(ctx.resource("unmerged").buffer.id(), 0, 4, &unmergedCount_);
+  bindSources(ctx);
+  if (apart_.any()) keepApart(ctx, splatCount, setUpGather);
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
-  for (int level = 1; level < levels_; ++level)
-    forEachRow(nearLayer, std::max(level - detail_, 0), [&](int row, int firstKind, int kinds) {
-      splatLevel(ctx, level, largestCoc, row, firstKind, kinds, setUpDraw);
-    });
+  for (int kind = 0; kind < kSourceKinds; ++kind) {
+    gatherKind(ctx, kind, splatCount, setUpGather);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    for (int level = 1; level < levels_; ++level)
+      splatLevel(ctx, level, largestCoc, rowOf(kind, nearLayer, std::max(level - detail_, 0)), kind,
+                 setUpDraw);
+    // The next kind's gather overwrites the cells these draws read.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
+  if (apart_.any())
+    glGetNamedBufferSubData(ctx.resource("unmerged").buffer.id(), 0, 4, &unmergedCount_);
   if (unmergedCount_ > 0)
     for (int drawn = 0; drawn < drawnLevels(); ++drawn)
       forEachRow(nearLayer, drawn, [&](int row, int firstKind, int kinds) {
@@ -140,11 +154,17 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   glDisable(GL_BLEND);
 }
 
+int SpritePyramid::rowOf(int kind, bool nearLayer, int drawn) const {
+  if (kind == kKindNear && nearLayer) return kRowNear;
+  // Drawn on the image itself, both far rows are the same target.
+  if (kind == kKindBehind && behindApart_ && drawn > 0) return kRowBehind;
+  return kRowFar;
+}
+
 void SpritePyramid::forEachRow(bool nearLayer, int drawn,
                                const std::function<void(int, int, int)>& draw) const {
   const int farKinds = nearLayer ? kKindNear : kSourceKinds;
-  // Drawn on the image itself, both far rows are the same target: one draw.
-  if (behindApart_ && drawn > 0) {
+  if (rowOf(kKindBehind, nearLayer, drawn) == kRowBehind) {
     draw(kRowBehind, 0, 1);
     draw(kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront);
   } else {
@@ -153,55 +173,65 @@ void SpritePyramid::forEachRow(bool nearLayer, int drawn,
   if (nearLayer) draw(kRowNear, kKindNear, 1);
 }
 
-void SpritePyramid::gatherSources(PassContext& ctx, uint32_t splatCount,
-                                  const std::function<void(GLuint)>& setUp) {
-  const float zero = 0.0f;
-  const GLuint cells = ctx.resource("pyramid_cells").buffer.id();
-  glClearNamedBufferData(cells, GL_R32F, GL_RED, GL_FLOAT, &zero);
-  // Bound here for the level sprites too (the splats, the cells and the sources kept apart).
+void SpritePyramid::bindSources(PassContext& ctx) const {
+  // Bound for the level sprites too (the splats, the cells and the sources kept apart).
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cells);
-  auto dispatch = [&](GLuint program) {
-    setLayout(program);
-    setUp(program);
-    glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
-    glUseProgram(program);
-    dispatchOverSplats(splatCount);
-  };
-  if (apart_.any()) {
-    // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp
-    // keeps no more; gather_sources.comp classifies from the same sums) or the list holds.
-    const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
-    const size_t needed = 16 + 4 * size_t(std::min(splatCount, budget));
-    if (needed > unmergedCapacity_) {
-      ctx.resizeBuffer("unmerged", needed);
-      unmergedCapacity_ = needed;
-    }
-    const GLuint unmerged = ctx.resource("unmerged").buffer.id();
-    const GLuint blockStats = ctx.resource("block_stats").buffer.id();
-    const GLuint histogram = ctx.resource("apart_histogram").buffer.id();
-    glClearNamedBufferSubData(unmerged, GL_R32F, 0, 16, GL_RED, GL_FLOAT, &zero);
-    glClearNamedBufferData(blockStats, GL_R32F, GL_RED, GL_FLOAT, &zero);
-    glClearNamedBufferData(histogram, GL_R32F, GL_RED, GL_FLOAT, &zero);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, blockStats);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, unmerged);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, histogram);
-    dispatch(ctx.program({"splat/block_stats.comp"}));
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
-    glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
-    dispatch(bucketed);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
-    glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
-    glUseProgram(threshold);
-    glDispatchCompute(1, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ctx.resource("pyramid_cells").buffer.id());
+  if (!apart_.any()) return;
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ctx.resource("block_stats").buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ctx.resource("unmerged").buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, ctx.resource("apart_histogram").buffer.id());
+}
+
+void SpritePyramid::dispatchOverSources(GLuint program, uint32_t splatCount,
+                                        const std::function<void(GLuint)>& setUp) const {
+  setLayout(program);
+  setUp(program);
+  glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
+  glUseProgram(program);
+  dispatchOverSplats(splatCount);
+}
+
+void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
+                              const std::function<void(GLuint)>& setUp) {
+  const float zero = 0.0f;
+  // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp
+  // keeps no more; gather_sources.comp classifies from the same sums) or the list holds.
+  const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
+  const size_t needed = 16 + 4 * size_t(std::min(splatCount, budget));
+  if (needed > unmergedCapacity_) {
+    ctx.resizeBuffer("unmerged", needed);
+    unmergedCapacity_ = needed;
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ctx.resource("unmerged").buffer.id());
   }
+  glClearNamedBufferSubData(ctx.resource("unmerged").buffer.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT,
+                            &zero);
+  glClearNamedBufferData(ctx.resource("block_stats").buffer.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
+  glClearNamedBufferData(ctx.resource("apart_histogram").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
+                         &zero);
+  dispatchOverSources(ctx.program({"splat/block_stats.comp"}), splatCount, setUp);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
+  glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
+  dispatchOverSources(bucketed, splatCount, setUp);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
+  glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
+  glUseProgram(threshold);
+  glDispatchCompute(1, 1, 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
+                               const std::function<void(GLuint)>& setUp) const {
+  const float zero = 0.0f;
+  glClearNamedBufferData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
+                         &zero);
   const GLuint program =
       ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
   glProgramUniform1f(program, uniformLocation(program, "u_mergeContrast"), apart_.contrast);
-  dispatch(program);
+  glProgramUniform1i(program, uniformLocation(program, "u_gatherKind"), kind);
+  dispatchOverSources(program, splatCount, setUp);
 }
 
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
@@ -212,16 +242,15 @@ void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
   glDispatchCompute(1, 1, 1);
 }
 
-void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row,
-                               int firstKind, int kinds,
+void SpritePyramid::splatLevel(PassContext& ctx, int level, float largestCoc, int row, int kind,
                                const std::function<void(GLuint, int)>& setUpDraw) const {
   const glm::ivec2 cells = levelSize_[level];
   drawSprites(
-      ctx, std::max(level - detail_, 0), row, widestTexels(level, largestCoc),
-      cells.x * cells.y * kinds, "",
+      ctx, std::max(level - detail_, 0), row, widestTexels(level, largestCoc), cells.x * cells.y,
+      "",
       [&](GLuint program) {
         glProgramUniform1i(program, uniformLocation(program, "u_level"), level);
-        glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), firstKind);
+        glProgramUniform1i(program, uniformLocation(program, "u_firstKind"), kind);
       },
       setUpDraw);
 }
@@ -255,7 +284,7 @@ void SpritePyramid::drawSprites(PassContext& ctx, int drawn, int row, float wide
                                       : row == kRowNear ? "near_accum"
                                                         : "accum")
                              .id();
-  const glm::ivec2 extent = drawn > 0 ? glm::ivec2(atlas_.x, sumRows() * rowHeight_) : image_;
+  const glm::ivec2 extent = drawn > 0 ? sumsAtlas_ : image_;
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);

@@ -13,7 +13,8 @@
 // mean (a highlight among dim neighbours) is kept apart and drawn unmerged at its own position,
 // on the first level where it is at most `unmergedPx` texels wide: at most unmergedPx²
 // fragments, whatever the CoC. Its cells, sums and counts are internal slots of the pass that
-// splats (slots()), sized by prepare for the levels this frame needs.
+// splats (slots()), sized by prepare for the levels this frame needs; the cells hold one kind of
+// source at a time, merged and drawn before the next.
 #include <algorithm>
 #include <functional>
 #include <glm/glm.hpp>
@@ -54,12 +55,12 @@ class SpritePyramid {
   // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
   void setLayout(GLuint program) const;
   // Merges the coarse splats of the list (`splatCount` long) into their cells (keeping apart
-  // those their block does not stand for), then splats the cells and the sources kept apart
-  // level by level into the sums (far row, its splats behind the focus plane in a row of
-  // their own where split; near row where `nearLayer`, else all in the far rows). `setUpGather`
-  // sets what else the gather's program reads (which splats it leaves out). `largestCoc`: the
-  // list's, which bounds the merged sprites' sizes. `setUpDraw` sets what else a level's sprite
-  // program reads, given the level it draws on.
+  // those their block does not stand for), a kind at a time, splatting each kind's cells level
+  // by level before the next, then the sources kept apart, into the sums (far row, its splats
+  // behind the focus plane in a row of their own where split; near row where `nearLayer`, else all
+  // in the far rows). `setUpGather` sets what else the gather's program reads (which splats it
+  // leaves out). `largestCoc`: the list's, which bounds the merged sprites' sizes. `setUpDraw` sets
+  // what else a level's sprite program reads, given the level it draws on.
   void splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
              const std::function<void(GLuint)>& setUpGather,
              const std::function<void(GLuint, int)>& setUpDraw);
@@ -83,12 +84,24 @@ class SpritePyramid {
  private:
   // Rows of the sums atlas: far and near, and the far sums behind the focus plane where apart.
   int sumRows() const { return behindApart_ ? 3 : 2; }
-  void gatherSources(PassContext& ctx, uint32_t splatCount,
-                     const std::function<void(GLuint)>& setUp);
+  // Binds the splats, the cells and what keeps sources apart for the sources' shaders.
+  void bindSources(PassContext& ctx) const;
+  // Runs a shader of a thread a splat over the list (setLayout, `setUp`, u_splatCount).
+  void dispatchOverSources(GLuint program, uint32_t splatCount,
+                           const std::function<void(GLuint)>& setUp) const;
+  // Sums each block's sources of every kind and picks the contrast past which the budget keeps
+  // sources apart (block_stats, apart_histogram, apart_threshold).
+  void keepApart(PassContext& ctx, uint32_t splatCount, const std::function<void(GLuint)>& setUp);
+  // Merges the coarse sources of `kind` into the cells (listing those kept apart).
+  void gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
+                  const std::function<void(GLuint)>& setUp) const;
+  // The row of sums a source of `kind` drawn on level `drawn` adds into.
+  int rowOf(int kind, bool nearLayer, int drawn) const;
   // The PSF's variance (psf_sat bound on unit 0) into psfSpread_, which the merged sprites are
   // drawn narrower by.
   void measurePsfSpread(PassContext& ctx) const;
-  void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int firstKind, int kinds,
+  // The cells of `kind` merged on `level`, drawn into `row`.
+  void splatLevel(PassContext& ctx, int level, float largestCoc, int row, int kind,
                   const std::function<void(GLuint, int)>& setUpDraw) const;
   // The sources kept apart that are drawn on level `drawn`, of `kinds` kinds from `firstKind`.
   void splatUnmerged(PassContext& ctx, int drawn, float largestCoc, int row, int firstKind,
@@ -107,11 +120,14 @@ class SpritePyramid {
   KeepApart apart_;
   int levels_ = 1;
   glm::ivec2 image_{0, 0};
-  glm::ivec2 atlas_{0, 0};
+  glm::ivec2 sumsAtlas_{0, 0};
   int rowHeight_ = 0;
   // The far sums behind the focus plane in a row of their own (prepare's splitBehind).
   bool behindApart_ = false;
   std::vector<int> levelX_;
+  // Where each coarse level's cells start, and the cells of one kind over the levels.
+  std::vector<int> cellBase_;
+  int cellsPerKind_ = 0;
   std::vector<glm::ivec2> levelSize_;
   size_t unmergedCapacity_ = 0;
   uint32_t unmergedCount_ = 0;

@@ -1,15 +1,15 @@
 #version 450 core
 // forward (part_coc_px): each pixel's samples parted in two by their CoC, as an A-buffer parts
 // an edge pixel. Where the samples' CoCs span at least u_partCocPx, those under the span's
-// middle are the pixel's near part, the others its far part: `near_part` takes the near part's
-// colour × coverage and its coverage, `part_cocs` the mean signed CoC of each part (the CoC is
-// linear in 1/z, so that is the CoC of the part's mean inverse depth), `near_shape` and `far_shape` where in the
-// pixel each part lies: the mean of its samples' positions (pixels from the pixel's centre) and
-// the sides of the box of the same variance (a part of n of the N samples, each standing for
-// 1/N of the pixel: 12·variance + 1/N per axis; a whole pixel's is one). Elsewhere the coverage is
-// zero: nothing to part. `parted` counts the pixels parted (what ppll_sort may add to its splat
-// list: one splat a parted pixel). A pixel's samples are its supersample block's (u_supersample² texels of
-// the supersampled render) × u_samples multisamples each.
+// middle are the pixel's near part, the others its far part, and the pixel gets a record of the
+// parts list (include/pixel_parts.glsl) and its number in `part_index`: the near part's colour ×
+// coverage and its coverage, the mean signed CoC of each part (the CoC is linear in 1/z, so
+// that is the CoC of the part's mean inverse depth), and where in the pixel each part lies: the
+// mean of its samples' positions (pixels from the pixel's centre) and the sides of the box of
+// the same variance (a part of n of the N samples, each standing for 1/N of the pixel:
+// 12·variance + 1/N per axis; a whole pixel's is one). A pixel not parted keeps index zero (the
+// pass clears it). A pixel's samples are its supersample block's (u_supersample² texels of the
+// supersampled render) × u_samples multisamples each.
 #include "include/lens.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -20,10 +20,10 @@ layout(binding = 1) uniform sampler2DMS u_depth;
 layout(binding = 0) uniform sampler2D u_color;
 layout(binding = 1) uniform sampler2D u_depth;
 #endif
-layout(binding = 0, rgba16f) uniform writeonly image2D u_nearPart;
-layout(binding = 1, rg32f) uniform writeonly image2D u_partCocs;
-layout(binding = 2, rgba16f) uniform writeonly image2D u_nearShape;  // mean position, box sides
-layout(binding = 3, rgba16f) uniform writeonly image2D u_farShape;
+#define PIXEL_PARTS_BINDING 0
+#include "include/pixel_parts.glsl"
+
+layout(binding = 0, r32ui) uniform writeonly uimage2D u_partIndex;
 uniform ivec4 u_box;  // output pixels: lo x, y, hi x, y (hi excluded)
 uniform int u_samples;
 uniform int u_supersample;
@@ -31,10 +31,11 @@ uniform ivec2 u_sampleOrigin;  // the supersampled texel the tile bound starts a
 uniform vec2 u_windowToDepth;  // a, b of the reversed-Z depth: z = b / (window + a)
 uniform float u_partCocPx;
 uniform vec2 u_samplePositions[16];  // each multisample's, in its texel ([0, 1]²)
-layout(std430, binding = 0) buffer Parted { uint parted; };
 
-// Pixels of this work group parted: one atomic a group on the count, not one a pixel.
+// The work group's parted pixels take consecutive records: one atomic a group on the list's
+// count, not one a pixel.
 shared uint groupParted;
+shared uint groupFirst;
 
 // Where sample s of supersample texel (x, y) lies in its pixel, pixels from the centre.
 vec2 positionOf(int x, int y, int s) {
@@ -68,19 +69,27 @@ float cocAt(ivec2 texel, int s) {
   return signedCoc(window > 0.0 ? u_windowToDepth.y / (window + u_windowToDepth.x) : kSkyDepth);
 }
 
-bool resolve(ivec2 p);
+bool resolve(ivec2 p, out PixelParts q);
 
 void main() {
   if (gl_LocalInvocationIndex == 0u) groupParted = 0u;
   barrier();
   ivec2 p = u_box.xy + ivec2(gl_GlobalInvocationID.xy);
-  if (all(lessThan(p, u_box.zw)) && resolve(p)) atomicAdd(groupParted, 1u);
+  PixelParts q;
+  bool parted = all(lessThan(p, u_box.zw)) && resolve(p, q);
+  uint within = parted ? atomicAdd(groupParted, 1u) : 0u;
   barrier();
-  if (gl_LocalInvocationIndex == 0u && groupParted > 0u) atomicAdd(parted, groupParted);
+  if (gl_LocalInvocationIndex == 0u && groupParted > 0u)
+    groupFirst = atomicAdd(pixelPartsCount, groupParted);  // room made by the pass
+  barrier();
+  if (!parted) return;
+  uint record = groupFirst + within;
+  storePixelParts(record, q);
+  imageStore(u_partIndex, p, uvec4(record + 1u));
 }
 
-// Parts pixel p's samples; false where they are not parted.
-bool resolve(ivec2 p) {
+// Parts pixel p's samples into q; false where they are not parted.
+bool resolve(ivec2 p, out PixelParts q) {
   // Most pixels are not parted: their depths are read once, the parted pixels' twice (an
   // array of the samples' CoCs instead measured slower on llvmpipe).
   float least = 1e30, largest = -1e30;
@@ -91,13 +100,7 @@ bool resolve(ivec2 p) {
         least = min(least, coc);
         largest = max(largest, coc);
       }
-  if (largest - least < u_partCocPx) {
-    imageStore(u_nearPart, p, vec4(0.0));
-    imageStore(u_partCocs, p, vec4(0.0));
-    imageStore(u_nearShape, p, vec4(0.0));
-    imageStore(u_farShape, p, vec4(0.0));
-    return false;
-  }
+  if (largest - least < u_partCocPx) return false;
   float middle = 0.5 * (least + largest);
   vec3 nearColor = vec3(0.0);
   vec2 cocSum = vec2(0.0);
@@ -120,9 +123,9 @@ bool resolve(ivec2 p) {
           cocSum.y += coc;
         }
       }
-  imageStore(u_nearPart, p, vec4(nearColor, float(nearCount)) / float(n));
-  imageStore(u_partCocs, p, vec4(cocSum / vec2(nearCount, n - nearCount), 0.0, 0.0));
-  imageStore(u_nearShape, p, shapeOf(positions[0], squares[0], nearCount, n));
-  imageStore(u_farShape, p, shapeOf(positions[1], squares[1], n - nearCount, n));
+  q.nearPart = vec4(nearColor, float(nearCount)) / float(n);
+  q.cocs = cocSum / vec2(nearCount, n - nearCount);
+  q.nearShape = shapeOf(positions[0], squares[0], nearCount, n);
+  q.farShape = shapeOf(positions[1], squares[1], n - nearCount, n);
   return true;
 }

@@ -5,7 +5,7 @@
 // An entry: pixel (x | y << 15 | part << 29 | behind << 31), half-float rgb and weight, signed
 // CoC in pixels. `behind`: the node is not its pixel's nearest (a hidden one, seen through a
 // blurred foreground), so it never joins the near-field layer. `part`: 0, or which part of a
-// parted pixel the splat is (kNearPart, kFarPart: forward's near_shape and far_shape say where it lies).
+// parted pixel the splat is (kNearPart, kFarPart: forward's parts say where it lies).
 layout(std430, binding = 1) buffer SplatList {
   uvec4 splatHeader;
   uvec4 splatStats;

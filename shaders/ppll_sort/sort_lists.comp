@@ -4,7 +4,7 @@
 // `sharp`; the others become splats. A pixel ppll_build gave no list (in focus, nothing hidden)
 // takes the pinhole render, anti-aliased where that is multisampled, and so can each pixel's
 // nearest node (nearest_color "pinhole"). Where the pinhole render parted a pixel's samples by
-// their CoC (forward's near_part and part_cocs: an edge, part sharp object, part blurred
+// their CoC (forward's part_index and parts: an edge, part sharp object, part blurred
 // background), the part its centre is on goes with the nodes, the nearest in that part's own
 // colour and every node's weight by that part's coverage, and the other part is a splat of its
 // own colour, coverage and CoC (resolved in place where sharp): each part of the pixel blurs by
@@ -22,8 +22,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
 layout(binding = 3) uniform sampler2D u_pinhole;
-layout(binding = 4) uniform sampler2D u_pinholeNearPart;  // with u_edgeParts
-layout(binding = 5) uniform sampler2D u_pinholePartCocs;
+layout(binding = 4) uniform usampler2D u_pinholePartIndex;  // with u_edgeParts
+#define PIXEL_PARTS_BINDING 2
+#include "include/pixel_parts.glsl"
 uniform bool u_edgeParts;
 uniform int u_keep;  // K
 // K, or (where the scene has translucent surfaces) up to 4K: K opaque nodes and the translucent
@@ -89,10 +90,11 @@ void main() {
   uint ownPart = kWholePixel;  // the nearest node's part of the pixel
   // Alpha zero: forward left the pixel undrawn (outside_aa "none"); its nodes have their colour.
   bool fromPinhole = u_nearestFromPinhole && !anyTint && pinhole.a > 0.0;
-  vec4 nearPart = u_edgeParts && count > 0 && fromPinhole ? texelFetch(u_pinholeNearPart, p, 0)
-                                                          : vec4(0.0);
+  PixelParts parts;
+  bool parted = u_edgeParts && count > 0 && fromPinhole && pixelPartsAt(u_pinholePartIndex, p, parts);
+  vec4 nearPart = parted ? parts.nearPart : vec4(0.0);
   if (nearPart.a > 0.0 && nearPart.a < 1.0) {
-    vec2 partCoc = clamp(texelFetch(u_pinholePartCocs, p, 0).rg, -u_lensMaxCoc, u_lensMaxCoc);
+    vec2 partCoc = clamp(parts.cocs, -u_lensMaxCoc, u_lensMaxCoc);
     float centreCoc = signedCoc(keptDepth[0]);
     bool onFar = abs(centreCoc - partCoc.y) < abs(centreCoc - partCoc.x);
     vec4 farPart = vec4(max(pinhole.rgb - nearPart.rgb, vec3(0.0)), 1.0 - nearPart.a);

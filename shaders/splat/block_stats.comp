@@ -15,7 +15,7 @@ void main() {
   if (i >= u_splatCount) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c)) return;
-  uint at = cellIndex(c.texel) * 2u;
+  uint at = blockStatsOffset(c.kind, c.level, c.cell);
   float w = c.colorWeight.a;
   atomicAdd(blockStats[at], w);
   atomicAdd(blockStats[at + 1u], luminance(c.colorWeight.rgb) * w);

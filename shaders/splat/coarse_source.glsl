@@ -1,11 +1,11 @@
 // A splat too wide for level 0, as the sprite pyramid sees it: the level it merges on, its
-// kind, its cell (source atlas texel), colour and weight. Needs include/splat_list.glsl,
+// kind, its block's cell on that level, colour and weight. Needs include/splat_list.glsl,
 // splat/pyramid.glsl and splat/flat_background.glsl first.
 struct CoarseSource {
   int level;
   int kind;
   ivec2 pixel;
-  ivec2 texel;
+  ivec2 cell;
   vec4 colorWeight;
   float absCoc;
 };
@@ -18,7 +18,7 @@ bool coarseSource(uvec4 s, out CoarseSource c) {
   c.level = pyramidLevel(c.absCoc);
   c.kind = coc >= 0.0 ? kKindBehind : (splatBehind(s) ? kKindHiddenFront : kKindNear);
   c.pixel = splatPixel(s);
-  c.texel = regionOrigin(c.level, c.kind) + (c.pixel >> c.level);
+  c.cell = c.pixel >> c.level;
   c.colorWeight = splatColorWeight(s);
   return c.level != 0 && !flatLeftOut(s) && c.colorWeight.a > 0.0;
 }
@@ -31,7 +31,7 @@ float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 // How far past `contrast` times its block's mean luminance the source is (1: at it).
 float contrastPast(CoarseSource c, float contrast) {
-  uint at = cellIndex(c.texel) * 2u;
+  uint at = blockStatsOffset(c.kind, c.level, c.cell);
   float light = blockStats[at + 1u];
   return light > 0.0 ? luminance(c.colorWeight.rgb) * blockStats[at] / (contrast * light) : 0.0;
 }

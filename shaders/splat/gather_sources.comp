@@ -1,6 +1,6 @@
 #version 450 core
-// splat (pyramid): each splat too wide for level 0 adds itself into its block's cell at the
-// level its CoC picks: weight, colour × weight, and its position's first and second moments
+// splat (pyramid): each splat of kind u_gatherKind too wide for level 0 adds itself into its
+// block's cell at the level its CoC picks: weight, colour × weight, and its position's first and second moments
 // and |CoC| by its light (main's comment), what one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
 // points blended into a float target cost llvmpipe ~0.6 µs each. With KEEP_APART a source
 // brighter than u_mergeContrast times its block's mean luminance (block_stats.comp's sums) is
@@ -15,6 +15,7 @@
 
 layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
 uniform uint u_splatCount;
+uniform int u_gatherKind;  // the cells hold one kind at a time
 uniform float u_mergeContrast;
 const float kPlacingFloor = 1e-3;  // a luminance that counts as dark
 
@@ -28,7 +29,7 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c)) return;
+  if (!coarseSource(splats[i], c) || c.kind != u_gatherKind) return;
 #ifdef KEEP_APART
   if (keptApart(c)) {
     unmerged[atomicAdd(unmergedCount, 1u)] = i;  // room for the budget (apart_threshold.comp)
@@ -46,7 +47,7 @@ void main() {
   // From the block's corner: the squares' sums keep their precision (x² of a pixel 4000 px in
   // would leave a block's variance of a quarter to rounding).
   vec2 center = vec2(c.pixel - ((c.pixel >> c.level) << c.level)) + 0.5;
-  uint at = cellOffset(c.texel);
+  uint at = cellOffset(c.level, c.cell);
   atomicAdd(cells[at + 0u], c.colorWeight.r * w);
   atomicAdd(cells[at + 1u], c.colorWeight.g * w);
   atomicAdd(cells[at + 2u], c.colorWeight.b * w);

@@ -1,6 +1,6 @@
 #version 450 core
 // splat (pyramid): one sprite (a point or a quad: passes/splat/sprite_draw.h) a merged source of
-// level u_level, in the texels of the level it is drawn on: its weighted mean position and CoC
+// level u_level and kind u_firstKind (the cells gathered last), in the texels of the level it is drawn on: its weighted mean position and CoC
 // (drawn narrower by the level's blur), its mean colour and summed weight. Drawn with the
 // viewport and scissor on that level's region of the sum atlas (or on the image), so the sprite
 // is clipped to the level. Its centre, the mean of its sources', lies in its own cell, inside
@@ -54,11 +54,9 @@ void main() {
 #else
 void main() {
   ivec2 size = u_levelSize[u_level];
-  int cellCount = size.x * size.y;
-  int kind = u_firstKind + spriteIndex() / cellCount;
-  int cell = spriteIndex() % cellCount;
-  ivec2 texel = regionOrigin(u_level, kind) + ivec2(cell % size.x, cell / size.x);
-  uint at = cellOffset(texel);
+  int kind = u_firstKind;  // the cells hold the kind gathered last
+  int cell = spriteIndex();
+  uint at = cellOffset(u_level, ivec2(cell % size.x, cell / size.x));
   vec4 cw = vec4(cells[at], cells[at + 1u], cells[at + 2u], cells[at + 3u]);
   vec3 m = vec3(cells[at + 4u], cells[at + 5u], cells[at + 6u]);
   if (cw.a <= 0.0) {

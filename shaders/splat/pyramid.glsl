@@ -1,16 +1,19 @@
 // The sprite pyramid's layout, set by passes/splat/sprite_pyramid.cpp. Level 0 is the image;
 // a splat whose CoC is wider than u_spriteLimitPx goes to the first level L where CoC / 2^L
 // fits, merged there with the splats of its 2^L × 2^L block of the same kind, and the merged
-// sprite is drawn u_detail levels finer (drawLevel). Levels L ≥ 1 live side by side in
-// atlases: level L's column starts at u_levelX[L], and each kind of splat (or of sum) has a
-// row of regions u_rowHeight texels tall.
+// sprite is drawn u_detail levels finer (drawLevel). The sums of levels L ≥ 1 live side by side
+// in an atlas: level L's column starts at u_levelX[L], and each row of sums has regions
+// u_rowHeight texels tall. The merged sources' cells hold one kind at a time (gathered and drawn
+// before the next), level after level from u_cellBase[L], row by row; the block stats hold
+// every kind, u_cellsPerKind cells each.
 const int kMaxLevels = 16;
 uniform float u_spriteLimitPx;
 uniform int u_pyramidLevels;  // levels in use, level 0 included: 1 splats every sprite exactly
 uniform int u_levelX[kMaxLevels];
 uniform ivec2 u_levelSize[kMaxLevels];
 uniform int u_rowHeight;
-uniform int u_atlasWidth;
+uniform int u_cellBase[kMaxLevels];
+uniform int u_cellsPerKind;
 uniform int u_detail;
 uniform float u_unmergedPx;  // the widest an unmerged source's sprite is drawn, texels
 
@@ -36,12 +39,18 @@ int unmergedLevel(float absCoc, int mergeLevel) {
 
 ivec2 regionOrigin(int level, int row) { return ivec2(u_levelX[level], row * u_rowHeight); }
 
-// Where a cell of the merged sources starts: ten floats a cell (weight-summed colour and
-// weight; position from the block's corner summed by light; |CoC| summed by light where the cell is drawn on the image,
-// else by weight; the light that placed it; x² and y² summed by light), cells row by row of the
-// source atlas.
-uint cellIndex(ivec2 texel) { return uint(texel.y * u_atlasWidth + texel.x); }
-uint cellOffset(ivec2 texel) { return cellIndex(texel) * 10u; }
+// Where the cell of block `cell` (the block's pixel >> level) of `level` starts: ten floats a
+// cell (weight-summed colour and weight; position from the block's corner summed by light; |CoC|
+// summed by light where the cell is drawn on the image, else by weight; the light that placed
+// it; x² and y² summed by light).
+uint cellIndex(int level, ivec2 cell) {
+  return uint(u_cellBase[level] + cell.y * u_levelSize[level].x + cell.x);
+}
+uint cellOffset(int level, ivec2 cell) { return cellIndex(level, cell) * 10u; }
+// A block's stats of `kind`: two floats a cell (coarse_source.glsl).
+uint blockStatsOffset(int kind, int level, ivec2 cell) {
+  return (uint(kind * u_cellsPerKind) + cellIndex(level, cell)) * 2u;
+}
 
 // The narrowest CoC of the sprites drawn on `drawnLevel`: they merged u_detail levels coarser,
 // from CoCs wider than this.

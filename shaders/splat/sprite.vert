@@ -11,11 +11,12 @@
 #include "splat/sprite_quad.glsl"
 
 uniform vec2 u_viewport;
-// Where a part of a parted pixel lies in it (forward's near_shape, far_shape): its mean position
+// Where a part of a parted pixel lies in it (forward's part_index and parts): its mean position
 // from the centre, and the box its samples fill.
 uniform bool u_partShapes;
-layout(binding = 6) uniform sampler2D u_nearShape;
-layout(binding = 7) uniform sampler2D u_farShape;
+layout(binding = 6) uniform usampler2D u_partIndex;
+#define PIXEL_PARTS_BINDING 0
+#include "include/pixel_parts.glsl"
 
 void main() {
   uvec4 s = splats[spriteIndex()];
@@ -26,8 +27,9 @@ void main() {
   v_mirror = coc < 0.0 ? 1.0 : 0.0;
   vec4 shape = vec4(0.0, 0.0, 1.0, 1.0);
   uint part = splatPart(s);
-  if (u_partShapes && part == kNearPart) shape = texelFetch(u_nearShape, splatPixel(s), 0);
-  if (u_partShapes && part == kFarPart) shape = texelFetch(u_farShape, splatPixel(s), 0);
+  PixelParts parts;
+  if (u_partShapes && part != kWholePixel && pixelPartsAt(u_partIndex, splatPixel(s), parts))
+    shape = part == kNearPart ? parts.nearShape : parts.farShape;
   emitSprite(center + shape.xy, max(abs(coc), 1e-3), u_viewport, shape.zw);
   bool near = coc < 0.0 && !behind;
   if (pyramidLevel(abs(coc)) != 0 || flatLeftOut(s)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);

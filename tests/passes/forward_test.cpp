@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "pass_harness.h"
+#include "pixel_parts_io.h"
 #include "test_scenes.h"
 
 namespace dof::test {
@@ -104,10 +105,8 @@ TEST(ForwardPass, EachPixelsSamplesArePartedByTheirCoc) {
                         {32, 32}, quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
     forward.camera() = originCamera(50, fNumber, focusM);
     forward.run();
-    uint32_t parted = 0;
-    std::memcpy(&parted, forward.buffer("parted").data(), 4);
-    return std::tuple{forward.texture("near_part"), forward.texture("part_cocs"),
-                      forward.texture("near_shape"), forward.texture("far_shape"), parted};
+    PartsImages p = readPixelParts(forward.texture("part_index"), forward.buffer("parts"));
+    return std::tuple{p.nearPart, p.cocs, p.nearShape, p.farShape, p.count};
   };
   const auto [near, cocs, nearShape, farShape, parted] = render(2);
   const float edge = near.at(22, 16)[3];
@@ -161,15 +160,26 @@ TEST(ForwardPass, ATiledRenderIsTheWholeFramesWithScratchATile) {
   EXPECT_EQ(tiled->resource("ms_color").width, 16);
   EXPECT_EQ(tiled->resource("ss_depth").height, 16);
   EXPECT_EQ(tiled->report("aa_tiles"), 16.0);
-  for (const char* slot : {"color", "depth", "near_part", "part_cocs", "near_shape", "far_shape"}) {
-    const ImageF a = whole->texture(slot), b = tiled->texture(slot);
+  auto largestDifference = [](const ImageF& a, const ImageF& b) {
     float largest = 0.0f;
     for (size_t i = 0; i < a.rgba.size(); ++i)
       largest = std::max(largest, std::abs(a.rgba[i] - b.rgba[i]));
-    EXPECT_LE(largest, 1e-6f) << slot;
-  }
-  EXPECT_EQ(whole->buffer("parted"), tiled->buffer("parted"));
-  EXPECT_GT(whole->texture("near_part").at(22, 16)[3], 0.5f);  // parted: the test has an edge
+    return largest;
+  };
+  for (const char* slot : {"color", "depth"})
+    EXPECT_LE(largestDifference(whole->texture(slot), tiled->texture(slot)), 1e-6f) << slot;
+  // The records listed tile by tile, in another order: each pixel's the same.
+  const PartsImages a = readPixelParts(whole->texture("part_index"), whole->buffer("parts"));
+  const PartsImages b = readPixelParts(tiled->texture("part_index"), tiled->buffer("parts"));
+  EXPECT_LE(largestDifference(a.nearPart, b.nearPart), 1e-6f);
+  EXPECT_LE(largestDifference(a.cocs, b.cocs), 1e-6f);
+  EXPECT_LE(largestDifference(a.nearShape, b.nearShape), 1e-6f);
+  EXPECT_LE(largestDifference(a.farShape, b.farShape), 1e-6f);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_GT(a.nearPart.at(22, 16)[3], 0.5f);  // parted: the test has an edge
+  // The list holds the pixels parted and no more, however many tiles grew it.
+  EXPECT_EQ(tiled->resource("parts").bytes,
+            kPixelPartsHeaderBytes + size_t(b.count) * kPixelPartsRecordBytes);
 }
 
 TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "pixel_parts_io.h"
 #include "ppll_stack.h"
 #include "splat_list_reader.h"
 #include "test_scenes.h"
@@ -18,7 +19,7 @@ struct Sorted {
   std::vector<ListedSplat> list;
 };
 
-// A pixel's parts as forward's near_part and part_cocs give them (edge_parts).
+// A pixel's parts as forward's part_index and parts give them (edge_parts).
 struct Parts {
   glm::vec4 near;  // colour × coverage, coverage
   glm::vec2 cocs;  // the near part's mean CoC, the far part's
@@ -43,10 +44,9 @@ Sorted sortStack(PpllStack& stack, int keep, const Camera& camera,
   };
   sort.setTexture("pinhole", filled(pinhole));  // where a pixel has no list
   if (parts) {
-    sort.setTexture("pinhole_near_part", filled(parts->near));
-    sort.setTexture("pinhole_part_cocs", filled({parts->cocs, 0, 0}));
-    const uint32_t parted = 64 * 64;
-    sort.setBuffer("pinhole_parted", &parted, 4);
+    const PartsInput listed = everyPixelParted(64, 64, parts->near, parts->cocs);
+    sort.setTexture("pinhole_part_index", listed.index);
+    sort.setBuffer("pinhole_parts", listed.list.data(), listed.list.size());
   }
   sort.run();
   return {sort.texture("sharp"), sort.texture("complexity"), sort.report("splats"),

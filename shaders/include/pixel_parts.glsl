@@ -1,0 +1,41 @@
+// The pixels forward parted (shaders/forward/resolve_parts.comp), as ppll_sort and splat read
+// them: a list of records, and an index image (forward's part_index: one more than the pixel's
+// record, zero where it is not parted), so that a frame holds 4 B a pixel and 32 B a parted one
+// (passes/shared/pixel_parts.h). A record is two uvec4: the near part's colour × coverage and
+// coverage (half floats), the mean signed CoC of each part (floats); where the near part and the
+// far part lie in the pixel (mean position from the centre, sides of the box of their variance:
+// half floats). Define PIXEL_PARTS_BINDING, the list's storage binding, before including.
+struct PixelParts {
+  vec4 nearPart;
+  vec2 cocs;
+  vec4 nearShape;
+  vec4 farShape;
+};
+
+layout(std430, binding = PIXEL_PARTS_BINDING) buffer PixelPartsList {
+  uint pixelPartsCount;
+  uint pixelPartsPad[3];
+  uvec4 pixelPartsRecords[];
+};
+
+uvec2 packHalves(vec4 v) { return uvec2(packHalf2x16(v.xy), packHalf2x16(v.zw)); }
+vec4 unpackHalves(uvec2 u) { return vec4(unpackHalf2x16(u.x), unpackHalf2x16(u.y)); }
+
+void storePixelParts(uint record, PixelParts q) {
+  pixelPartsRecords[2u * record] = uvec4(packHalves(q.nearPart), floatBitsToUint(q.cocs));
+  pixelPartsRecords[2u * record + 1u] = uvec4(packHalves(q.nearShape), packHalves(q.farShape));
+}
+
+PixelParts loadPixelParts(uint record) {
+  uvec4 a = pixelPartsRecords[2u * record], b = pixelPartsRecords[2u * record + 1u];
+  return PixelParts(unpackHalves(a.xy), uintBitsToFloat(a.zw), unpackHalves(b.xy),
+                    unpackHalves(b.zw));
+}
+
+// Pixel p's parts, where forward parted it.
+bool pixelPartsAt(usampler2D index, ivec2 p, out PixelParts q) {
+  uint i = texelFetch(index, p, 0).r;
+  if (i == 0u) return false;
+  q = loadPixelParts(i - 1u);
+  return true;
+}

@@ -1,0 +1,90 @@
+#pragma once
+// The parted pixels forward lists (shaders/include/pixel_parts.glsl): read back into an image
+// each, or written for a pass that reads them.
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "half_float.h"
+#include "image/image_io.h"
+#include "shared/pixel_parts.h"
+
+namespace dof::test {
+
+// What forward's part_index and parts say of each pixel: zero where it is not parted.
+struct PartsImages {
+  ImageF nearPart;   // colour × coverage, coverage
+  ImageF cocs;       // the near part's mean CoC, the far part's
+  ImageF nearShape;  // mean position from the centre, the box's sides
+  ImageF farShape;
+  uint32_t count = 0;  // records listed
+};
+
+inline glm::vec2 halves(uint32_t u) {
+  return {halfToFloat(uint16_t(u & 0xFFFF)), halfToFloat(uint16_t(u >> 16))};
+}
+
+inline PartsImages readPixelParts(const ImageF& index, const std::vector<uint8_t>& list) {
+  auto blank = [&] {
+    return ImageF{index.width, index.height, std::vector<float>(index.rgba.size())};
+  };
+  PartsImages out{blank(), blank(), blank(), blank()};
+  std::memcpy(&out.count, list.data(), 4);
+  for (int y = 0; y < index.height; ++y)
+    for (int x = 0; x < index.width; ++x) {
+      const uint32_t i = uint32_t(index.at(x, y)[0]);
+      if (i == 0) continue;
+      uint32_t r[8];
+      std::memcpy(r, list.data() + kPixelPartsHeaderBytes + (i - 1) * kPixelPartsRecordBytes,
+                  sizeof(r));
+      auto put = [&](ImageF& image, glm::vec4 v) {
+        for (int c = 0; c < 4; ++c) image.at(x, y)[c] = v[c];
+      };
+      float cocs[2];
+      std::memcpy(cocs, &r[2], sizeof(cocs));
+      put(out.nearPart, {halves(r[0]), halves(r[1])});
+      put(out.cocs, {cocs[0], cocs[1], 0, 0});
+      put(out.nearShape, {halves(r[4]), halves(r[5])});
+      put(out.farShape, {halves(r[6]), halves(r[7])});
+    }
+  return out;
+}
+
+// Every pixel of a `width` × `height` image parted alike: its near part (colour × coverage,
+// coverage: positive) and the two parts' CoCs, each part over the whole pixel.
+struct PartsInput {
+  ImageF index;
+  std::vector<uint8_t> list;
+};
+
+inline PartsInput everyPixelParted(int width, int height, glm::vec4 nearPart, glm::vec2 cocs) {
+  PartsInput in{ImageF{width, height, std::vector<float>(size_t(width) * height * 4)}, {}};
+  const size_t n = size_t(width) * height;
+  in.list.resize(kPixelPartsHeaderBytes + n * kPixelPartsRecordBytes);
+  const uint32_t count = uint32_t(n);
+  std::memcpy(in.list.data(), &count, 4);
+  auto pack = [](float a, float b) {
+    return uint32_t(floatToHalf(a)) | uint32_t(floatToHalf(b)) << 16;
+  };
+  const uint32_t wholePixel = pack(1.0f, 1.0f);  // centred, sides of one
+  uint32_t record[8] = {pack(nearPart.r, nearPart.g),
+                        pack(nearPart.b, nearPart.a),
+                        0,
+                        0,
+                        0,
+                        wholePixel,
+                        0,
+                        wholePixel};
+  std::memcpy(&record[2], &cocs.x, 4);
+  std::memcpy(&record[3], &cocs.y, 4);
+  for (size_t i = 0; i < n; ++i) {
+    std::memcpy(in.list.data() + kPixelPartsHeaderBytes + i * kPixelPartsRecordBytes, record,
+                sizeof(record));
+    in.index.rgba[i * 4] = float(i + 1);
+  }
+  return in;
+}
+
+}  // namespace dof::test
