@@ -39,7 +39,10 @@ TEST_P(HighlightsAgainstReference, TheDefaultGraphDrawsThemAsTheExactSplat) {
   const std::vector<std::string> camera = {std::string("camera.f_number=") + GetParam().fNumber};
   const ImageF truth = reference(scene, camera);
   std::vector<std::string> exactSplat = camera;
-  exactSplat.push_back("splat.spread=exact");
+  // At the 32 bits its sums need at every CoC (the default graph's 16 hold the pyramid's).
+  for (const char* set :
+       {"splat.spread=exact", "splat.format=rgba32f", "splat.focus_format=rgba32f"})
+    exactSplat.push_back(set);
   const double pyramid = compareImages(renderAt("ppll_dof.json", scene, camera), truth).psnr;
   const double exact = compareImages(renderAt("ppll_dof.json", scene, exactSplat), truth).psnr;
   std::cout << scene << ": default " << pyramid << " dB, exact splat " << exact << " dB\n";

@@ -106,15 +106,14 @@ TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
   }
 }
 
-TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsItsCeiling) {
-  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 517.05 MiB on 2026-12-22
-  // (562.05 with 512-px pinhole tiles, 1030 untiled). Issue 33 asks 300; until then this keeps
-  // what the frame makes from growing unseen.
+TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsTheBudget) {
+  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 291.65 MiB on 2026-12-22
+  // (517.05 that morning, 1030 before the pinhole's tiles). Issue 33's budget is 300.
   Renderer ppll(graphRequest("ppll_dof.json", "builtin:cubes", {1920, 1080}, {"camera.f_number=1"}),
                 gl());
   ppll.render();
   const double made = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
-  EXPECT_LE(made, 520.0);
+  EXPECT_LE(made, 300.0);
   EXPECT_GT(made, 100.0) << "a frame of 2 million pixels holds more than that";
 }
 

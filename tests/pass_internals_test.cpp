@@ -209,5 +209,97 @@ TEST(PassInternals, APassTimesItsNamedStagesUnderItsOwnRow) {
   EXPECT_TRUE(run.executor->timings().empty());
 }
 
+// "pool": out, a buffer it sizes before each run to pool bytes; "reader": reads it, writes an
+// r32f texture; "merger": after the pool is dead, an internal buffer sized each run to merged
+// bytes, and one sized as it runs that keeps what it holds (kept bytes).
+struct BufferSizes {
+  size_t pool = 1000, merged = 600, kept = 64;
+  size_t poolSeen = 0, mergedSeen = 0;
+};
+BufferSizes sizes;
+
+class PoolPass : public Pass {
+ public:
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::bufferOut("out", BufferSize::dynamicEachRun(4), "")};
+  }
+  void execute(PassContext& ctx) override {
+    ctx.resizeBuffer("out", sizes.pool);
+    sizes.poolSeen = ctx.resource("out").bytes;
+  }
+};
+
+class MergerPass : public Pass {
+ public:
+  std::vector<SlotDecl> slots() const override {
+    return {SlotDecl::textureIn("in", Format::R32F, ""),
+            SlotDecl::textureOut("out", Format::R32F, ""),
+            SlotDecl::bufferInternal("merged", BufferSize::dynamicEachRun(2), ""),
+            SlotDecl::bufferInternal("kept", BufferSize::dynamic(1), "")};
+  }
+  void execute(PassContext& ctx) override {
+    ctx.resizeBuffer("merged", sizes.merged);
+    ctx.resizeBuffer("kept", sizes.kept);
+    sizes.mergedSeen = ctx.resource("merged").bytes;
+    ctx.resource("kept");
+  }
+};
+
+const char* kPoolThenMerge = R"({"passes": [
+    {"name": "pool", "type": "pool"}, {"name": "reader", "type": "reader"},
+    {"name": "merger", "type": "merger"}],
+  "connections": [{"from": "pool.out", "to": "reader.in"}, {"from": "reader.out", "to": "merger.in"}],
+  "outputs": ["merger.out"]})";
+
+CompiledGraph compilePoolThenMerge() {
+  static const PassRegistry r = [] {
+    PassRegistry registry;
+    registry.add(type("pool", [] { return std::make_unique<PoolPass>(); }));
+    registry.add(type("reader", [] {
+      return declaringPass(
+          {SlotDecl::bufferIn("in", ""), SlotDecl::textureOut("out", Format::R32F, "")});
+    }));
+    registry.add(type("merger", [] { return std::make_unique<MergerPass>(); }));
+    return registry;
+  }();
+  return compileGraph(parseGraphText(kPoolThenMerge, "pool.json"), r, {{32, 32}, 16384});
+}
+
+TEST(PassInternals, BuffersSizedEachRunShareAnObjectAsLargeAsTheMostAnyAsked) {
+  gl();
+  CompiledGraph graph = compilePoolThenMerge();
+  auto index = [&](const char* pass, const char* slot) { return graph.resourceOf({pass, slot}); };
+  // The pool is dead once the reader has run: the merger's buffer sized each run takes its
+  // object; the one that keeps its contents between runs has its own.
+  const int shared = graph.resources[index("pool", "out")].physical;
+  EXPECT_EQ(graph.resources[index("merger", "merged")].physical, shared);
+  EXPECT_NE(graph.resources[index("merger", "kept")].physical, shared);
+
+  Scene scene;
+  ShaderLibrary shaders{ShaderLibrary::defaultDirectory()};
+  GpuScene gpuScene(scene, Background{}, shaders);
+  GraphExecutor executor(graph, gpuScene, shaders, gl().info());
+  // Estimated at the larger of the two a pixel (4 B, not 4 + 2), and the kept one's 1 B.
+  EXPECT_EQ(executor.estimate().runSizedBytes, (4u + 1u) * 32u * 32u);
+
+  sizes = {.pool = 1000, .merged = 600, .kept = 64};
+  executor.execute(Camera{}, false);
+  // Each pass sees the size it asked for; the object keeps the pool's 1000 bytes.
+  EXPECT_EQ(sizes.poolSeen, 1000u);
+  EXPECT_EQ(sizes.mergedSeen, 600u);
+  EXPECT_EQ(executor.resource(index("pool", "out")).allocated, 1000u);
+  // No pass touched a texture: the two objects are all there is.
+  EXPECT_EQ(executor.memory().allocatedBytes, 1000u + 64u);
+
+  // The merger asks for more: the object grows to it, and the pool's smaller need keeps it.
+  sizes = {.pool = 400, .merged = 1500, .kept = 64};
+  executor.execute(Camera{}, false);
+  executor.execute(Camera{}, false);
+  EXPECT_EQ(sizes.poolSeen, 400u);
+  EXPECT_EQ(sizes.mergedSeen, 1500u);
+  EXPECT_EQ(executor.resource(index("pool", "out")).allocated, 1500u);
+  EXPECT_EQ(executor.memory().allocatedBytes, 1500u + 64u);
+}
+
 }  // namespace
 }  // namespace dof::test

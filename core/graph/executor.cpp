@@ -80,7 +80,11 @@ GraphExecutor::GraphExecutor(CompiledGraph& graph, GpuScene& scene, ShaderLibrar
 void GraphExecutor::plan() {
   physical_.resize(graph_.physicalCount);
   for (const auto& r : graph_.resources) {
-    if (physical_[r.physical]) continue;
+    if (physical_[r.physical]) {
+      // A second buffer sized as it runs: the object keeps the larger of their storages.
+      physical_[r.physical]->keepsLarger = r.decl.sharesAtRun();
+      continue;
+    }
     physical_[r.physical] = std::make_unique<Resource>(
         r.decl.kind == ResourceKind::Texture2D
             ? planTextureResource(r.decl.allocationFormat(), r.width, r.height, r.decl.mipLevels,
@@ -162,16 +166,20 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
 MemoryEstimate GraphExecutor::estimate() {
   if (physical_.empty()) plan();
   MemoryEstimate e;
+  // An object sized as its passes run is as large as the largest of them asks.
+  std::vector<size_t> runSized(physical_.size(), 0);
   std::vector<bool> counted(physical_.size(), false);
   for (const auto& r : graph_.resources) {
-    if (counted[r.physical]) continue;
-    counted[r.physical] = true;
     const glm::ivec2 size = graph_.passes[r.producer].size;
-    if (r.decl.sizedAtRun())
-      e.runSizedBytes += r.decl.estimatePerPixel() * size_t(size.x) * size_t(size.y);
-    else
+    if (r.decl.sizedAtRun()) {
+      runSized[r.physical] = std::max(runSized[r.physical],
+                                      r.decl.estimatePerPixel() * size_t(size.x) * size_t(size.y));
+    } else if (!counted[r.physical]) {
       e.plannedBytes += physical_[r.physical]->bytes;
+    }
+    counted[r.physical] = true;
   }
+  for (size_t bytes : runSized) e.runSizedBytes += bytes;
   return e;
 }
 
@@ -182,14 +190,14 @@ MemoryReport GraphExecutor::memory() const {
   for (const auto& r : graph_.resources) {
     if (r.physical >= static_cast<int>(physical_.size()) || !physical_[r.physical]->created())
       continue;
-    m.withoutReuseBytes += physical_[r.physical]->bytes;
+    m.withoutReuseBytes += physical_[r.physical]->allocated;
     if (r.decl.dir == SlotDir::Internal) internal[r.physical] = true;
   }
   for (size_t i = 0; i < physical_.size(); ++i) {
     if (!physical_[i]->created()) continue;
     ++m.objects;
-    m.allocatedBytes += physical_[i]->bytes;
-    if (internal[i]) m.internalBytes += physical_[i]->bytes;
+    m.allocatedBytes += physical_[i]->allocated;
+    if (internal[i]) m.internalBytes += physical_[i]->allocated;
   }
   return m;
 }
@@ -202,7 +210,7 @@ std::vector<PassMemory> GraphExecutor::passMemory() const {
       if (r.producer != p || r.physical >= static_cast<int>(physical_.size())) continue;
       const Resource& object = *physical_[r.physical];
       if (!object.created()) continue;
-      (r.decl.dir == SlotDir::Internal ? m.internalBytes : m.outputBytes) += object.bytes;
+      (r.decl.dir == SlotDir::Internal ? m.internalBytes : m.outputBytes) += object.allocated;
     }
     passes.push_back(m);
   }

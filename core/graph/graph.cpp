@@ -255,10 +255,14 @@ class GraphCompiler {
       if (r.marked) r.lastUse = end;
       for (size_t i = 0; shareable(r) && i < physical.size(); ++i) {
         const VirtualResource& o = *physical[i].sample;
-        if (physical[i].busyUntil < r.firstUse && shareable(o) && o.decl.kind == r.decl.kind &&
-            o.decl.format == r.decl.format && o.width == r.width && o.height == r.height &&
-            o.decl.mipLevels == r.decl.mipLevels && o.decl.samples == r.decl.samples &&
-            o.bytes == r.bytes) {
+        const bool planned = !r.decl.sizedAtRun() && !o.decl.sizedAtRun() &&
+                             o.decl.kind == r.decl.kind && o.decl.format == r.decl.format &&
+                             o.width == r.width && o.height == r.height &&
+                             o.decl.mipLevels == r.decl.mipLevels &&
+                             o.decl.samples == r.decl.samples && o.bytes == r.bytes;
+        // Buffers sized as they run, each before every use, share whatever their sizes.
+        const bool sizedEachRun = r.decl.sharesAtRun() && o.decl.sharesAtRun();
+        if (physical[i].busyUntil < r.firstUse && (planned || sizedEachRun)) {
           r.physical = static_cast<int>(i);
           physical[i].busyUntil = r.lastUse;
           break;
@@ -275,7 +279,8 @@ class GraphCompiler {
   // Sized before the run: a format, a texture size or a buffer size the pass picks while it runs
   // keeps its own object.
   bool shareable(const VirtualResource& r) const {
-    return options_.aliasTransients && !r.decl.formatChosenAtRun && !r.decl.sizedAtRun();
+    return options_.aliasTransients && !r.decl.formatChosenAtRun &&
+           (!r.decl.sizedAtRun() || r.decl.sharesAtRun());
   }
 
   // An image-sized texture input is the size its pass renders at, unless the slot takes any

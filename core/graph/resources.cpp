@@ -91,8 +91,10 @@ Resource planBufferResource(ResourceKind kind, size_t bytes) {
 
 void createPlanned(Resource& r) {
   if (r.created()) return;
+  r.allocated = r.bytes;
   if (r.kind != ResourceKind::Texture2D) {
-    r.buffer = createBuffer(r.bytes > 0 ? r.bytes : 4);
+    r.allocated = std::max<size_t>(r.bytes, 4);
+    r.buffer = createBuffer(r.allocated);
     return;
   }
   if (r.width < 1 || r.height < 1)
@@ -126,9 +128,14 @@ Resource createBufferResource(ResourceKind kind, size_t bytes) {
 }
 
 void resizeBufferResource(Resource& resource, size_t bytes) {
-  if (resource.bytes == bytes && resource.buffer.id()) return;
+  const bool kept = resource.keepsLarger && bytes > 0 && resource.allocated >= bytes;
+  if ((resource.bytes == bytes || kept) && resource.buffer.id()) {
+    resource.bytes = bytes;
+    return;
+  }
   resource.buffer = bytes > 0 ? createBuffer(bytes) : GlBuffer();
   resource.bytes = bytes;
+  resource.allocated = bytes;
 }
 
 void resizeTextureResource(Resource& resource, glm::ivec2 size) {

@@ -85,6 +85,15 @@ struct BufferSize {
   // Sized by the pass as it runs; about `estimatePerPixel` bytes a pixel of its output in a
   // typical frame.
   static BufferSize dynamic(size_t estimatePerPixel) { return {Rule::Dynamic, estimatePerPixel}; }
+  // Dynamic, sized by the pass before each use and holding nothing from one run to the next:
+  // it may share an object with another such buffer whose lifetime it does not overlap (the
+  // node pool, which the sort is done with, holds the splat pass' merged sources).
+  static BufferSize dynamicEachRun(size_t estimatePerPixel) {
+    BufferSize b = dynamic(estimatePerPixel);
+    b.sizedEachRun = true;
+    return b;
+  }
+  bool sizedEachRun = false;
 
   // Bytes for a graph output of `output` pixels; 0 for Dynamic (the pass sizes it).
   size_t bytesFor(glm::ivec2 output) const {
@@ -125,6 +134,11 @@ struct SlotDecl {
   bool sizedAtRun() const {
     return bufferSize.rule == BufferSize::Rule::Dynamic ||
            textureSize.rule == TextureSize::Rule::AtRun;
+  }
+  // A buffer sized before each use that keeps nothing between runs (BufferSize::dynamicEachRun).
+  bool sharesAtRun() const {
+    return kind != ResourceKind::Texture2D && bufferSize.rule == BufferSize::Rule::Dynamic &&
+           bufferSize.sizedEachRun;
   }
   // Its declared bytes a pixel of its pass' output in a typical frame (where sizedAtRun).
   size_t estimatePerPixel() const {
@@ -197,7 +211,11 @@ struct Resource {
   int height = 0;
   int levels = 1;
   int samples = 1;
-  size_t bytes = 0;
+  size_t bytes = 0;  // what its slot holds
+  // The GL object's bytes: `bytes`, or more where buffers sized as they run share the object,
+  // which keeps the larger storage (keepsLarger) rather than being made again each frame.
+  size_t allocated = 0;
+  bool keepsLarger = false;
   GlTexture texture;
   GlBuffer buffer;
 
@@ -215,7 +233,9 @@ void createPlanned(Resource& resource);
 Resource createTextureResource(Format format, int width, int height, int levels = 1,
                                int samples = 1);
 Resource createBufferResource(ResourceKind kind, size_t bytes);
-// Replaces a buffer's storage (contents are lost) with one of `bytes`; 0 releases it.
+// Replaces a buffer's storage (contents are lost) with one of `bytes`; 0 releases it. Where the
+// object keepsLarger and its storage holds `bytes`, the storage stays (its contents too) and
+// only `bytes` changes: a shared object is as large as the most any of its slots asked for.
 void resizeBufferResource(Resource& resource, size_t bytes);
 // Replaces a texture's storage (contents are lost) with one `size` large, where it differs;
 // 0×0 releases it.

@@ -37,7 +37,7 @@ class PpllBuildPass : public Pass {
                                 "reversed-Z depth buffer, from the depth pass: where Phi is one, "
                                 "what lies behind it is turned away before it is shaded"),
             SlotDecl::textureOut("heads", Format::R32UI, "first node of each pixel's list"),
-            SlotDecl::bufferOut("nodes", BufferSize::dynamic(kNodeEstimatePerPixel),
+            SlotDecl::bufferOut("nodes", BufferSize::dynamicEachRun(kNodeEstimatePerPixel),
                                 "node pool, 16 B a node: sized from the fragments counted"),
             SlotDecl::counterOut("counter", "fragments appended (stored or not)"),
             SlotDecl::textureInternal("early_depth", Format::Depth32F,

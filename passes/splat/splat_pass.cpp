@@ -24,6 +24,10 @@ class SplatPass : public Pass {
  public:
   explicit SplatPass(const ParamValues& p)
       : format_(parseFormat(p.getString("format"))),
+        nearFormat_(p.getString("near_format") == "as_format"
+                        ? format_
+                        : parseFormat(p.getString("near_format"))),
+        focusFormat_(parseFormat(p.getString("focus_format"))),
         autoThreshold_(p.getFloat("auto_threshold_px")),
         nearLayer_(p.getString("near_field") == "layer"),
         focusLayer_(nearLayer_ && p.getString("in_focus") == "layer"),
@@ -41,16 +45,17 @@ class SplatPass : public Pass {
         SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
         SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
         SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
-        accumSlot("accum", focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
-                                       : "Σ colour × weight, Σ weight, behind and in the "
-                                         "focus plane"),
-        SlotDecl::textureOut("focus_accum", Format::RGBA32F,
+        accumSlot("accum", format_,
+                  focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
+                              : "Σ colour × weight, Σ weight, behind and in the "
+                                "focus plane"),
+        SlotDecl::textureOut("focus_accum", focusFormat_,
                              focusLayer_ ? "the in-focus nodes, Σ colour × weight, Σ weight "
                                            "(the layer's coverage)"
                                          : "zero: in_focus mixed keeps them in accum"),
-        accumSlot("near_accum", nearLayer_
-                                    ? "Σ colour × weight, Σ weight in front of the focus plane"
-                                    : "zero: near_field mixed keeps every splat in accum")};
+        accumSlot("near_accum", nearFormat_,
+                  nearLayer_ ? "Σ colour × weight, Σ weight in front of the focus plane"
+                             : "zero: near_field mixed keeps every splat in accum")};
     if (partShapes_) {
       slots.push_back(SlotDecl::textureIn(
           "part_index", Format::R32UI,
@@ -89,12 +94,12 @@ class SplatPass : public Pass {
     ctx.beginStage("receivers");
     if (limitingReach_) receivers_.build(ctx, pyramid_, list.count, ctx.resource("sharp").id());
     ctx.beginStage("sprites");
-    if (format_ == Format::Any) {
+    if (format_ == Format::Any || nearFormat_ == Format::Any) {
       // Half floats hold a sprite's weight Kn/CoC² well while the CoC is small; past the
       // threshold the sums need 32 bits (docs/splat_precision.md measures where).
       const Format chosen = list.maxCoc > autoThreshold_ ? Format::RGBA32F : Format::RGBA16F;
-      ctx.setTextureFormat("accum", chosen);
-      ctx.setTextureFormat("near_accum", chosen);
+      if (format_ == Format::Any) ctx.setTextureFormat("accum", chosen);
+      if (nearFormat_ == Format::Any) ctx.setTextureFormat("near_accum", chosen);
       ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
     }
     {
@@ -160,13 +165,15 @@ class SplatPass : public Pass {
     if (limitingReach_) receivers_.bind(ctx, program, level);
   }
 
-  SlotDecl accumSlot(const char* name, const char* doc) const {
-    return format_ == Format::Any ? SlotDecl::textureOutChosenAtRun(
-                                        name, std::string(doc) + "; format by the largest CoC")
-                                  : SlotDecl::textureOut(name, format_, doc);
+  static SlotDecl accumSlot(const char* name, Format format, const char* doc) {
+    return format == Format::Any ? SlotDecl::textureOutChosenAtRun(
+                                       name, std::string(doc) + "; format by the largest CoC")
+                                 : SlotDecl::textureOut(name, format, doc);
   }
 
   Format format_;  // Any: chosen from the largest CoC
+  Format nearFormat_;
+  Format focusFormat_;
   double autoThreshold_;
   bool nearLayer_;
   bool focusLayer_;
@@ -186,9 +193,23 @@ PassType makeSplatPassType() {
                       .type = ParamType::Enum,
                       .defaultValue = "rgba32f",
                       .choices = {"rgba32f", "rgba16f", "auto"},
-                      .doc = "accumulation target (the thesis: 16-bit, with 32-bit alpha for CoC "
-                             "near 128); auto: "
-                             "rgba16f unless the largest CoC passes auto_threshold_px"},
+                      .doc = "accumulation target of the splats behind the focus plane, and of "
+                             "the near field's unless near_format says (the thesis: 16-bit, with "
+                             "32-bit alpha for CoC near 128); auto: rgba16f unless the largest "
+                             "CoC passes auto_threshold_px"},
+                     {.name = "near_format",
+                      .type = ParamType::Enum,
+                      .defaultValue = "as_format",
+                      .choices = {"as_format", "rgba32f", "rgba16f", "auto"},
+                      .doc = "the near field's accumulation target (near_accum): its coverage "
+                             "is its summed weight, which half floats round where it is "
+                             "composited over the rest (builtin:foreground f/1.4 0.7 dB)"},
+                     {.name = "focus_format",
+                      .type = ParamType::Enum,
+                      .defaultValue = "rgba32f",
+                      .choices = {"rgba32f", "rgba16f"},
+                      .doc = "the in-focus layer's accumulation target (focus_accum): few and "
+                             "small sprites a pixel, which half floats hold"},
                      {.name = "auto_threshold_px",
                       .type = ParamType::Float,
                       .defaultValue = 8.0,

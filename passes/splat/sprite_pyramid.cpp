@@ -30,7 +30,7 @@ constexpr size_t kSumsEstimatePerPixel = 20;
 std::vector<SlotDecl> SpritePyramid::slots() const {
   if (limit_ <= 0.0f) return {};
   std::vector<SlotDecl> slots = {
-      SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamic(kCellsEstimatePerPixel),
+      SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamicEachRun(kCellsEstimatePerPixel),
                                "the merged sources of one kind at a time (behind, hidden front, "
                                "near): 10 floats a cell of each coarse level"),
       SlotDecl::textureInternal("pyramid_sums", Format::RGBA32F,
@@ -41,7 +41,7 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
                                "the PSF's variance, which merged sprites are narrowed by")};
   if (apart_.any()) {
     slots.push_back(SlotDecl::bufferInternal(
-        "block_stats", BufferSize::dynamic(kBlockStatsEstimatePerPixel),
+        "block_stats", BufferSize::dynamicEachRun(kBlockStatsEstimatePerPixel),
         "a cell's Σ weight and Σ luminance × weight, of each kind, for the contrast that keeps a "
         "source apart"));
     slots.push_back(SlotDecl::bufferInternal("apart_histogram",
