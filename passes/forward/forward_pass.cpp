@@ -88,8 +88,8 @@ class ForwardPass : public Pass {
     // (with ppll_sort's sharp_coc_px no larger, both resolve in place, as the whole pixel does).
     const bool multisample = samples_ > 1 || supersample_ > 1;
     const bool parts = partCocPx_ > 0;
-    if (parts) clearParts(ctx);
     const bool partsResolved = parts && multisample && seen.largest >= partCocPx_;
+    if (parts) clearParts(ctx, partsResolved);
     auto renderOneSample = [&] {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
                     ctx.resource("depth").id(), out);
@@ -166,10 +166,13 @@ class ForwardPass : public Pass {
     glClearTexImage(ctx.resource("depth").id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, zero);
   }
 
-  // Index zero and an empty list: no pixel parted until resolveParts says otherwise.
-  void clearParts(PassContext& ctx) {
+  // An empty list, and where this frame parts pixels (`resolving`) the index zero: no pixel
+  // parted until resolveParts says otherwise. A frame that parts none leaves the index as it
+  // was: its readers see the empty list and read none of it.
+  void clearParts(PassContext& ctx, bool resolving) {
     const uint32_t zero[4] = {0, 0, 0, 0};
-    glClearTexImage(ctx.resource("part_index").id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
+    if (resolving)
+      glClearTexImage(ctx.resource("part_index").id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
     partsListed_ = 0;
     if (ctx.resource("parts").bytes < kPixelPartsHeaderBytes)
       ctx.resizeBuffer("parts", kPixelPartsHeaderBytes);

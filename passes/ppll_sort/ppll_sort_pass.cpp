@@ -87,7 +87,9 @@ class PpllSortPass : public Pass {
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
     glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
-    glProgramUniform1i(program, glGetUniformLocation(program, "u_edgeParts"), edgeParts_);
+    // No pixel parted: forward left its index as it was.
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_edgeParts"),
+                       edgeParts_ && parted > 0);
     if (edgeParts_) {
       glBindTextureUnit(4, ctx.resource("pinhole_part_index").texture.id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ctx.resource("pinhole_parts").buffer.id());

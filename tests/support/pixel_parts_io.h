@@ -34,8 +34,10 @@ inline PartsImages readPixelParts(const ImageF& index, const std::vector<uint8_t
   std::memcpy(&out.count, list.data(), 4);
   for (int y = 0; y < index.height; ++y)
     for (int x = 0; x < index.width; ++x) {
+      // As the passes read it: an index past the list's count (a frame that parted none leaves
+      // the index as it was) names no record.
       const uint32_t i = uint32_t(index.at(x, y)[0]);
-      if (i == 0) continue;
+      if (i == 0 || i > out.count) continue;
       uint32_t r[8];
       std::memcpy(r, list.data() + kPixelPartsHeaderBytes + (i - 1) * kPixelPartsRecordBytes,
                   sizeof(r));
