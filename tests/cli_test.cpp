@@ -298,8 +298,9 @@ TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
   }
   EXPECT_NE(readImage(dir_ + "/f_00.exr").rgba, readImage(dir_ + "/f_02.exr").rgba);
   // The default graph too, the pool sized from the frame before: the same as a single render
-  // but for the order in which the pyramid's float atomics add a block's sources (llvmpipe's
-  // threads, under load, add them in any order: a few ulps, 2.4e-7 at most seen at 256²).
+  // but for the order in which the pyramid's float atomics add a block's sources and the
+  // sources kept apart are listed (llvmpipe's threads, under load, take them in any order): a
+  // few ulps of the half-float sums, 2^-11 of the value each.
   const std::string ppll = graphFile("ppll_dof.json") +
                            " --scene builtin:cubes --size 48x32 --set camera.target=[0,0,0] "
                            "--set camera.focus_distance_m=4";
@@ -310,7 +311,7 @@ TEST_F(Cli, AShotsFramesAreSingleRendersOfTheirCameras) {
     ASSERT_EQ(dofgraph("render " + ppll + " " + cameras[size_t(k)] + " --out " + single).code, 0);
     EXPECT_LE(
         maxAbsDifference(readImage(dir_ + "/p_" + std::to_string(k) + ".exr"), readImage(single)),
-        1e-6)
+        2e-3)
         << "frame " << k;
   }
   // A range: frames 1 and 2 only, numbered as in the whole shot.

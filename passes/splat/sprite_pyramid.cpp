@@ -20,9 +20,9 @@ constexpr size_t kBlockStatsBytes = 8;        // shaders/splat/coarse_source.gls
 constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
 // For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
 // a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel), the block stats
-// alike and its sums atlas (18 B).
+// of all three kinds (a cell a pixel) and its sums atlas (18 B).
 constexpr size_t kCellsEstimatePerPixel = 14;
-constexpr size_t kBlockStatsEstimatePerPixel = 3;
+constexpr size_t kBlockStatsEstimatePerPixel = 8;
 constexpr size_t kSumsEstimatePerPixel = 20;
 
 }  // namespace
@@ -42,8 +42,8 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
   if (apart_.any()) {
     slots.push_back(SlotDecl::bufferInternal(
         "block_stats", BufferSize::dynamicEachRun(kBlockStatsEstimatePerPixel),
-        "a cell's Σ weight and Σ luminance × weight, of one kind at a time, for the contrast that "
-        "keeps a source apart"));
+        "a cell's Σ weight and Σ luminance × weight, of each kind, for the contrast that keeps a "
+        "source apart"));
     slots.push_back(SlotDecl::bufferInternal("apart_histogram",
                                              BufferSize::fixed(kApartHistogramBytes),
                                              "sources by contrast, for unmerged_budget"));
@@ -79,6 +79,7 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
     cellBase_[level] = cells;
     cells += levelSize_[level].x * levelSize_[level].y;
   }
+  cellsPerKind_ = cells;
   rowHeight_ = levels > 1 ? levelSize_[1].y : 0;
   // Sums only for the levels drawn on: the coarser ones merge sources, drawn finer.
   const int lastDrawn = drawnLevels() - 1;
@@ -88,7 +89,7 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
   // kind at a time, gathered and drawn before the next (a third of the memory of holding all).
   ctx.resizeBuffer("pyramid_cells", size_t(cells) * kCellBytes);
   if (apart_.any()) {
-    ctx.resizeBuffer("block_stats", size_t(cells) * kBlockStatsBytes);
+    ctx.resizeBuffer("block_stats", size_t(cells) * kSourceKinds * kBlockStatsBytes);
     if (levels == 1) {
       ctx.resizeBuffer("unmerged", 0);
       unmergedCapacity_ = 0;
@@ -114,6 +115,7 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_rowHeight"), rowHeight_);
   glProgramUniform1iv(program, uniformLocation(program, "u_cellBase"), kMaxLevels,
                       cellBase_.data());
+  glProgramUniform1i(program, uniformLocation(program, "u_cellsPerKind"), cellsPerKind_);
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
   glProgramUniform1f(program, uniformLocation(program, "u_unmergedPx"), apart_.unmergedPx);
 }
@@ -132,9 +134,7 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   if (apart_.any()) keepApart(ctx, splatCount, setUpGather);
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
-  // The last kind keepApart summed first: its block stats are still there.
-  for (int kind = kSourceKinds - 1; kind >= 0; --kind) {
-    if (apart_.any() && kind != kSourceKinds - 1) sumBlockStats(ctx, kind, splatCount, setUpGather);
+  for (int kind = 0; kind < kSourceKinds; ++kind) {
     gatherKind(ctx, kind, splatCount, setUpGather);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     for (int level = 1; level < levels_; ++level)
@@ -206,32 +206,19 @@ void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
   }
   glClearNamedBufferSubData(ctx.resource("unmerged").buffer.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT,
                             &zero);
+  glClearNamedBufferData(ctx.resource("block_stats").buffer.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
   glClearNamedBufferData(ctx.resource("apart_histogram").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
                          &zero);
-  // The histogram of every kind, from each kind's block stats in turn (the stats hold one kind:
-  // a third of the memory, for a second sum of each kind but the last before it merges).
+  dispatchOverSources(ctx.program({"splat/block_stats.comp"}), splatCount, setUp);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
   glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
-  for (int kind = 0; kind < kSourceKinds; ++kind) {
-    sumBlockStats(ctx, kind, splatCount, setUp);
-    glProgramUniform1i(bucketed, uniformLocation(bucketed, "u_sourceKind"), kind);
-    dispatchOverSources(bucketed, splatCount, setUp);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  }
+  dispatchOverSources(bucketed, splatCount, setUp);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
   glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
   glUseProgram(threshold);
   glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-}
-
-void SpritePyramid::sumBlockStats(PassContext& ctx, int kind, uint32_t splatCount,
-                                  const std::function<void(GLuint)>& setUp) const {
-  const float zero = 0.0f;
-  glClearNamedBufferData(ctx.resource("block_stats").buffer.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
-  const GLuint program = ctx.program({"splat/block_stats.comp"});
-  glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
-  dispatchOverSources(program, splatCount, setUp);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
@@ -243,7 +230,7 @@ void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
   const GLuint program =
       ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
   glProgramUniform1f(program, uniformLocation(program, "u_mergeContrast"), apart_.contrast);
-  glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
+  glProgramUniform1i(program, uniformLocation(program, "u_gatherKind"), kind);
   dispatchOverSources(program, splatCount, setUp);
 }
 

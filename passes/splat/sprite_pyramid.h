@@ -89,15 +89,10 @@ class SpritePyramid {
   // Runs a shader of a thread a splat over the list (setLayout, `setUp`, u_splatCount).
   void dispatchOverSources(GLuint program, uint32_t splatCount,
                            const std::function<void(GLuint)>& setUp) const;
-  // Counts the sources of every kind by their contrast with their block and picks the contrast
-  // past which the budget keeps sources apart (apart_histogram, apart_threshold), leaving the
-  // block stats of the last kind.
+  // Sums each block's sources of every kind and picks the contrast past which the budget keeps
+  // sources apart (block_stats, apart_histogram, apart_threshold).
   void keepApart(PassContext& ctx, uint32_t splatCount, const std::function<void(GLuint)>& setUp);
-  // Sums each block's sources of `kind` into the block stats (block_stats.comp).
-  void sumBlockStats(PassContext& ctx, int kind, uint32_t splatCount,
-                     const std::function<void(GLuint)>& setUp) const;
-  // Merges the coarse sources of `kind` into the cells (listing those kept apart, by the block
-  // stats of the same kind).
+  // Merges the coarse sources of `kind` into the cells (listing those kept apart).
   void gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
                   const std::function<void(GLuint)>& setUp) const;
   // The row of sums a source of `kind` drawn on level `drawn` adds into.
@@ -130,8 +125,9 @@ class SpritePyramid {
   // The far sums behind the focus plane in a row of their own (prepare's splitBehind).
   bool behindApart_ = false;
   std::vector<int> levelX_;
-  // Where each coarse level's cells start (the block stats' alike).
+  // Where each coarse level's cells start, and the cells of one kind over the levels.
   std::vector<int> cellBase_;
+  int cellsPerKind_ = 0;
   std::vector<glm::ivec2> levelSize_;
   size_t unmergedCapacity_ = 0;
   uint32_t unmergedCount_ = 0;

@@ -1,6 +1,5 @@
 #version 450 core
-// splat (pyramid): how many coarse splats of kind u_sourceKind each contrast would keep apart
-// (the histogram summed over the kinds, one dispatch a kind). A splat brighter than
+// splat (pyramid): how many coarse splats each contrast would keep apart. A splat brighter than
 // u_mergeContrast times its block's mean luminance counts in the bucket of how far past it
 // (quarter octaves, the last one open), so apart_threshold.comp can raise the contrast until
 // those kept apart fit the budget.
@@ -17,7 +16,7 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
+  if (!coarseSource(splats[i], c)) return;
   float past = contrastPast(c, u_mergeContrast);
   if (past > 1.0) atomicAdd(apartHistogram[contrastBucket(past)], 1u);
 }

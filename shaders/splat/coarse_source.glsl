@@ -23,16 +23,15 @@ bool coarseSource(uvec4 s, out CoarseSource c) {
   return c.level != 0 && !flatLeftOut(s) && c.colorWeight.a > 0.0;
 }
 
-// What a block's sources of one kind agree on: per cell, their summed weight and luminance ×
-// weight (block_stats.comp, for u_sourceKind).
+// What a block's sources agree on: per cell, their summed weight and luminance × weight
+// (block_stats.comp).
 layout(std430, binding = 5) buffer BlockStats { float blockStats[]; };
-uniform int u_sourceKind;  // the kind the cells and block stats hold
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 // How far past `contrast` times its block's mean luminance the source is (1: at it).
 float contrastPast(CoarseSource c, float contrast) {
-  uint at = blockStatsOffset(c.level, c.cell);
+  uint at = blockStatsOffset(c.kind, c.level, c.cell);
   float light = blockStats[at + 1u];
   return light > 0.0 ? luminance(c.colorWeight.rgb) * blockStats[at] / (contrast * light) : 0.0;
 }

@@ -34,9 +34,10 @@ def cli_render(tmp_path, graph, *args):
 
 
 # The default graph's splats are added in the order a compute pass appends them, which varies
-# from run to run: its sums differ in the last bit (6e-8) between two runs of the command line
-# itself. The pinhole graph's pixels are the same bit for bit.
-SAME_RUN_TO_RUN = {PINHOLE: 0.0, DEFAULT: 1e-6}
+# from run to run: its far and in-focus sums are half floats, whose last bit is 2^-11 of the
+# value (6.2e-4 seen between two renders of one frame under load). The pinhole graph's pixels
+# are the same bit for bit.
+SAME_RUN_TO_RUN = {PINHOLE: 0.0, DEFAULT: 2e-3}
 
 
 @pytest.mark.parametrize("graph", [PINHOLE, DEFAULT])
