@@ -34,12 +34,11 @@ inline void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const 
   uint32_t largestBits;
   std::memcpy(&largestBits, &largest, 4);
   std::vector<uint32_t> list = {6, uint32_t(splats.size()), 0, 0, largestBits, 0, 0, 0};
-  auto halves = [](float a, float b) { return floatToHalf(a) | uint32_t(floatToHalf(b)) << 16; };
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);
     list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 15 | (s.hidden ? 1u << 31 : 0u),
-                             halves(s.red, 1.0f), halves(s.blue, s.weight), coc});
+                             packHalf2(s.red, 1.0f), packHalf2(s.blue, s.weight), coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
   pass.setTexture("sharp",

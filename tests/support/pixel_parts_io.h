@@ -22,10 +22,6 @@ struct PartsImages {
   uint32_t count = 0;  // records listed
 };
 
-inline glm::vec2 halves(uint32_t u) {
-  return {halfToFloat(uint16_t(u & 0xFFFF)), halfToFloat(uint16_t(u >> 16))};
-}
-
 inline PartsImages readPixelParts(const ImageF& index, const std::vector<uint8_t>& list) {
   auto blank = [&] {
     return ImageF{index.width, index.height, std::vector<float>(index.rgba.size())};
@@ -46,10 +42,10 @@ inline PartsImages readPixelParts(const ImageF& index, const std::vector<uint8_t
       };
       float cocs[2];
       std::memcpy(cocs, &r[2], sizeof(cocs));
-      put(out.nearPart, {halves(r[0]), halves(r[1])});
+      put(out.nearPart, {unpackHalf2(r[0]), unpackHalf2(r[1])});
       put(out.cocs, {cocs[0], cocs[1], 0, 0});
-      put(out.nearShape, {halves(r[4]), halves(r[5])});
-      put(out.farShape, {halves(r[6]), halves(r[7])});
+      put(out.nearShape, {unpackHalf2(r[4]), unpackHalf2(r[5])});
+      put(out.farShape, {unpackHalf2(r[6]), unpackHalf2(r[7])});
     }
   return out;
 }
@@ -67,12 +63,9 @@ inline PartsInput everyPixelParted(int width, int height, glm::vec4 nearPart, gl
   in.list.resize(kPixelPartsHeaderBytes + n * kPixelPartsRecordBytes);
   const uint32_t count = uint32_t(n);
   std::memcpy(in.list.data(), &count, 4);
-  auto pack = [](float a, float b) {
-    return uint32_t(floatToHalf(a)) | uint32_t(floatToHalf(b)) << 16;
-  };
-  const uint32_t wholePixel = pack(1.0f, 1.0f);  // centred, sides of one
-  uint32_t record[8] = {pack(nearPart.r, nearPart.g),
-                        pack(nearPart.b, nearPart.a),
+  const uint32_t wholePixel = packHalf2(1.0f, 1.0f);  // centred, sides of one
+  uint32_t record[8] = {packHalf2(nearPart.r, nearPart.g),
+                        packHalf2(nearPart.b, nearPart.a),
                         0,
                         0,
                         0,

@@ -17,8 +17,7 @@ Scene stackScene() {
 }
 
 glm::vec3 unpackHalf3(uint32_t rg, uint32_t ba) {
-  return {halfToFloat(uint16_t(rg & 0xFFFF)), halfToFloat(uint16_t(rg >> 16)),
-          halfToFloat(uint16_t(ba & 0xFFFF))};
+  return {unpackHalf2(rg), unpackHalf2(ba).x};
 }
 
 // The head pointers as they are: r32ui, 0xFFFFFFFF for an empty list.

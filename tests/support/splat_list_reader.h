@@ -35,9 +35,8 @@ inline std::vector<ListedSplat> readSplatList(const std::vector<uint8_t>& buffer
     std::memcpy(&coc, &e[3], 4);
     out.push_back({int(e[0] & 0x7FFF),
                    int((e[0] >> 15) & 0x3FFF),
-                   {halfToFloat(uint16_t(e[1] & 0xFFFF)), halfToFloat(uint16_t(e[1] >> 16)),
-                    halfToFloat(uint16_t(e[2] & 0xFFFF))},
-                   halfToFloat(uint16_t(e[2] >> 16)),
+                   {unpackHalf2(e[1]), unpackHalf2(e[2]).x},
+                   unpackHalf2(e[2]).y,
                    coc,
                    (e[0] >> 31) != 0,
                    int((e[0] >> 29) & 3)});
