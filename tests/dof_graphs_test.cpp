@@ -107,20 +107,66 @@ TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
 }
 
 TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsTheBudget) {
-  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 291.65 MiB on the first frame
-  // on 2026-12-22 (517.05 that morning, 1030 before the pinhole's tiles) and 300.73 on the next,
-  // whose node pool has a quarter's headroom over the first's need. Issue 33's budget is 300:
-  // the first frame holds it, the next is held at today's figure so it cannot grow unseen.
+  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 243.04 MiB on the first frame
+  // on 2026-12-22 (517.05 the day before's morning, 1030 before the pinhole's tiles) and 252.12
+  // on the next, whose node pool has a quarter's headroom over the first's need. Issue 33's
+  // budget is 300; both frames are held at today's figures so that they cannot grow unseen.
   Renderer ppll(graphRequest("ppll_dof.json", "builtin:cubes", {1920, 1080}, {"camera.f_number=1"}),
                 gl());
   ppll.render();
   const double first = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
   ppll.render();
   const double next = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
-  EXPECT_LE(first, 300.0);
-  EXPECT_LE(next, 301.0);
+  EXPECT_LE(first, 244.0);
+  EXPECT_LE(next, 253.0);
   EXPECT_GT(next, first) << "the node pool's headroom";
   EXPECT_GT(first, 100.0) << "a frame of 2 million pixels holds more than that";
+}
+
+TEST(DofGraphs, ATextureSeenThroughAViewOfAnotherFormatsObjectKeepsItsValues) {
+  // The default graph's part index (r32ui) takes the occlusion map's memory (r32f, dead once the
+  // lists are built) through a texture view. builtin:rows at f/1.4 parts edge pixels, so the
+  // index is written and read; the frame is the one every resource's own memory gives.
+  const auto request =
+      graphRequest("ppll_dof.json", "builtin:rows", {128, 128}, {"camera.f_number=1.4"});
+  Renderer shared(request, gl());
+  const CompiledGraph& g = shared.graph();
+  EXPECT_EQ(g.resources[g.resourceOf({"pinhole", "part_index"})].physical,
+            g.resources[g.resourceOf({"occlusion", "occlusion"})].physical);
+  shared.render();
+  RenderRequest apart = request;
+  apart.keepIntermediates = true;
+  Renderer own(apart, gl());
+  own.render();
+  const ImageF a = shared.output(), b = own.output();
+  // Half-float sums under another order of addition (docs/splat_precision.md).
+  EXPECT_LT(maxAbsDifference(a, b, 3), 2e-3);
+  double parted = 0;
+  for (const auto& r : shared.executor().reports())
+    if (r.pass == "sort" && r.key == "pixels_parted") parted = r.value;
+  EXPECT_GT(parted, 100.0) << "the index in use";
+}
+
+TEST(DofGraphs, TheDefaultGraphsHalfFloatsLoseNothingAReferenceSees) {
+  // The default graph keeps the far and in-focus sums, the pyramid's far sums, the in-focus
+  // image and the output in rgba16f, the near field's sums in rgba32f. Against every one of them
+  // in rgba32f, at 128² on frames that sum the most, every pyramid atlas drawn (CoC to 37 px,
+  // 4 levels): cubes at f/0.1 71.95 dB, the foreground (a near field over a far one) at f/0.25
+  // 80.84, glass (translucent layers) at f/0.5 65.84 (llvmpipe, 2026-12-22). A colour that
+  // leaves half floats' range, or an image bound in a format other than its own, falls far under.
+  const std::vector<std::string> allFull = {"sort.sharp_format=rgba32f", "splat.format=rgba32f",
+                                            "splat.focus_format=rgba32f",
+                                            "normalize.format=rgba32f"};
+  for (const auto& [scene, f_number] : std::vector<std::pair<std::string, std::string>>{
+           {"builtin:cubes", "0.1"}, {"builtin:foreground", "0.25"}, {"builtin:glass", "0.5"}}) {
+    std::vector<std::string> set = {"camera.f_number=" + f_number};
+    const ImageF half = renderOnce(graphRequest("ppll_dof.json", scene, {128, 128}, set), gl());
+    set.insert(set.end(), allFull.begin(), allFull.end());
+    const ImageF full = renderOnce(graphRequest("ppll_dof.json", scene, {128, 128}, set), gl());
+    const ImageMetrics m = compareImages(full, half);
+    EXPECT_GT(m.psnr, 60.0) << scene;
+    EXPECT_LT(m.psnr, 150.0) << scene << ": the formats did not change the frame";
+  }
 }
 
 TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {

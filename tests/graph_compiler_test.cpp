@@ -61,6 +61,25 @@ TEST(GraphCompiler, TransientResourcesWithDisjointLifetimesShareMemory) {
   EXPECT_EQ(g.resources[0].bytes, 32u * 16u * 4u);
 }
 
+TEST(GraphCompiler, FormatsOfOneTexelSizeShareMemoryAndDepthKeepsItsOwn) {
+  // a → p1 → u → d: a.out (r32f) dies at p1, and u.out (r32ui, 4 B a texel too) takes its
+  // memory, seen through a view; d.out is a depth format, which no view of a colour format
+  // can be, so it has an object of its own although p1.out died before it.
+  const auto g = compileFake(R"({"passes": [
+      {"name": "a", "type": "source"}, {"name": "p1", "type": "pipe"},
+      {"name": "u", "type": "uint_pipe"}, {"name": "d", "type": "depth_pipe"}],
+    "connections": [{"from": "a.out", "to": "p1.in"}, {"from": "p1.out", "to": "u.in"},
+                    {"from": "p1.out", "to": "d.in"}],
+    "outputs": ["u.out", "d.out"]})");
+  auto physical = [&](const char* pass) {
+    return g.resources[g.resourceOf({pass, "out"})].physical;
+  };
+  EXPECT_EQ(physical("u"), physical("a"));
+  EXPECT_NE(physical("d"), physical("a"));
+  EXPECT_NE(physical("d"), physical("p1"));
+  EXPECT_EQ(g.physicalCount, 3);
+}
+
 TEST(GraphCompiler, MarkedOutputsAndLiveInputsAreNeverShared) {
   // s1 and s2 both feed the join: alive at once, so distinct; the join's output is marked.
   const auto g = compileFake(R"({"passes": [

@@ -37,7 +37,8 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
       "psf.psf", "psf.psf_sat", "splat.accum", "splat.focus_accum", "splat.near_accum",
       // the passes' scratch, declared as internal slots
       "build.early_depth", "pinhole.ms_color", "pinhole.ms_depth", "pinhole.ss_color",
-      "pinhole.ss_depth", "splat.pyramid_sums", "splat.receivers", "splat.coarse_receivers"};
+      "pinhole.ss_depth", "splat.pyramid_sums", "splat.pyramid_near_sums", "splat.receivers",
+      "splat.coarse_receivers"};
   EXPECT_EQ(names, expected);
   const auto views = viewer::viewableTextures(graph);
   EXPECT_TRUE(views[0].output);

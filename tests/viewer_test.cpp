@@ -169,7 +169,7 @@ TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
   EXPECT_NE(v.output.find("showing depth.linear_depth: r32f, false colour "), std::string::npos)
       << v.output;
   EXPECT_NE(v.output.find("showing occlusion.occlusion: r32f, false colour "), std::string::npos);
-  EXPECT_NE(v.output.find("showing normalize.color: rgba32f"), std::string::npos);
+  EXPECT_NE(v.output.find("showing normalize.color: rgba16f"), std::string::npos);
 
   RenderRequest request = inspectableRequest("ppll_dof.json", "builtin:cubes", {96, 96});
   request.scene = std::nullopt;  // the graph's own scene

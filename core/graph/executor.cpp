@@ -79,10 +79,19 @@ GraphExecutor::GraphExecutor(CompiledGraph& graph, GpuScene& scene, ShaderLibrar
 
 void GraphExecutor::plan() {
   physical_.resize(graph_.physicalCount);
-  for (const auto& r : graph_.resources) {
-    if (physical_[r.physical]) {
+  views_.resize(graph_.resources.size());
+  for (size_t v = 0; v < graph_.resources.size(); ++v) {
+    const VirtualResource& r = graph_.resources[v];
+    if (Resource* object = physical_[r.physical].get()) {
       // A second buffer sized as it runs: the object keeps the larger of their storages.
-      physical_[r.physical]->keepsLarger = r.decl.sharesAtRun();
+      object->keepsLarger = r.decl.sharesAtRun();
+      // A texture of another format of the same texel size sees the storage through a view.
+      if (r.decl.kind == ResourceKind::Texture2D && object->format != r.decl.allocationFormat()) {
+        views_[v] = std::make_unique<Resource>(
+            planTextureResource(r.decl.allocationFormat(), object->width, object->height,
+                                object->levels, object->samples));
+        views_[v]->viewOf = object;
+      }
       continue;
     }
     physical_[r.physical] = std::make_unique<Resource>(
@@ -93,9 +102,14 @@ void GraphExecutor::plan() {
   }
 }
 
-Resource& GraphExecutor::resource(int virtualIndex) {
+Resource& GraphExecutor::boundObject(int virtualIndex) {
   if (physical_.empty()) plan();
-  Resource& r = *physical_[graph_.resources.at(virtualIndex).physical];
+  if (Resource* view = views_.at(size_t(virtualIndex)).get()) return *view;
+  return *physical_[graph_.resources.at(virtualIndex).physical];
+}
+
+Resource& GraphExecutor::resource(int virtualIndex) {
+  Resource& r = boundObject(virtualIndex);
   createPlanned(r);
   return r;
 }
@@ -147,8 +161,7 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
     ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind,
                              timed ? &timer : nullptr);
     for (size_t s = 0; s < node.slots.size(); ++s)
-      context.bind(node.slots[s].name,
-                   physical_[graph_.resources[graph_.slotResource[p][s]].physical].get());
+      context.bind(node.slots[s].name, &boundObject(graph_.slotResource[p][s]));
     const int whole = timed ? timer.begin(node.name) : -1;
     try {
       node.pass->execute(context);

@@ -111,12 +111,17 @@ class GraphExecutor {
  private:
   void plan();
   std::vector<int> passesToRun(RunKind kind) const;
+  // What a resource's slots bind: its object, or a view of it where the object was made in
+  // another format.
+  Resource& boundObject(int virtualIndex);
 
   CompiledGraph& graph_;
   GpuScene& scene_;
   ShaderLibrary& shaders_;
   const GlInfo& gl_;
   std::vector<std::unique_ptr<Resource>> physical_;
+  // By virtual resource: a view of its object in its own format, where that differs; else null.
+  std::vector<std::unique_ptr<Resource>> views_;
   std::vector<PassTiming> timings_;
   std::vector<PassReport> reports_;
 };

@@ -255,11 +255,11 @@ class GraphCompiler {
       if (r.marked) r.lastUse = end;
       for (size_t i = 0; shareable(r) && i < physical.size(); ++i) {
         const VirtualResource& o = *physical[i].sample;
-        const bool planned = !r.decl.sizedAtRun() && !o.decl.sizedAtRun() &&
-                             o.decl.kind == r.decl.kind && o.decl.format == r.decl.format &&
-                             o.width == r.width && o.height == r.height &&
-                             o.decl.mipLevels == r.decl.mipLevels &&
-                             o.decl.samples == r.decl.samples && o.bytes == r.bytes;
+        const bool planned =
+            !r.decl.sizedAtRun() && !o.decl.sizedAtRun() && o.decl.kind == r.decl.kind &&
+            viewCompatible(o.decl.allocationFormat(), r.decl.allocationFormat()) &&
+            o.width == r.width && o.height == r.height && o.decl.mipLevels == r.decl.mipLevels &&
+            o.decl.samples == r.decl.samples && o.bytes == r.bytes;
         // Buffers sized as they run, each before every use, share whatever their sizes.
         const bool sizedEachRun = r.decl.sharesAtRun() && o.decl.sharesAtRun();
         if (physical[i].busyUntil < r.firstUse && (planned || sizedEachRun)) {

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/error.h"
@@ -24,6 +25,15 @@ struct ParamDecl {
   std::vector<std::string> choices{};  // Enum only
   std::string doc{};
 };
+
+// A float texture's format, rgba32f or rgba16f, rgba32f unless the graph says.
+inline ParamDecl floatFormatParam(std::string name, std::string doc) {
+  return {.name = std::move(name),
+          .type = ParamType::Enum,
+          .defaultValue = "rgba32f",
+          .choices = {"rgba32f", "rgba16f"},
+          .doc = std::move(doc)};
+}
 
 const char* paramTypeName(ParamType type);
 std::string describeRange(const ParamDecl& decl);

@@ -89,8 +89,39 @@ Resource planBufferResource(ResourceKind kind, size_t bytes) {
   return r;
 }
 
+bool viewCompatible(Format a, Format b) {
+  if (a == b) return true;
+  const auto color = [](Format f) { return f != Format::Any && f != Format::Depth32F; };
+  return color(a) && color(b) && bytesPerTexel(a) == bytesPerTexel(b);
+}
+
+namespace {
+
+GlTexture createTextureView(const Resource& of, Format format) {
+  GLuint id = 0;
+  // A view's name must be new and never bound: glGenTextures, not glCreateTextures.
+  glGenTextures(1, &id);
+  glTextureView(id, of.samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, of.id(),
+                glInternalFormat(format), 0, GLuint(of.levels), 0, 1);
+  if (of.samples == 1) {
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
+                        of.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST);
+    glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, of.levels > 1 ? GL_LINEAR : GL_NEAREST);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  return GlTexture(id);
+}
+
+}  // namespace
+
 void createPlanned(Resource& r) {
   if (r.created()) return;
+  if (r.viewOf) {
+    createPlanned(*r.viewOf);
+    r.texture = createTextureView(*r.viewOf, r.format);
+    return;
+  }
   r.allocated = r.bytes;
   if (r.kind != ResourceKind::Texture2D) {
     r.allocated = std::max<size_t>(r.bytes, 4);

@@ -20,6 +20,9 @@ const char* formatName(Format format);
 Format parseFormat(const std::string& name);  // Format::Any where the name is unknown
 GLenum glInternalFormat(Format format);
 size_t bytesPerTexel(Format format);
+// Whether a texture of one format can be seen as the other through a view of its storage
+// (glTextureView): the same bytes a texel, neither a depth format.
+bool viewCompatible(Format a, Format b);
 
 // A texture's size: a scale of the size its pass renders at, absolute pixels, one texel a tile
 // of that size (rounded up), or set by the pass while it runs (an atlas of as many levels as
@@ -216,6 +219,8 @@ struct Resource {
   // which keeps the larger storage (keepsLarger) rather than being made again each frame.
   size_t allocated = 0;
   bool keepsLarger = false;
+  // Where set, this texture is a view in its own format of that one's storage (made with it).
+  Resource* viewOf = nullptr;
   GlTexture texture;
   GlBuffer buffer;
 
@@ -225,7 +230,8 @@ struct Resource {
 
 // A texture's bytes: every mip level (`levels` 0: the full chain) and every sample.
 size_t textureBytes(Format format, int width, int height, int levels = 1, int samples = 1);
-// Planned, not yet created (createPlanned makes the GL object).
+// Planned, not yet created (createPlanned makes the GL object; for a view, its storage's
+// object first).
 Resource planTextureResource(Format format, int width, int height, int levels = 1, int samples = 1);
 Resource planBufferResource(ResourceKind kind, size_t bytes);
 void createPlanned(Resource& resource);

@@ -12,7 +12,8 @@ namespace {
 class NormalizePass : public Pass {
  public:
   explicit NormalizePass(const ParamValues& p)
-      : minAlpha_(static_cast<float>(p.getFloat("min_alpha"))) {}
+      : minAlpha_(static_cast<float>(p.getFloat("min_alpha"))),
+        format_(parseFormat(p.getString("format"))) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
@@ -20,7 +21,7 @@ class NormalizePass : public Pass {
                                 "the in-focus layer's Σ colour × weight, Σ weight (its coverage)"),
             SlotDecl::textureIn("near_accum", Format::Any,
                                 "the near field's Σ colour × weight, Σ weight (its coverage)"),
-            SlotDecl::textureOut("color", Format::RGBA32F, "the depth-of-field image, linear")};
+            SlotDecl::textureOut("color", format_, "the depth-of-field image, linear")};
   }
 
   void execute(PassContext& ctx) override {
@@ -41,6 +42,7 @@ class NormalizePass : public Pass {
 
  private:
   float minAlpha_;
+  Format format_;
 };
 
 PassType makeNormalizePassType() {
@@ -51,7 +53,11 @@ PassType makeNormalizePassType() {
                       .defaultValue = 1e-6,
                       .min = 0.0,
                       .max = 1.0,
-                      .doc = "a weight at or under this counts as no splat"}},
+                      .doc = "a weight at or under this counts as no splat"},
+                     floatFormatParam("format",
+                                      "the image's format: half floats round a colour to 2^-11 "
+                                      "of itself, under what any 8-bit output or a PSNR "
+                                      "against a reference sees")},
           .create = [](const ParamValues& p) { return std::make_unique<NormalizePass>(p); }};
 }
 

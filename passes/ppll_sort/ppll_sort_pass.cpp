@@ -23,7 +23,8 @@ class PpllSortPass : public Pass {
         sharpCoc_(static_cast<float>(p.getFloat("sharp_coc_px"))),
         nearestFromPinhole_(p.getString("nearest_color") == "pinhole"),
         edgeParts_(p.getBool("edge_parts")),
-        maxCoc_(p.getFloat("max_coc_px")) {}
+        maxCoc_(p.getFloat("max_coc_px")),
+        sharpFormat_(parseFormat(p.getString("sharp_format"))) {}
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
@@ -34,7 +35,7 @@ class PpllSortPass : public Pass {
                             "the pinhole render (forward), taken where a pixel has no list; "
                             "alpha zero where it left a pixel undrawn (outside_aa \"none\")"),
         splatListSlot(),
-        sharpSlot(),
+        sharpSlot(sharpFormat_),
         SlotDecl::textureOut("complexity", Format::R32F,
                              "list length per pixel (depth complexity)")};
     if (edgeParts_) {
@@ -70,7 +71,7 @@ class PpllSortPass : public Pass {
     }
     // The pixels the pinhole parted, which this walk may split: a frame with no list parts none.
     if (edgeParts_) ctx.report("pixels_parted", parted);
-    const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"});
+    const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"}, sharpDefine(sharpFormat_));
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keepSlots"), slots);
@@ -82,8 +83,7 @@ class PpllSortPass : public Pass {
     resetSplatList(ctx, capacity, program);
     glBindImageTexture(0, ctx.resource("heads").texture.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
                        GL_R32UI);
-    glBindImageTexture(1, ctx.resource("sharp").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                       GL_RGBA32F);
+    bindSharpImage(ctx, sharpFormat_);
     glBindImageTexture(2, ctx.resource("complexity").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                        GL_R32F);
     glBindTextureUnit(3, ctx.resource("pinhole").texture.id());
@@ -130,6 +130,7 @@ class PpllSortPass : public Pass {
   bool nearestFromPinhole_;
   bool edgeParts_;
   double maxCoc_;
+  Format sharpFormat_;
 };
 
 PassType makePpllSortPassType() {
@@ -159,7 +160,8 @@ PassType makePpllSortPassType() {
                          "apart (an edge): the part its centre is on goes with its nodes, the "
                          "other is a splat of its own coverage, colour and CoC (in place where "
                          "sharp; with nearest_color pinhole)"},
-                 maxCocParam()},
+                 maxCocParam(),
+                 sharpFormatParam()},
       .create = [](const ParamValues& p) { return std::make_unique<PpllSortPass>(p); }};
 }
 

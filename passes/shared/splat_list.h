@@ -41,9 +41,24 @@ inline SlotDecl splatListSlot() {
   return SlotDecl::bufferOut("splats", BufferSize::dynamic(kSplatEstimatePerPixel),
                              "splat list: a header with the count, then 16 B a blurred node");
 }
-inline SlotDecl sharpSlot() {
-  return SlotDecl::textureOut("sharp", Format::RGBA32F,
+// The in-focus image's format. Half floats hold it: a pixel is stored once, its weight at most
+// one, its colour rounded to 2^-11 of itself (docs/splat_precision.md).
+inline ParamDecl sharpFormatParam() {
+  return floatFormatParam("sharp_format",
+                          "the format of `sharp`, the in-focus nodes resolved in place");
+}
+inline SlotDecl sharpSlot(Format format) {
+  return SlotDecl::textureOut("sharp", format,
                               "in-focus nodes resolved in place: rgb × weight, weight");
+}
+// Binds `sharp` at image unit 1, as the producer's shader declares it (SHARP_FORMAT, from
+// sharpDefine).
+inline void bindSharpImage(PassContext& ctx, Format format) {
+  glBindImageTexture(1, ctx.resource("sharp").texture.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     glInternalFormat(format));
+}
+inline std::string sharpDefine(Format format) {
+  return std::string("#define SHARP_FORMAT ") + formatName(format) + "\n";
 }
 
 // Sizes the list for `capacity` splats and empties it (`resolvedInPlace` pixels counted in its

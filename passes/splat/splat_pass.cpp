@@ -35,7 +35,8 @@ class SplatPass : public Pass {
                  p.getInt("detail"),
                  {.contrast = float(p.getFloat("merge_contrast")),
                   .unmergedPx = float(p.getFloat("unmerged_px")),
-                  .budget = float(p.getFloat("unmerged_budget"))}),
+                  .budget = float(p.getFloat("unmerged_budget"))},
+                 sumsFormat(format_), sumsFormat(nearFormat_)),
         flatBackground_(p.getBool("flat_background")),
         limitReach_(p.getString("behind_reach") == "receiver"),
         partShapes_(p.getBool("part_shapes")) {}
@@ -43,7 +44,7 @@ class SplatPass : public Pass {
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
         SlotDecl::bufferIn("splats", "splat list, from ppll_sort or image_splats"),
-        SlotDecl::textureIn("sharp", Format::RGBA32F, "in-focus nodes, from the same pass"),
+        SlotDecl::textureIn("sharp", Format::Any, "in-focus nodes, from the same pass"),
         SlotDecl::textureIn("psf_sat", Format::RGBA32F, "PSF summed-area table, from psf"),
         accumSlot("accum", format_,
                   focusLayer_ ? "Σ colour × weight, Σ weight behind the focus plane"
@@ -78,7 +79,7 @@ class SplatPass : public Pass {
     const SplatListStats list = readSplatStats(ctx.resource("splats").buffer.id());
     // An empty list has nothing to limit (and no sprite to draw).
     limitingReach_ = limitReach_ && list.count > 0;
-    pyramid_.prepare(ctx, pyramid_.levelsFor(list.maxCoc, size), limitingReach_);
+    pyramid_.prepare(ctx, pyramid_.levelsFor(list.maxCoc, size), limitingReach_, nearLayer_);
     ctx.report("pyramid_levels", pyramid_.levels());
     // An environment is no one colour: every splat of it is drawn.
     ctx.beginStage("flat_background");
@@ -133,6 +134,9 @@ class SplatPass : public Pass {
   }
 
  private:
+  // A coarse level's sums as the image's they are added into; where the image's is chosen as
+  // the frame runs, the wider.
+  static Format sumsFormat(Format image) { return image == Format::Any ? Format::RGBA32F : image; }
   // Adds the splats `layer` selects (every one where it is empty) of level 0 into the target
   // `slot`, drawn as `draw` says.
   void drawSplats(PassContext& ctx, uint32_t count, const SpriteDraw& draw, const char* slot,
@@ -204,12 +208,9 @@ PassType makeSplatPassType() {
                       .doc = "the near field's accumulation target (near_accum): its coverage "
                              "is its summed weight, which half floats round where it is "
                              "composited over the rest (builtin:foreground f/1.4 0.7 dB)"},
-                     {.name = "focus_format",
-                      .type = ParamType::Enum,
-                      .defaultValue = "rgba32f",
-                      .choices = {"rgba32f", "rgba16f"},
-                      .doc = "the in-focus layer's accumulation target (focus_accum): few and "
-                             "small sprites a pixel, which half floats hold"},
+                     floatFormatParam("focus_format",
+                                      "the in-focus layer's accumulation target (focus_accum): "
+                                      "few and small sprites a pixel, which half floats hold"),
                      {.name = "auto_threshold_px",
                       .type = ParamType::Float,
                       .defaultValue = 8.0,

@@ -13,17 +13,30 @@ constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
 constexpr int kSourceKinds = 3;
 constexpr int kKindBehind = 0, kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
-constexpr int kRowFar = 0, kRowNear = 1, kRowBehind = 2;
-constexpr size_t kCellBytes = 40;             // cellOffset in shaders/splat/pyramid.glsl
-constexpr size_t kPsfSpreadBytes = 4;         // shaders/splat/psf_spread.comp
-constexpr size_t kBlockStatsBytes = 8;        // shaders/splat/coarse_source.glsl
+// Rows of sums: the far atlas' two (far, behind the focus plane) and the near atlas' one.
+constexpr int kRowFar = 0, kRowBehind = 1, kRowNear = 2;
+constexpr size_t kCellBytes = 40;       // cellOffset in shaders/splat/pyramid.glsl
+constexpr size_t kPsfSpreadBytes = 4;   // shaders/splat/psf_spread.comp
+constexpr size_t kBlockStatsBytes = 8;  // shaders/splat/coarse_source.glsl
+static_assert(kBlockStatsBytes <= kCellBytes, "a kind's block stats are summed in its cells");
 constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
 // For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
-// a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel), the block stats
-// of all three kinds (a cell a pixel) and its sums atlas (18 B).
+// a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel), a byte a splat
+// for the contrast buckets (about one splat a pixel, and a margin) and a row of its sums
+// atlases (5/12 of a texel a pixel: level 1's height, levels 1, 2... side by side).
 constexpr size_t kCellsEstimatePerPixel = 14;
-constexpr size_t kBlockStatsEstimatePerPixel = 8;
-constexpr size_t kSumsEstimatePerPixel = 20;
+constexpr size_t kApartBucketsEstimatePerPixel = 2;
+size_t sumsEstimatePerPixel(Format format, int rows) {
+  return bytesPerTexel(format) * size_t(rows) * 5 / 12;
+}
+
+// The atlas a row of sums lies in (the near row's is its own), and where in it.
+const char* atlasOf(int row) {
+  return row == kRowNear ? "pyramid_near_sums" : "pyramid_sums";
+}
+int rowInAtlas(int row) {
+  return row == kRowNear ? 0 : row;
+}
 
 }  // namespace
 
@@ -33,17 +46,21 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
       SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamicEachRun(kCellsEstimatePerPixel),
                                "the merged sources of one kind at a time (behind, hidden front, "
                                "near): 10 floats a cell of each coarse level"),
-      SlotDecl::textureInternal("pyramid_sums", Format::RGBA32F,
-                                "the coarse levels' sums, an atlas: a row each of far, near and "
-                                "(where apart) behind the focus plane",
-                                TextureSize::atRun(kSumsEstimatePerPixel)),
+      SlotDecl::textureInternal(
+          "pyramid_sums", farSums_,
+          "the coarse levels' far sums, an atlas: a row of far and (where apart) one behind the "
+          "focus plane",
+          TextureSize::atRun(sumsEstimatePerPixel(farSums_, 2))),
+      SlotDecl::textureInternal("pyramid_near_sums", nearSums_,
+                                "the coarse levels' near field sums, an atlas of one row",
+                                TextureSize::atRun(sumsEstimatePerPixel(nearSums_, 1))),
       SlotDecl::bufferInternal("psf_spread", BufferSize::fixed(kPsfSpreadBytes),
                                "the PSF's variance, which merged sprites are narrowed by")};
   if (apart_.any()) {
     slots.push_back(SlotDecl::bufferInternal(
-        "block_stats", BufferSize::dynamicEachRun(kBlockStatsEstimatePerPixel),
-        "a cell's Σ weight and Σ luminance × weight, of each kind, for the contrast that keeps a "
-        "source apart"));
+        "apart_buckets", BufferSize::dynamicEachRun(kApartBucketsEstimatePerPixel),
+        "a byte a splat: how far past the contrast it lies against its block (0: not past), "
+        "from the block stats that its kind's cells hold before they gather"));
     slots.push_back(SlotDecl::bufferInternal("apart_histogram",
                                              BufferSize::fixed(kApartHistogramBytes),
                                              "sources by contrast, for unmerged_budget"));
@@ -61,7 +78,7 @@ int SpritePyramid::levelsFor(float largestCoc, glm::ivec2 image) const {
   return std::min({wanted, coarsest, kMaxLevels - 1}) + 1;
 }
 
-void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
+void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind, bool nearLayer) {
   const glm::ivec2 image = ctx.outputSize();
   image_ = image;
   levels_ = levels;
@@ -83,20 +100,23 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind) {
   rowHeight_ = levels > 1 ? levelSize_[1].y : 0;
   // Sums only for the levels drawn on: the coarser ones merge sources, drawn finer.
   const int lastDrawn = drawnLevels() - 1;
-  sumsAtlas_ = {levelX_[lastDrawn] + levelSize_[lastDrawn].x, sumRows() * rowHeight_};
+  const int atlasWidth = levelX_[lastDrawn] + levelSize_[lastDrawn].x;
+  farAtlas_ = {atlasWidth, farRows() * rowHeight_};
+  nearAtlas_ = nearLayer ? glm::ivec2(atlasWidth, rowHeight_) : glm::ivec2(0);
   if (limit_ <= 0.0f) return;
   // One level needs none of it: a frame without wide CoCs holds nothing. The cells hold one
   // kind at a time, gathered and drawn before the next (a third of the memory of holding all).
   ctx.resizeBuffer("pyramid_cells", size_t(cells) * kCellBytes);
   if (apart_.any()) {
-    ctx.resizeBuffer("block_stats", size_t(cells) * kSourceKinds * kBlockStatsBytes);
     if (levels == 1) {
+      ctx.resizeBuffer("apart_buckets", 0);
       ctx.resizeBuffer("unmerged", 0);
       unmergedCapacity_ = 0;
     }
   }
   // Sprites merged on level 1 and drawn a level finer go straight into the image.
-  ctx.resizeTexture("pyramid_sums", lastDrawn > 0 ? sumsAtlas_ : glm::ivec2(0));
+  ctx.resizeTexture("pyramid_sums", lastDrawn > 0 ? farAtlas_ : glm::ivec2(0));
+  ctx.resizeTexture("pyramid_near_sums", lastDrawn > 0 ? nearAtlas_ : glm::ivec2(0));
 }
 
 float SpritePyramid::widestTexels(int level, float largestCoc) const {
@@ -126,8 +146,11 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   unmergedCount_ = 0;
   if (levels_ == 1) return;
   const float zero[4] = {0, 0, 0, 0};
-  if (drawnLevels() > 1)
+  if (drawnLevels() > 1) {
     glClearTexImage(ctx.resource("pyramid_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
+    if (nearLayer)
+      glClearTexImage(ctx.resource("pyramid_near_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
+  }
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   measurePsfSpread(ctx);
   bindSources(ctx);
@@ -178,7 +201,8 @@ void SpritePyramid::bindSources(PassContext& ctx) const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ctx.resource("pyramid_cells").buffer.id());
   if (!apart_.any()) return;
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ctx.resource("block_stats").buffer.id());
+  // A kind's block stats are summed in the cells before they gather it (keepApart).
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ctx.resource("pyramid_cells").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ctx.resource("unmerged").buffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, ctx.resource("apart_histogram").buffer.id());
 }
@@ -206,15 +230,27 @@ void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
   }
   glClearNamedBufferSubData(ctx.resource("unmerged").buffer.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT,
                             &zero);
-  glClearNamedBufferData(ctx.resource("block_stats").buffer.id(), GL_R32F, GL_RED, GL_FLOAT, &zero);
   glClearNamedBufferData(ctx.resource("apart_histogram").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
                          &zero);
-  dispatchOverSources(ctx.program({"splat/block_stats.comp"}), splatCount, setUp);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  // Each splat's bucket is decided once, from one sum of its block: the gather reads it, and
+  // a second sum (float atomics in another order) could decide a splat at a bucket's edge
+  // otherwise than the histogram counted it.
+  ctx.resizeBuffer("apart_buckets", (size_t(splatCount) + 3) / 4 * 4);
+  glClearNamedBufferData(ctx.resource("apart_buckets").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
+                         &zero);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, ctx.resource("apart_buckets").buffer.id());
+  const GLuint summed = ctx.program({"splat/block_stats.comp"});
   const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
   glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
-  dispatchOverSources(bucketed, splatCount, setUp);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  for (int kind = 0; kind < kSourceKinds; ++kind) {
+    glClearNamedBufferSubData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, 0,
+                              size_t(cellsPerKind_) * kBlockStatsBytes, GL_RED, GL_FLOAT, &zero);
+    for (const GLuint program : {summed, bucketed}) {
+      glProgramUniform1i(program, uniformLocation(program, "u_statsKind"), kind);
+      dispatchOverSources(program, splatCount, setUp);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+  }
   const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
   glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
   glUseProgram(threshold);
@@ -229,7 +265,6 @@ void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
                          &zero);
   const GLuint program =
       ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
-  glProgramUniform1f(program, uniformLocation(program, "u_mergeContrast"), apart_.contrast);
   glProgramUniform1i(program, uniformLocation(program, "u_gatherKind"), kind);
   dispatchOverSources(program, splatCount, setUp);
 }
@@ -279,12 +314,12 @@ void SpritePyramid::drawSprites(PassContext& ctx, int drawn, int row, float wide
   // Drawn on level 0 the sprites go straight into the image's sums.
   const glm::ivec2 size = levelSize_[drawn];
   const glm::ivec2 origin =
-      drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], row * rowHeight_);
-  const GLuint texture = ctx.resource(drawn > 0         ? "pyramid_sums"
+      drawn == 0 ? glm::ivec2(0) : glm::ivec2(levelX_[drawn], rowInAtlas(row) * rowHeight_);
+  const GLuint texture = ctx.resource(drawn > 0         ? atlasOf(row)
                                       : row == kRowNear ? "near_accum"
                                                         : "accum")
                              .id();
-  const glm::ivec2 extent = drawn > 0 ? sumsAtlas_ : image_;
+  const glm::ivec2 extent = drawn > 0 ? (row == kRowNear ? nearAtlas_ : farAtlas_) : image_;
   const RenderTarget target({texture}, 0, extent.x, extent.y);
   glViewport(origin.x, origin.y, size.x, size.y);
   glScissor(origin.x, origin.y, size.x, size.y);
@@ -309,13 +344,14 @@ void SpritePyramid::addInto(PassContext& ctx, GLuint target, bool nearRow, GLuin
   const GLuint program = ctx.program({"include/fullscreen.vert", "splat/add_levels.frag"},
                                      behindApart ? "#define BEHIND_APART\n" : "");
   setLayout(program);
-  glProgramUniform1i(program, uniformLocation(program, "u_row"), nearRow ? kRowNear : kRowFar);
+  glProgramUniform1i(program, uniformLocation(program, "u_row"),
+                     rowInAtlas(nearRow ? kRowNear : kRowFar));
   if (behindApart) {
-    glProgramUniform1i(program, uniformLocation(program, "u_behindRow"), kRowBehind);
+    glProgramUniform1i(program, uniformLocation(program, "u_behindRow"), rowInAtlas(kRowBehind));
     glBindTextureUnit(1, receivers);
   }
   glUseProgram(program);
-  glBindTextureUnit(0, ctx.resource("pyramid_sums").id());
+  glBindTextureUnit(0, ctx.resource(atlasOf(nearRow ? kRowNear : kRowFar)).id());
   enableAdditiveBlending();
   drawFullscreenTriangle();
   glDisable(GL_BLEND);

@@ -41,8 +41,15 @@ class SpritePyramid {
  public:
   // `spriteLimitPx`: the widest CoC splatted unmerged, pixels; 0 splats every sprite exactly (one
   // level). `detail`: how many levels finer than its merge level a merged sprite is drawn.
-  SpritePyramid(float spriteLimitPx, int detail, KeepApart apart = {})
-      : limit_(spriteLimitPx), detail_(detail), apart_(apart) {}
+  // `farSums`, `nearSums`: the formats of the far rows' atlas and the near row's (those of the
+  // image's sums they are added into).
+  SpritePyramid(float spriteLimitPx, int detail, KeepApart apart = {},
+                Format farSums = Format::RGBA32F, Format nearSums = Format::RGBA32F)
+      : limit_(spriteLimitPx),
+        detail_(detail),
+        apart_(apart),
+        farSums_(farSums),
+        nearSums_(nearSums) {}
 
   // The internal slots a pyramid of these settings needs (none where it splats exactly).
   std::vector<SlotDecl> slots() const;
@@ -50,8 +57,9 @@ class SpritePyramid {
   int levelsFor(float largestCoc, glm::ivec2 image) const;
   // Sizes the atlases for `levels` levels on the pass' image (releases them for one level).
   // With `splitBehind` the far sums behind the focus plane are kept apart from the hidden
-  // front's, so that addInto can leave them out where a pixel's own surface hides them.
-  void prepare(PassContext& ctx, int levels, bool splitBehind);
+  // front's, so that addInto can leave them out where a pixel's own surface hides them; with
+  // `nearLayer` the near field's have an atlas of their own.
+  void prepare(PassContext& ctx, int levels, bool splitBehind, bool nearLayer);
   // Sets the layout uniforms of shaders/splat/pyramid.glsl on `program`.
   void setLayout(GLuint program) const;
   // Merges the coarse splats of the list (`splatCount` long) into their cells (keeping apart
@@ -82,15 +90,16 @@ class SpritePyramid {
   int levelX(int level) const { return levelX_[size_t(level)]; }
 
  private:
-  // Rows of the sums atlas: far and near, and the far sums behind the focus plane where apart.
-  int sumRows() const { return behindApart_ ? 3 : 2; }
+  // Rows of the far sums' atlas: far, and the far sums behind the focus plane where apart.
+  int farRows() const { return behindApart_ ? 2 : 1; }
   // Binds the splats, the cells and what keeps sources apart for the sources' shaders.
   void bindSources(PassContext& ctx) const;
   // Runs a shader of a thread a splat over the list (setLayout, `setUp`, u_splatCount).
   void dispatchOverSources(GLuint program, uint32_t splatCount,
                            const std::function<void(GLuint)>& setUp) const;
-  // Sums each block's sources of every kind and picks the contrast past which the budget keeps
-  // sources apart (block_stats, apart_histogram, apart_threshold).
+  // Sums each block's sources a kind at a time (in the cells, before they gather), buckets each
+  // source by how far past the contrast it lies (apart_buckets) and picks the bucket from which
+  // the budget keeps sources apart (block_stats, apart_histogram, apart_threshold).
   void keepApart(PassContext& ctx, uint32_t splatCount, const std::function<void(GLuint)>& setUp);
   // Merges the coarse sources of `kind` into the cells (listing those kept apart).
   void gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
@@ -120,7 +129,10 @@ class SpritePyramid {
   KeepApart apart_;
   int levels_ = 1;
   glm::ivec2 image_{0, 0};
-  glm::ivec2 sumsAtlas_{0, 0};
+  Format farSums_;
+  Format nearSums_;
+  glm::ivec2 farAtlas_{0, 0};
+  glm::ivec2 nearAtlas_{0, 0};
   int rowHeight_ = 0;
   // The far sums behind the focus plane in a row of their own (prepare's splitBehind).
   bool behindApart_ = false;

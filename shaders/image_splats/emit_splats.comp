@@ -8,7 +8,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2D u_color;
 layout(binding = 1) uniform sampler2D u_depth;  // reversed Z: 0 where nothing was drawn
-layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
+layout(binding = 1, SHARP_FORMAT) uniform writeonly image2D u_sharp;  // sharpDefine
 uniform float u_sharpCoc;
 uniform float u_near;
 uniform float u_far;

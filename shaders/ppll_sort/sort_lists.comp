@@ -19,7 +19,7 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 1, rgba32f) uniform writeonly image2D u_sharp;
+layout(binding = 1, SHARP_FORMAT) uniform writeonly image2D u_sharp;  // sharpDefine
 layout(binding = 2, r32f) uniform writeonly image2D u_complexity;
 layout(binding = 3) uniform sampler2D u_pinhole;
 layout(binding = 4) uniform usampler2D u_pinholePartIndex;  // with u_edgeParts

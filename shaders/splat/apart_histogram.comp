@@ -1,8 +1,8 @@
 #version 450 core
-// splat (pyramid): how many coarse splats each contrast would keep apart. A splat brighter than
-// u_mergeContrast times its block's mean luminance counts in the bucket of how far past it
-// (quarter octaves, the last one open), so apart_threshold.comp can raise the contrast until
-// those kept apart fit the budget.
+// splat (pyramid): how many coarse splats of kind u_statsKind each contrast would keep apart. A
+// splat brighter than u_mergeContrast times its block's mean luminance counts in the bucket of
+// how far past it (quarter octaves, the last one open), so apart_threshold.comp can raise the
+// contrast until those kept apart fit the budget; the splat's bucket is kept for the gather.
 #include "include/splat_list.glsl"
 #include "include/splat_dispatch.glsl"
 #include "splat/pyramid.glsl"
@@ -16,7 +16,10 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c)) return;
+  if (!coarseSource(splats[i], c) || c.kind != u_statsKind) return;
   float past = contrastPast(c, u_mergeContrast);
-  if (past > 1.0) atomicAdd(apartHistogram[contrastBucket(past)], 1u);
+  if (past <= 1.0) return;
+  int bucket = contrastBucket(past);
+  atomicAdd(apartHistogram[bucket], 1u);
+  setApartBucket(i, bucket);
 }

@@ -1,6 +1,7 @@
 #version 450 core
-// splat (pyramid): each coarse splat adds its weight and luminance × weight into its block's
-// cell, so gather_sources.comp can tell the sources that do not agree with their block.
+// splat (pyramid): each coarse splat of kind u_statsKind adds its weight and luminance × weight
+// into its block's cell, so apart_histogram.comp can tell the sources that do not agree with
+// their block.
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
 #include "include/splat_dispatch.glsl"
@@ -14,8 +15,8 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c)) return;
-  uint at = blockStatsOffset(c.kind, c.level, c.cell);
+  if (!coarseSource(splats[i], c) || c.kind != u_statsKind) return;
+  uint at = blockStatsOffset(c.level, c.cell);
   float w = c.colorWeight.a;
   atomicAdd(blockStats[at], w);
   atomicAdd(blockStats[at + 1u], luminance(c.colorWeight.rgb) * w);

@@ -23,15 +23,16 @@ bool coarseSource(uvec4 s, out CoarseSource c) {
   return c.level != 0 && !flatLeftOut(s) && c.colorWeight.a > 0.0;
 }
 
-// What a block's sources agree on: per cell, their summed weight and luminance × weight
-// (block_stats.comp).
+// What a block's sources of one kind agree on: per cell, their summed weight and luminance ×
+// weight (block_stats.comp), in the cells' buffer before that kind gathers.
 layout(std430, binding = 5) buffer BlockStats { float blockStats[]; };
+uniform int u_statsKind;  // the kind whose stats the buffer holds
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 // How far past `contrast` times its block's mean luminance the source is (1: at it).
 float contrastPast(CoarseSource c, float contrast) {
-  uint at = blockStatsOffset(c.kind, c.level, c.cell);
+  uint at = blockStatsOffset(c.level, c.cell);
   float light = blockStats[at + 1u];
   return light > 0.0 ? luminance(c.colorWeight.rgb) * blockStats[at] / (contrast * light) : 0.0;
 }
@@ -44,6 +45,14 @@ layout(std430, binding = 7) buffer ApartHistogram {
   int apartFrom;
 };
 int contrastBucket(float past) { return min(int(4.0 * log2(past)), kContrastBuckets - 1); }
+
+// Each splat's bucket, a byte (its bucket + 1; 0: not past the contrast), as the histogram
+// counted it: the gather keeps apart what was counted, whatever a later sum would say.
+layout(std430, binding = 8) buffer ApartBuckets { uint apartBuckets[]; };
+void setApartBucket(uint splat, int bucket) {
+  atomicOr(apartBuckets[splat >> 2u], uint(bucket + 1) << (8u * (splat & 3u)));
+}
+int apartBucket(uint splat) { return int((apartBuckets[splat >> 2u] >> (8u * (splat & 3u))) & 0xFFu) - 1; }
 
 // The sources kept out of their block's merged sprite, drawn each on its own
 // (gather_sources.comp appends, level_sprite.vert with UNMERGED draws).

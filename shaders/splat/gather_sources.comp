@@ -3,8 +3,8 @@
 // block's cell at the level its CoC picks: weight, colour × weight, and its position's first and second moments
 // and |CoC| by its light (main's comment), what one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
 // points blended into a float target cost llvmpipe ~0.6 µs each. With KEEP_APART a source
-// brighter than u_mergeContrast times its block's mean luminance (block_stats.comp's sums) is
-// listed to be drawn on its own, the brightest first as far as the budget goes: merged, a
+// brighter than u_mergeContrast times its block's mean luminance (apart_histogram.comp's bucket
+// of it) is listed to be drawn on its own, the brightest first as far as the budget goes: merged, a
 // highlight would lose its position, shape and rim to its dim neighbours.
 #extension GL_NV_shader_atomic_float : require
 #include "include/splat_list.glsl"
@@ -16,13 +16,12 @@
 layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
 uniform uint u_splatCount;
 uniform int u_gatherKind;  // the cells hold one kind at a time
-uniform float u_mergeContrast;
 const float kPlacingFloor = 1e-3;  // a luminance that counts as dark
 
 // Past the contrast, and in a bucket the budget keeps (apart_threshold.comp).
-bool keptApart(CoarseSource c) {
-  float past = contrastPast(c, u_mergeContrast);
-  return past > 1.0 && contrastBucket(past) >= apartFrom;
+bool keptApart(uint splat) {
+  int bucket = apartBucket(splat);
+  return bucket >= 0 && bucket >= apartFrom;
 }
 
 void main() {
@@ -31,7 +30,7 @@ void main() {
   CoarseSource c;
   if (!coarseSource(splats[i], c) || c.kind != u_gatherKind) return;
 #ifdef KEEP_APART
-  if (keptApart(c)) {
+  if (keptApart(i)) {
     unmerged[atomicAdd(unmergedCount, 1u)] = i;  // room for the budget (apart_threshold.comp)
     return;
   }

@@ -4,8 +4,8 @@
 // sprite is drawn u_detail levels finer (drawLevel). The sums of levels L ≥ 1 live side by side
 // in an atlas: level L's column starts at u_levelX[L], and each row of sums has regions
 // u_rowHeight texels tall. The merged sources' cells hold one kind at a time (gathered and drawn
-// before the next), level after level from u_cellBase[L], row by row; the block stats hold
-// every kind, u_cellsPerKind cells each.
+// before the next), level after level from u_cellBase[L], row by row; before they gather a kind, they hold its
+// block stats (sprite_pyramid.cpp's keepApart).
 const int kMaxLevels = 16;
 uniform float u_spriteLimitPx;
 uniform int u_pyramidLevels;  // levels in use, level 0 included: 1 splats every sprite exactly
@@ -47,10 +47,8 @@ uint cellIndex(int level, ivec2 cell) {
   return uint(u_cellBase[level] + cell.y * u_levelSize[level].x + cell.x);
 }
 uint cellOffset(int level, ivec2 cell) { return cellIndex(level, cell) * 10u; }
-// A block's stats of `kind`: two floats a cell (coarse_source.glsl).
-uint blockStatsOffset(int kind, int level, ivec2 cell) {
-  return (uint(kind * u_cellsPerKind) + cellIndex(level, cell)) * 2u;
-}
+// A block's stats, of the kind summed: two floats a cell (coarse_source.glsl).
+uint blockStatsOffset(int level, ivec2 cell) { return cellIndex(level, cell) * 2u; }
 
 // The narrowest CoC of the sprites drawn on `drawnLevel`: they merged u_detail levels coarser,
 // from CoCs wider than this.

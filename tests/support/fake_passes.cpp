@@ -49,6 +49,10 @@ PassRegistry fakeRegistry() {
   r.add(fake("buffer_source", {SlotDecl::bufferOut("out", BufferSize::perPixel(16), "")}));
   r.add(fake("buffer_sink",
              {SlotDecl::bufferIn("in", ""), SlotDecl::textureOut("out", Format::R32F, "")}));
+  r.add(fake("uint_pipe", {SlotDecl::textureIn("in", Format::R32F, ""),
+                           SlotDecl::textureOut("out", Format::R32UI, "")}));
+  r.add(fake("depth_pipe", {SlotDecl::textureIn("in", Format::R32F, ""),
+                            SlotDecl::textureOut("out", Format::Depth32F, "")}));
   r.add(fake("color_pipe", {SlotDecl::textureIn("in", Format::RGBA16F, ""),
                             SlotDecl::textureOut("out", Format::RGBA16F, "")}));
   return r;
