@@ -123,7 +123,7 @@ class SplatPass : public Pass {
     drawSplats(ctx, list.count, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
     ctx.beginStage("pyramid");
     pyramid_.splat(
-        ctx, list.count, list.maxCoc, nearLayer_, [&](GLuint gather) { flat_.bind(gather); },
+        ctx, list.count, list.maxCoc, [&](GLuint gather) { flat_.bind(gather); },
         [&](GLuint program, int level) { bindReceivers(ctx, program, level); });
     ctx.report("unmerged", pyramid_.unmerged());
     pyramid_.addInto(ctx, ctx.resource("accum").id(), false,

@@ -83,6 +83,7 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind, bool
   image_ = image;
   levels_ = levels;
   behindApart_ = splitBehind;
+  nearLayer_ = nearLayer;
   levelX_.assign(kMaxLevels, 0);
   cellBase_.assign(kMaxLevels, 0);
   levelSize_.assign(kMaxLevels, image);
@@ -102,7 +103,7 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind, bool
   const int lastDrawn = drawnLevels() - 1;
   const int atlasWidth = levelX_[lastDrawn] + levelSize_[lastDrawn].x;
   farAtlas_ = {atlasWidth, farRows() * rowHeight_};
-  nearAtlas_ = nearLayer ? glm::ivec2(atlasWidth, rowHeight_) : glm::ivec2(0);
+  nearAtlas_ = nearLayer_ ? glm::ivec2(atlasWidth, rowHeight_) : glm::ivec2(0);
   if (limit_ <= 0.0f) return;
   // One level needs none of it: a frame without wide CoCs holds nothing. The cells hold one
   // kind at a time, gathered and drawn before the next (a third of the memory of holding all).
@@ -135,12 +136,11 @@ void SpritePyramid::setLayout(GLuint program) const {
   glProgramUniform1i(program, uniformLocation(program, "u_rowHeight"), rowHeight_);
   glProgramUniform1iv(program, uniformLocation(program, "u_cellBase"), kMaxLevels,
                       cellBase_.data());
-  glProgramUniform1i(program, uniformLocation(program, "u_cellsPerKind"), cellsPerKind_);
   glProgramUniform1i(program, uniformLocation(program, "u_detail"), detail_);
   glProgramUniform1f(program, uniformLocation(program, "u_unmergedPx"), apart_.unmergedPx);
 }
 
-void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
+void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCoc,
                           const std::function<void(GLuint)>& setUpGather,
                           const std::function<void(GLuint, int)>& setUpDraw) {
   unmergedCount_ = 0;
@@ -148,7 +148,7 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   const float zero[4] = {0, 0, 0, 0};
   if (drawnLevels() > 1) {
     glClearTexImage(ctx.resource("pyramid_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
-    if (nearLayer)
+    if (nearLayer_)
       glClearTexImage(ctx.resource("pyramid_near_sums").id(), 0, GL_RGBA, GL_FLOAT, zero);
   }
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
@@ -161,7 +161,7 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
     gatherKind(ctx, kind, splatCount, setUpGather);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     for (int level = 1; level < levels_; ++level)
-      splatLevel(ctx, level, largestCoc, rowOf(kind, nearLayer, std::max(level - detail_, 0)), kind,
+      splatLevel(ctx, level, largestCoc, rowOf(kind, std::max(level - detail_, 0)), kind,
                  setUpDraw);
     // The next kind's gather overwrites the cells these draws read.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -170,30 +170,29 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
     glGetNamedBufferSubData(ctx.resource("unmerged").buffer.id(), 0, 4, &unmergedCount_);
   if (unmergedCount_ > 0)
     for (int drawn = 0; drawn < drawnLevels(); ++drawn)
-      forEachRow(nearLayer, drawn, [&](int row, int firstKind, int kinds) {
+      forEachRow(drawn, [&](int row, int firstKind, int kinds) {
         splatUnmerged(ctx, drawn, largestCoc, row, firstKind, kinds, setUpDraw);
       });
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
 }
 
-int SpritePyramid::rowOf(int kind, bool nearLayer, int drawn) const {
-  if (kind == kKindNear && nearLayer) return kRowNear;
+int SpritePyramid::rowOf(int kind, int drawn) const {
+  if (kind == kKindNear && nearLayer_) return kRowNear;
   // Drawn on the image itself, both far rows are the same target.
   if (kind == kKindBehind && behindApart_ && drawn > 0) return kRowBehind;
   return kRowFar;
 }
 
-void SpritePyramid::forEachRow(bool nearLayer, int drawn,
-                               const std::function<void(int, int, int)>& draw) const {
-  const int farKinds = nearLayer ? kKindNear : kSourceKinds;
-  if (rowOf(kKindBehind, nearLayer, drawn) == kRowBehind) {
+void SpritePyramid::forEachRow(int drawn, const std::function<void(int, int, int)>& draw) const {
+  const int farKinds = nearLayer_ ? kKindNear : kSourceKinds;
+  if (rowOf(kKindBehind, drawn) == kRowBehind) {
     draw(kRowBehind, 0, 1);
     draw(kRowFar, kKindHiddenFront, farKinds - kKindHiddenFront);
   } else {
     draw(kRowFar, 0, farKinds);
   }
-  if (nearLayer) draw(kRowNear, kKindNear, 1);
+  if (nearLayer_) draw(kRowNear, kKindNear, 1);
 }
 
 void SpritePyramid::bindSources(PassContext& ctx) const {
@@ -246,7 +245,7 @@ void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
     glClearNamedBufferSubData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, 0,
                               size_t(cellsPerKind_) * kBlockStatsBytes, GL_RED, GL_FLOAT, &zero);
     for (const GLuint program : {summed, bucketed}) {
-      glProgramUniform1i(program, uniformLocation(program, "u_statsKind"), kind);
+      glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
       dispatchOverSources(program, splatCount, setUp);
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
@@ -265,7 +264,7 @@ void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
                          &zero);
   const GLuint program =
       ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
-  glProgramUniform1i(program, uniformLocation(program, "u_gatherKind"), kind);
+  glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
   dispatchOverSources(program, splatCount, setUp);
 }
 

@@ -65,11 +65,11 @@ class SpritePyramid {
   // Merges the coarse splats of the list (`splatCount` long) into their cells (keeping apart
   // those their block does not stand for), a kind at a time, splatting each kind's cells level
   // by level before the next, then the sources kept apart, into the sums (far row, its splats
-  // behind the focus plane in a row of their own where split; near row where `nearLayer`, else all
-  // in the far rows). `setUpGather` sets what else the gather's program reads (which splats it
-  // leaves out). `largestCoc`: the list's, which bounds the merged sprites' sizes. `setUpDraw` sets
-  // what else a level's sprite program reads, given the level it draws on.
-  void splat(PassContext& ctx, uint32_t splatCount, float largestCoc, bool nearLayer,
+  // behind the focus plane in a row of their own where split; near row where prepare's
+  // `nearLayer`, else all in the far rows). `setUpGather` sets what else the gather's program reads
+  // (which splats it leaves out). `largestCoc`: the list's, which bounds the merged sprites' sizes.
+  // `setUpDraw` sets what else a level's sprite program reads, given the level it draws on.
+  void splat(PassContext& ctx, uint32_t splatCount, float largestCoc,
              const std::function<void(GLuint)>& setUpGather,
              const std::function<void(GLuint, int)>& setUpDraw);
   // Adds the far or near sums of every coarse level into `target`. Where the far sums behind
@@ -105,7 +105,7 @@ class SpritePyramid {
   void gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
                   const std::function<void(GLuint)>& setUp) const;
   // The row of sums a source of `kind` drawn on level `drawn` adds into.
-  int rowOf(int kind, bool nearLayer, int drawn) const;
+  int rowOf(int kind, int drawn) const;
   // The PSF's variance (psf_sat bound on unit 0) into psfSpread_, which the merged sprites are
   // drawn narrower by.
   void measurePsfSpread(PassContext& ctx) const;
@@ -122,7 +122,7 @@ class SpritePyramid {
                    const std::string& defines, const std::function<void(GLuint)>& setUp,
                    const std::function<void(GLuint, int)>& setUpDraw) const;
   // Calls `draw(row, firstKind, kinds)` for each row of sums drawn on level `drawn` takes.
-  void forEachRow(bool nearLayer, int drawn, const std::function<void(int, int, int)>& draw) const;
+  void forEachRow(int drawn, const std::function<void(int, int, int)>& draw) const;
 
   float limit_;
   int detail_;
@@ -136,6 +136,8 @@ class SpritePyramid {
   int rowHeight_ = 0;
   // The far sums behind the focus plane in a row of their own (prepare's splitBehind).
   bool behindApart_ = false;
+  // The near field's sums in an atlas of their own (prepare's nearLayer).
+  bool nearLayer_ = false;
   std::vector<int> levelX_;
   // Where each coarse level's cells start, and the cells of one kind over the levels.
   std::vector<int> cellBase_;

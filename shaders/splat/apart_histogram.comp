@@ -1,5 +1,5 @@
 #version 450 core
-// splat (pyramid): how many coarse splats of kind u_statsKind each contrast would keep apart. A
+// splat (pyramid): how many coarse splats of kind u_sourceKind each contrast would keep apart. A
 // splat brighter than u_mergeContrast times its block's mean luminance counts in the bucket of
 // how far past it (quarter octaves, the last one open), so apart_threshold.comp can raise the
 // contrast until those kept apart fit the budget; the splat's bucket is kept for the gather.
@@ -16,7 +16,7 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c) || c.kind != u_statsKind) return;
+  if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
   float past = contrastPast(c, u_mergeContrast);
   if (past <= 1.0) return;
   int bucket = contrastBucket(past);

@@ -1,5 +1,5 @@
 #version 450 core
-// splat (pyramid): each coarse splat of kind u_statsKind adds its weight and luminance × weight
+// splat (pyramid): each coarse splat of kind u_sourceKind adds its weight and luminance × weight
 // into its block's cell, so apart_histogram.comp can tell the sources that do not agree with
 // their block.
 #extension GL_NV_shader_atomic_float : require
@@ -15,7 +15,7 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c) || c.kind != u_statsKind) return;
+  if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
   uint at = blockStatsOffset(c.level, c.cell);
   float w = c.colorWeight.a;
   atomicAdd(blockStats[at], w);

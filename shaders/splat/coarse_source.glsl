@@ -26,7 +26,7 @@ bool coarseSource(uvec4 s, out CoarseSource c) {
 // What a block's sources of one kind agree on: per cell, their summed weight and luminance ×
 // weight (block_stats.comp), in the cells' buffer before that kind gathers.
 layout(std430, binding = 5) buffer BlockStats { float blockStats[]; };
-uniform int u_statsKind;  // the kind whose stats the buffer holds
+uniform int u_sourceKind;  // the kind the cells (or the block stats in them) hold
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 

@@ -1,5 +1,5 @@
 #version 450 core
-// splat (pyramid): each splat of kind u_gatherKind too wide for level 0 adds itself into its
+// splat (pyramid): each splat of kind u_sourceKind too wide for level 0 adds itself into its
 // block's cell at the level its CoC picks: weight, colour × weight, and its position's first and second moments
 // and |CoC| by its light (main's comment), what one merged sprite keeps. Float atomics (GL_NV_shader_atomic_float: Mesa and NVIDIA), as
 // points blended into a float target cost llvmpipe ~0.6 µs each. With KEEP_APART a source
@@ -15,7 +15,6 @@
 
 layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
 uniform uint u_splatCount;
-uniform int u_gatherKind;  // the cells hold one kind at a time
 const float kPlacingFloor = 1e-3;  // a luminance that counts as dark
 
 // Past the contrast, and in a bucket the budget keeps (apart_threshold.comp).
@@ -28,7 +27,7 @@ void main() {
   uint i = splatInvocation();
   if (i >= u_splatCount) return;
   CoarseSource c;
-  if (!coarseSource(splats[i], c) || c.kind != u_gatherKind) return;
+  if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
 #ifdef KEEP_APART
   if (keptApart(i)) {
     unmerged[atomicAdd(unmergedCount, 1u)] = i;  // room for the budget (apart_threshold.comp)

@@ -13,7 +13,6 @@ uniform int u_levelX[kMaxLevels];
 uniform ivec2 u_levelSize[kMaxLevels];
 uniform int u_rowHeight;
 uniform int u_cellBase[kMaxLevels];
-uniform int u_cellsPerKind;
 uniform int u_detail;
 uniform float u_unmergedPx;  // the widest an unmerged source's sprite is drawn, texels
 
