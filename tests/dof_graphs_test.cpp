@@ -107,8 +107,9 @@ TEST(DofGraphs, TheMemoryEstimateHoldsWhatTheFrameMakes) {
 }
 
 TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsTheBudget) {
-  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 243.04 MiB on the first frame
-  // on 2026-12-22 (517.05 the day before's morning, 1030 before the pinhole's tiles) and 252.12
+  // Memory is deterministic: builtin:cubes at f/1, 1920x1080, made 247.36 MiB on the first frame
+  // on 2026-12-22 (243.04 before the pixels' CoC in half floats, read by the in-focus spread and
+  // the sky's fill; 517.05 the day before's morning, 1030 before the pinhole's tiles) and 256.45
   // on the next, whose node pool has a quarter's headroom over the first's need. Issue 33's
   // budget is 300; both frames are held at today's figures so that they cannot grow unseen.
   Renderer ppll(graphRequest("ppll_dof.json", "builtin:cubes", {1920, 1080}, {"camera.f_number=1"}),
@@ -117,8 +118,8 @@ TEST(DofGraphs, TheDefaultGraphAtFullHdHoldsTheBudget) {
   const double first = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
   ppll.render();
   const double next = double(ppll.executor().memory().allocatedBytes) / 1048576.0;
-  EXPECT_LE(first, 244.0);
-  EXPECT_LE(next, 253.0);
+  EXPECT_LE(first, 248.0);
+  EXPECT_LE(next, 257.0);
   EXPECT_GT(next, first) << "the node pool's headroom";
   EXPECT_GT(first, 100.0) << "a frame of 2 million pixels holds more than that";
 }
@@ -215,7 +216,8 @@ TEST(DofGraphs, TheBackgroundsAmbientLightsEveryGraphAlike) {
 
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
 // 192², each graph with its margin past the frame; the floors sit about 1 dB under what it
-// measures (cubes 34.41, plant 35.84, glass 38.91 dB, its panes through tint nodes).
+// measures (cubes 36.08, plant 36.54, glass 39.63 dB, its panes through tint nodes; 34.37, 36.14
+// and 38.76 before the in-focus spread, the sky's fill and the parts as receivers).
 struct Floor {
   const char* scene;
   double floorDb;
@@ -243,8 +245,8 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
-                         ::testing::Values(Floor{"cubes", 33.4}, Floor{"plant", 34.8},
-                                           Floor{"glass", 37.9}),
+                         ::testing::Values(Floor{"cubes", 35.0}, Floor{"plant", 35.5},
+                                           Floor{"glass", 38.6}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
@@ -253,7 +255,7 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
   const double ppll = compareImages(renderAt("ppll_dof.json", "builtin:plant"), reference).psnr;
   const double single =
       compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
-  EXPECT_GT(ppll, single + 5.0);  // measured 35.84 against 28.88 dB (anti-aliased reference)
+  EXPECT_GT(ppll, single + 5.0);  // measured 36.54 against 29.77 dB (anti-aliased reference)
 }
 
 // gather_dof, sayg_dof and layered_dof against the same reference; floors about 1 dB under

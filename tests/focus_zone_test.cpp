@@ -37,16 +37,19 @@ double meanSignedError(const ImageF& a, const ImageF& b) {
   return 255.0 * sum / (3.0 * a.width * a.height);
 }
 
-// Measured 38.7 dB and −0.08/255 against 512 samples (a pixel's nearest node in the pinhole's
+// Measured 44.8 dB and +0.04/255 against these 256 samples (38.7 dB before the in-focus nodes
+// spread by their own CoC, the sky filled what the splats leave of its pixels and a parted
+// pixel's own part hid what is behind by its share; a pixel's nearest node in the pinhole's
 // colour, splatted at its own CoC: 33.2 dB, +0.53/255). Not within 3 dB of 256 lens samples
-// (52.9): the pinhole's 16 samples a pixel alone score 46.8 dB on the rows all in focus (f/64).
+// (docs/edge_parts.md): the pinhole's 16 samples a pixel alone score 46.8 dB on the rows all
+// in focus (f/64).
 TEST(FocusZone, TheRowsAcrossTheFocusComeOutUnbiased) {
   const ImageF truth = rowsReference();
   const ImageF image = rowsBy("ppll_dof.json");
   const double psnr = compareImages(image, truth).psnr;
   const double bias = meanSignedError(truth, image);
   std::cout << "builtin:rows f/1.4: " << psnr << " dB, mean signed error " << bias << "/255\n";
-  EXPECT_GT(psnr, 38.2);
+  EXPECT_GT(psnr, 44.0);
   EXPECT_LT(std::abs(bias), 0.5);
 }
 

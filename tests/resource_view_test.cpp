@@ -32,9 +32,10 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
   std::vector<std::string> names;
   for (const auto& v : viewer::viewableTextures(graph)) names.push_back(v.name);
   const std::vector<std::string> expected = {
-      "normalize.color", "depth.linear_depth", "depth.depth", "occlusion.occlusion", "build.heads",
-      "pinhole.color", "pinhole.depth", "pinhole.part_index", "sort.sharp", "sort.complexity",
-      "psf.psf", "psf.psf_sat", "splat.accum", "splat.focus_accum", "splat.near_accum",
+      "normalize.color", "depth.linear_depth", "depth.depth", "coc.coc", "occlusion.occlusion",
+      "build.heads", "pinhole.color", "pinhole.depth", "pinhole.part_index", "sort.sharp",
+      "sort.complexity", "psf.psf", "psf.psf_sat", "splat.accum", "splat.focus_accum",
+      "splat.near_accum",
       // the passes' scratch, declared as internal slots
       "build.early_depth", "pinhole.ms_color", "pinhole.ms_depth", "pinhole.ss_color",
       "pinhole.ss_depth", "splat.pyramid_sums", "splat.pyramid_near_sums", "splat.receivers",
@@ -43,11 +44,11 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
   const auto views = viewer::viewableTextures(graph);
   EXPECT_TRUE(views[0].output);
   EXPECT_FALSE(views[1].output);
-  EXPECT_FALSE(views[14].internal);
-  EXPECT_TRUE(views[15].internal);
-  EXPECT_TRUE(views[15].image);   // early_depth: the pass' image size
-  EXPECT_FALSE(views[20].image);  // pyramid_sums: an atlas sized while running
-  EXPECT_FALSE(views[10].image);  // psf.psf: a table of its own size, not cropped
+  EXPECT_FALSE(views[15].internal);
+  EXPECT_TRUE(views[16].internal);
+  EXPECT_TRUE(views[16].image);   // early_depth: the pass' image size
+  EXPECT_FALSE(views[21].image);  // pyramid_sums: an atlas sized while running
+  EXPECT_FALSE(views[11].image);  // psf.psf: a table of its own size, not cropped
 }
 
 TEST(ResourceView, ScalarsSpanTheirRangeInFalseColour) {

@@ -159,11 +159,12 @@ TEST_F(Viewer, RightClickFocusesOnTheNearestObject) {
 }
 
 TEST_F(Viewer, TabShowsTheDepthAndTheOcclusionMap) {
-  const std::string events =
-      write("tab.txt", "key Tab\nwait 1\nscreenshot " + path("depth.png") +
-                           "\nkey Tab\nkey Tab\nwait 1\nscreenshot " + path("occlusion.png") +
-                           "\nkey shift+Tab\nkey shift+Tab\nkey shift+Tab\nwait 1\nscreenshot " +
-                           path("output.png") + "\nquit\n");
+  const std::string events = write(
+      "tab.txt", "key Tab\nwait 1\nscreenshot " + path("depth.png") +
+                     "\nkey Tab\nkey Tab\nkey Tab\nwait 1\nscreenshot " + path("occlusion.png") +
+                     "\nkey shift+Tab\nkey shift+Tab\nkey shift+Tab\nkey shift+Tab\nwait "
+                     "1\nscreenshot " +
+                     path("output.png") + "\nquit\n");
   const CommandResult v = view(graphFile("ppll_dof.json") + " --size 96x96 --events " + events);
   ASSERT_EQ(v.code, 0) << v.output;
   EXPECT_NE(v.output.find("showing depth.linear_depth: r32f, false colour "), std::string::npos)

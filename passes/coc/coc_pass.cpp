@@ -8,11 +8,12 @@ namespace {
 
 class CocPass : public Pass {
  public:
-  explicit CocPass(const ParamValues& p) : maxCoc_(p.getFloat("max_coc_px")) {}
+  explicit CocPass(const ParamValues& p)
+      : maxCoc_(p.getFloat("max_coc_px")), format_(parseFormat(p.getString("format"))) {}
 
   std::vector<SlotDecl> slots() const override {
     return {SlotDecl::textureIn("linear_depth", Format::R32F, "planar view depth"),
-            SlotDecl::textureOut("coc", Format::R32F,
+            SlotDecl::textureOut("coc", format_,
                                  "CoC diameter, pixels; negative in front of the focus")};
   }
 
@@ -28,6 +29,7 @@ class CocPass : public Pass {
 
  private:
   double maxCoc_;
+  Format format_;
 };
 
 PassType makeCocPassType() {
@@ -40,7 +42,14 @@ PassType makeCocPassType() {
                       .defaultValue = 512.0,
                       .min = 1.0,
                       .max = 4096.0,
-                      .doc = "the CoC's magnitude is clamped to this"}},
+                      .doc = "the CoC's magnitude is clamped to this"},
+                     {.name = "format",
+                      .type = ParamType::Enum,
+                      .defaultValue = "r32f",
+                      .choices = {"r32f", "r16f"},
+                      .doc = "r16f: half the memory, the CoC to 2^-11 of itself (what reads it "
+                             "for a pixel's own blur under a pixel, or whether it sees the sky, "
+                             "needs no more)"}},
           .create = [](const ParamValues& p) { return std::make_unique<CocPass>(p); }};
 }
 

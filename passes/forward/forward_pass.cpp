@@ -168,7 +168,8 @@ class ForwardPass : public Pass {
 
   // An empty list, and where this frame parts pixels (`resolving`) the index zero: no pixel
   // parted until resolveParts says otherwise. A frame that parts none leaves the index as it
-  // was: its readers see the empty list and read none of it.
+  // was: its readers see the empty list and take no index past its count
+  // (include/pixel_parts.glsl's pixelPartsAt).
   void clearParts(PassContext& ctx, bool resolving) {
     const uint32_t zero[4] = {0, 0, 0, 0};
     if (resolving)

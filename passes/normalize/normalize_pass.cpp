@@ -13,15 +13,21 @@ class NormalizePass : public Pass {
  public:
   explicit NormalizePass(const ParamValues& p)
       : minAlpha_(static_cast<float>(p.getFloat("min_alpha"))),
-        format_(parseFormat(p.getString("format"))) {}
+        format_(parseFormat(p.getString("format"))),
+        skyFill_(p.getBool("sky_fill")) {}
 
   std::vector<SlotDecl> slots() const override {
-    return {SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
-            SlotDecl::textureIn("focus_accum", Format::Any,
-                                "the in-focus layer's Σ colour × weight, Σ weight (its coverage)"),
-            SlotDecl::textureIn("near_accum", Format::Any,
-                                "the near field's Σ colour × weight, Σ weight (its coverage)"),
-            SlotDecl::textureOut("color", format_, "the depth-of-field image, linear")};
+    std::vector<SlotDecl> slots = {
+        SlotDecl::textureIn("accum", Format::Any, "Σ colour × weight, Σ weight, from splat"),
+        SlotDecl::textureIn("focus_accum", Format::Any,
+                            "the in-focus layer's Σ colour × weight, Σ weight (its coverage)"),
+        SlotDecl::textureIn("near_accum", Format::Any,
+                            "the near field's Σ colour × weight, Σ weight (its coverage)"),
+        SlotDecl::textureOut("color", format_, "the depth-of-field image, linear")};
+    if (skyFill_)
+      slots.push_back(SlotDecl::textureIn(
+          "coc", Format::Any, "each pixel's signed CoC, from coc: which pixels see the sky"));
+    return slots;
   }
 
   void execute(PassContext& ctx) override {
@@ -33,6 +39,14 @@ class NormalizePass : public Pass {
     glProgramUniform3fv(program, glGetUniformLocation(program, "u_background"), 1,
                         glm::value_ptr(background));
     glProgramUniform1f(program, glGetUniformLocation(program, "u_minAlpha"), minAlpha_);
+    // An environment is no one colour: what is missing behind a pixel of it is not known. The
+    // linear model's CoC is as large as the sky's past its far end: it does not tell the sky.
+    const bool skyFill =
+        skyFill_ && !ctx.scene().hasEnvironment() && ctx.camera().cocModel != CocModel::Linear;
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_skyFill"), skyFill);
+    glProgramUniform1f(program, glGetUniformLocation(program, "u_skyCoc"),
+                       float(ctx.lens().cocPixelsAtInfinity()));
+    if (skyFill) glBindTextureUnit(3, ctx.resource("coc").id());
     glUseProgram(program);
     glBindTextureUnit(0, ctx.resource("accum").id());
     glBindTextureUnit(1, ctx.resource("near_accum").id());
@@ -43,6 +57,7 @@ class NormalizePass : public Pass {
  private:
   float minAlpha_;
   Format format_;
+  bool skyFill_;
 };
 
 PassType makeNormalizePassType() {
@@ -57,7 +72,13 @@ PassType makeNormalizePassType() {
                      floatFormatParam("format",
                                       "the image's format: half floats round a colour to 2^-11 "
                                       "of itself, under what any 8-bit output or a PSNR "
-                                      "against a reference sees")},
+                                      "against a reference sees"),
+                     {.name = "sky_fill",
+                      .type = ParamType::Bool,
+                      .defaultValue = false,
+                      .doc = "true: input `coc`: where a pixel sees a one-coloured sky, "
+                             "the weight the splats behind leave short of one is the sky's (its "
+                             "own splats there miss where the sky is hidden in the image)"}},
           .create = [](const ParamValues& p) { return std::make_unique<NormalizePass>(p); }};
 }
 

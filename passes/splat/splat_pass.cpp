@@ -39,7 +39,8 @@ class SplatPass : public Pass {
                  sumsFormat(format_), sumsFormat(nearFormat_)),
         flatBackground_(p.getBool("flat_background")),
         limitReach_(p.getString("behind_reach") == "receiver"),
-        partShapes_(p.getBool("part_shapes")) {}
+        partShapes_(p.getBool("part_shapes")),
+        sharpSpread_(p.getBool("sharp_spread")) {}
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
@@ -65,6 +66,10 @@ class SplatPass : public Pass {
       slots.push_back(SlotDecl::bufferIn(
           "parts", "the records (forward's parts): where each part of the pixel lies in it"));
     }
+    if (sharpSpread_)
+      slots.push_back(SlotDecl::textureIn(
+          "coc", Format::Any,
+          "each pixel's signed CoC, from coc: by which its in-focus node spreads"));
     auto add = [&](std::vector<SlotDecl> internals) {
       for (SlotDecl& s : internals) slots.push_back(std::move(s));
     };
@@ -107,6 +112,12 @@ class SplatPass : public Pass {
       const RenderTarget sharp({ctx.resource(focusLayer_ ? "focus_accum" : "accum").id()}, 0,
                                size.x, size.y);
       const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
+      glProgramUniform1i(copy, uniformLocation(copy, "u_spread"), sharpSpread_);
+      glProgramUniform1i(copy, uniformLocation(copy, "u_partShapes"), partShapes_);
+      if (sharpSpread_) {
+        glBindTextureUnit(1, ctx.resource("coc").id());
+        bindParts(ctx);
+      }
       glUseProgram(copy);
       glBindTextureUnit(0, ctx.resource("sharp").id());
       drawFullscreenTriangle();
@@ -154,14 +165,18 @@ class SplatPass : public Pass {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
     glBindTextureUnit(0, ctx.resource("psf_sat").id());
     glProgramUniform1i(program, uniformLocation(program, "u_partShapes"), partShapes_);
-    if (partShapes_) {
-      glBindTextureUnit(6, ctx.resource("part_index").id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("parts").buffer.id());
-    }
+    bindParts(ctx);
     enableAdditiveBlending();
     glUseProgram(program);
     draw.draw(GLsizei(count));
     glDisable(GL_BLEND);
+  }
+
+  // Forward's parts, where splats of parted pixels are drawn where their parts lie.
+  void bindParts(PassContext& ctx) const {
+    if (!partShapes_) return;
+    glBindTextureUnit(6, ctx.resource("part_index").id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ctx.resource("parts").buffer.id());
   }
 
   void bindReceivers(PassContext& ctx, GLuint program, int level) const {
@@ -187,6 +202,7 @@ class SplatPass : public Pass {
   bool limitReach_;
   bool limitingReach_ = false;  // this frame
   bool partShapes_;
+  bool sharpSpread_;
   SplatReceivers receivers_;
 };
 
@@ -302,7 +318,14 @@ PassType makeSplatPassType() {
                       .doc = "true: inputs `part_index` and `parts` (forward's): a splat of "
                              "part of a parted pixel (ppll_sort's edge_parts) is drawn where that "
                              "part lies in the pixel, over the box it fills, not from the pixel's "
-                             "centre over the whole pixel (the exact sprites of level 0)"}},
+                             "centre over the whole pixel (the exact sprites of level 0)"},
+                     {.name = "sharp_spread",
+                      .type = ParamType::Bool,
+                      .defaultValue = false,
+                      .doc = "true: input `coc`: an in-focus node resolved in its pixel "
+                             "(ppll_sort's sharp_coc_px) spreads over its neighbours by its own "
+                             "CoC (up to 1 px), the PSF integrated over its pixel and theirs; "
+                             "false: it stays in its pixel"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // What each pixel's nearest surface is, for the splats behind the focus plane to be kept from
-// the pixels it hides them from (shaders/splat/sprite.frag's hiddenByReceiver: one tap along the
+// the pixels it hides them from (shaders/splat/sprite.frag's passedByReceiver: one tap along the
 // thin-lens ray through that surface's depth). Without it the splats of a far background and of
 // the nodes hidden behind a nearer surface are averaged into that surface's own splats wherever
 // their sprites reach: a leaf nearly in focus takes the sky's colour 20 px in from its edge
 // (docs/behind_reach.md). A pixel's value is its nearest node's CoC where that node lies behind
-// the focus plane and covers the pixel wholly; zero where in-focus nodes resolved in place cover
-// it wholly; elsewhere (no node, the near field, a translucent node, a pixel partly in focus) no
+// the focus plane and covers the pixel wholly, or is a parted pixel's own part (with the share of
+// the pixel it covers, which it hides from that much of a ray); zero where in-focus nodes
+// resolved in place cover it wholly; elsewhere (no node, the near field, a translucent node) no
 // limit. A pyramid level's texel takes the largest of its four finer texels' (the farthest
 // surface), so a merged sprite is never kept from a texel that one of its pixels sees it from.
 // The pixels' level is the internal texture "receivers"; the coarse levels share the atlas

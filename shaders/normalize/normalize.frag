@@ -9,6 +9,9 @@
 layout(binding = 0) uniform sampler2D u_accum;
 layout(binding = 1) uniform sampler2D u_nearAccum;
 layout(binding = 2) uniform sampler2D u_focusAccum;
+layout(binding = 3) uniform sampler2D u_coc;  // with u_skyFill: coc's, signed
+uniform bool u_skyFill;
+uniform float u_skyCoc;  // the lens' CoC at infinity: no surface's is as large (to 1e-3)
 uniform vec3 u_background;
 uniform float u_minAlpha;
 layout(location = 0) out vec4 o_color;
@@ -27,6 +30,14 @@ void main() {
   vec4 focus = texelFetch(u_focusAccum, p, 0);
   bool filled = c.a > u_minAlpha;
   vec3 color = filled ? c.rgb / c.a : u_background;
+  // On a pixel of a one-coloured sky nothing hides what is behind: every lens ray the splats do
+  // not account for meets the sky. Its own splats fall short where the sky lies hidden in the
+  // image, behind a blurred object (the rays from the pixel pass that object and meet the sky).
+  if (u_skyFill && texelFetch(u_coc, p, 0).r >= u_skyCoc * (1.0 - 1e-3)) {
+    color = (c.rgb + u_background * max(1.0 - c.a, 0.0)) / max(c.a, 1.0);
+    c.a = max(c.a, 1.0);
+    filled = true;
+  }
   if (focus.a > u_minAlpha) {
     // The in-focus layer over the splats behind, each by its coverage, renormalized where the
     // two do not cover the pixel: a hidden in-focus node's weight (1 − Phi) is not a coverage,

@@ -33,16 +33,21 @@ const vec2 kTap[kTaps] = vec2[](
 // a texel only where the texel's farthest pixel hides them, so they leak into a nearer surface as
 // far as a texel and the upsampling reach. Where every sprite of a level lies beyond the pixel's
 // surface (CoC cp), the pixel does better. The ray from p to a splat s of CoC cs meets that
-// surface at q = p + (s − p) · cp / cs (shaders/splat/sprite.frag's hiddenByReceiver): as s runs
+// surface at q = p + (s − p) · cp / cs (shaders/splat/sprite.frag's passedByReceiver): as s runs
 // over its sprite's disc, q runs over the disc of radius cp / 2 about p, and the splat reaches p
-// where q is off the surface. Farther splats lie where the surface is not (only a list's hidden
-// nodes lie behind it), so those that reach p weigh at most the share of that small disc off
-// the surface: this share, of 32 taps.
+// where q is off the surface (or on a parted pixel's own part, by the share of the pixel it
+// leaves). Farther splats lie where the surface is not (only a list's hidden nodes lie behind
+// it), so those that reach p weigh at most the share of that small disc off the surface: this
+// share, of 32 taps.
 float seenPastSurface(vec2 p, float cp, float surface) {
   float seen = 0.0;
-  for (int i = 0; i < kTaps; ++i)
-    if (receiverCocAt(u_receivers, pixels(), ivec2(floor(p + 0.5 * cp * kTap[i]))) > surface)
-      seen += 1.0;
+  for (int i = 0; i < kTaps; ++i) {
+    ivec2 q = ivec2(floor(p + 0.5 * cp * kTap[i]));
+    // A parted pixel's own part covers its share of that pixel.
+    seen += receiverCocAt(u_receivers, pixels(), q) > surface
+                ? 1.0
+                : 1.0 - receiverCoverageAt(u_receivers, pixels(), q);
+  }
   return seen / float(kTaps);
 }
 #endif

@@ -14,6 +14,6 @@ layout(r32ui, binding = 0) uniform writeonly uimage2D u_surface;
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, imageSize(u_surface)))) return;
-  float coc = texelFetch(u_sharp, p, 0).a >= kWholeCoverage ? 0.0 : uintBitsToFloat(0x7F7FFFFFu);
-  imageStore(u_surface, p, uvec4(floatBitsToUint(coc)));
+  uint surface = texelFetch(u_sharp, p, 0).a >= kWholeCoverage ? receiverBits(0.0, 1.0) : 0x7F7FFFFFu;
+  imageStore(u_surface, p, uvec4(surface));
 }

@@ -73,17 +73,20 @@ float receiverCoc(vec2 texel) {
   return receiverCocAt(u_receivers, u_receiverBox, ivec2(floor(texel)));
 }
 
-// Whether the pixel's own nearest surface hides this splat from it. The ray from the pixel
-// through the lens point that sees the splat crosses depth z at Δ · c(z) / c_s of the way to
-// the splat's centre (thin lens, behind the focus plane): at the surface's depth it is at q, and
-// the surface hides the splat where it lies at q too (or something nearer does).
-bool hiddenByReceiver(vec2 pixel) {
+// How much of this splat the pixel's own nearest surface lets through to it. The ray from the
+// pixel through the lens point that sees the splat crosses depth z at Δ · c(z) / c_s of the way
+// to the splat's centre (thin lens, behind the focus plane): at the surface's depth it is at q,
+// and the surface hides the splat where it lies at q too (or something nearer does): all of it
+// where it covers the pixel at q, its share of that pixel where it covers part (a parted
+// pixel's own part: the ray meets it as often as it covers).
+float passedByReceiver(vec2 pixel) {
   vec2 centre = v_origin + 0.5 * v_size;
   float cs = v_coc * u_receiverTexelPx, cp = receiverCoc(pixel);
   float surface = cp + depthSlack(cp);
-  if (cs <= surface) return false;  // the pixel's surface is not in front of the splat
+  if (cs <= surface) return 1.0;  // the pixel's surface is not in front of the splat
   vec2 q = pixel + 0.5 + (centre - pixel - 0.5) * (cp / cs);
-  return receiverCoc(q) <= surface;
+  if (receiverCoc(q) > surface) return 1.0;
+  return 1.0 - receiverCoverageAt(u_receivers, u_receiverBox, ivec2(floor(q)));
 }
 
 void main() {
@@ -95,6 +98,6 @@ void main() {
 #endif
   // Where the PSF is zero the four corners cancel to ±1 ulp: never let that be a negative weight.
   w = max(w, vec4(0.0)) * v_colorWeight.a;
-  if (u_limitReach && v_mirror < 0.5 && hiddenByReceiver(pixel)) w = vec4(0.0);
+  if (u_limitReach && v_mirror < 0.5) w *= passedByReceiver(pixel);
   o_accum = vec4(v_colorWeight.rgb * w.rgb, w.a);
 }

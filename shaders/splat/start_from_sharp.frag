@@ -1,6 +1,78 @@
 #version 450 core
-// Copies a texture into the bound framebuffer, texel for texel.
+// splat: the in-focus layer (or, mixed, the sums) starts from the nodes ppll_sort resolved in
+// their own pixel. With u_spread each spreads by its own CoC, under a pixel, over its eight
+// neighbours: its colour is its pixel's mean, so it reaches a neighbour by the PSF integrated over
+// both pixels (the PSF as a box of the disc's variance along each axis; the weights sum to one).
+// Kept in its pixel, a node of CoC 0.98 px gave the rows at 1.75 m of builtin:rows at f/1.4 no
+// fringe at all, a quarter of the frame's squared error (docs/edge_parts.md). Without u_spread,
+// texel for texel.
 layout(binding = 0) uniform sampler2D u_source;
+layout(binding = 1) uniform sampler2D u_coc;         // with u_spread: coc's, signed
+layout(binding = 6) uniform usampler2D u_partIndex;   // with u_spread and u_partShapes
+#define PIXEL_PARTS_BINDING 0
+#include "include/pixel_parts.glsl"
+uniform bool u_spread;
+uniform bool u_partShapes;
 layout(location = 0) out vec4 o_color;
 
-void main() { o_color = texelFetch(u_source, ivec2(gl_FragCoord.xy), 0); }
+// Where what pixel p holds in focus lies in it (mean position from the centre, sides of its
+// box) and its CoC (pixels, at most one): a parted pixel's sharper part's, else the whole pixel
+// and its nearest surface's.
+vec4 sharpShape(ivec2 p, out float coc) {
+  PixelParts parts;
+  if (u_partShapes && pixelPartsAt(u_partIndex, p, parts)) {
+    bool near = abs(parts.cocs.x) <= abs(parts.cocs.y);
+    coc = min(abs(near ? parts.cocs.x : parts.cocs.y), 1.0);
+    vec4 shape = near ? parts.nearShape : parts.farShape;
+    // The shape's sides count the receiving pixel's own (one, in variance): the part's alone.
+    return vec4(shape.xy, sqrt(max(shape.zw * shape.zw - 1.0, vec2(1e-4))));
+  }
+  coc = min(abs(texelFetch(u_coc, p, 0).r), 1.0);
+  return vec4(0.0, 0.0, 1.0, 1.0);
+}
+
+float ramp2(float u) { return 0.5 * max(u, 0.0) * max(u, 0.0); }
+
+// Along one axis: the share of a source spread evenly over [x0, x1] that a box of width w about
+// each of its points gives the pixel [p, p + 1]. The overlap of [x − w/2, x + w/2] with [p, q]
+// is a sum of four ramps, so its integral over x is a sum of four half squares.
+float shareOnAxis(float x0, float x1, float w, float p) {
+  float q = p + 1.0;
+  float s = ramp2(x1 + 0.5 * w - p) - ramp2(x0 + 0.5 * w - p) - ramp2(x1 - 0.5 * w - p) +
+            ramp2(x0 - 0.5 * w - p) - ramp2(x1 + 0.5 * w - q) + ramp2(x0 + 0.5 * w - q) +
+            ramp2(x1 - 0.5 * w - q) - ramp2(x0 - 0.5 * w - q);
+  return s / ((x1 - x0) * w);
+}
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  if (!u_spread) {
+    o_color = texelFetch(u_source, p, 0);
+    return;
+  }
+  ivec2 size = textureSize(u_source, 0);
+  vec4 sum = vec4(0.0);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 q = p + ivec2(dx, dy);
+      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+      vec4 s = texelFetch(u_source, q, 0);
+      if (s.a <= 0.0) continue;
+      float coc;
+      vec4 shape = sharpShape(q, coc);
+      // The disc of diameter c has the variance of a box c·√3/2 wide along each axis.
+      float w = 0.8660254 * coc;
+      if (w < 1e-3) {
+        if (dx == 0 && dy == 0) sum += s;
+        continue;
+      }
+      // Coordinates from the source pixel's centre: this pixel, the receiver, starts at
+      // −(dx, dy) − ½.
+      // A part's box of its samples' variance can stand out of its pixel: it is cut to it.
+      vec2 lo = max(shape.xy - 0.5 * shape.zw, vec2(-0.5));
+      vec2 hi = max(min(shape.xy + 0.5 * shape.zw, vec2(0.5)), lo + 1e-3);
+      vec2 from = -vec2(dx, dy) - 0.5;
+      sum += s * shareOnAxis(lo.x, hi.x, w, from.x) * shareOnAxis(lo.y, hi.y, w, from.y);
+    }
+  o_color = sum;
+}

@@ -76,5 +76,39 @@ TEST(NormalizePass, PutsTheInFocusLayerBetweenTheNearFieldAndWhatIsBehind) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(x, 0)[c], expected[x][c], 1e-6f) << x << c;
 }
 
+TEST(NormalizePass, FillsWhatTheSplatsLeaveOfASkyPixelWithTheSky) {
+  // Three pixels whose splats behind sum red with weight 0.6, and one with weight 2: the first
+  // and the last see the sky (their CoC the lens' at infinity or more), the second a surface.
+  // A sky pixel's rays that no splat accounts for meet the sky: 0.6 red and 0.4 of the
+  // background; a surface's are normalized as before (what its splats leave is not known to be
+  // sky), and so is a sky pixel that its splats cover. Without sky_fill, every one normalized.
+  const Background background{.color = {0.1f, 0.2f, 0.3f}};
+  for (const bool fill : {true, false}) {
+    SCOPED_TRACE(fill);
+    PassHarness pass("normalize", {{"sky_fill", fill}}, {4, 1}, {}, background);
+    pass.setTexture(
+        "accum",
+        ImageF{4, 1, {0.3f, 0, 0, 0.6f, 0.3f, 0, 0, 0.6f, 0.3f, 0, 0, 0.6f, 1.0f, 0, 0, 2.0f}});
+    pass.setTexture("focus_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
+    pass.setTexture("near_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
+    if (fill) {
+      const float sky = float(Lens::of(pass.camera(), 4).cocPixelsAtInfinity());
+      pass.setTexture(
+          "coc", Format::R16F,
+          ImageF{4, 1, {sky, 0, 0, 0, 0.5f * sky, 0, 0, 0, 2.0f * sky, 0, 0, 0, sky, 0, 0, 0}});
+    }
+    pass.run();
+    const ImageF out = pass.texture("color");
+    const float filled[3] = {0.3f + 0.4f * 0.1f, 0.4f * 0.2f, 0.4f * 0.3f};
+    const float normalized[3] = {0.5f, 0.0f, 0.0f};
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(out.at(0, 0)[c], fill ? filled[c] : normalized[c], 1e-6f) << c;
+      EXPECT_NEAR(out.at(1, 0)[c], normalized[c], 1e-6f) << c;
+      EXPECT_NEAR(out.at(2, 0)[c], fill ? filled[c] : normalized[c], 1e-6f) << c;
+      EXPECT_NEAR(out.at(3, 0)[c], normalized[c], 1e-6f) << c;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dof::test

@@ -21,6 +21,7 @@ struct Splat {
   float red = 1.0f;     // white unless said: red and blue
   float blue = 1.0f;
   float weight = 1.0f;
+  uint32_t part = 0;  // of a parted pixel: 1 near, 2 far (include/splat_list.glsl)
 };
 
 // Runs the splat pass on the given splats (white, weight one unless said) over `sharp` (empty
@@ -37,8 +38,9 @@ inline void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const 
   for (const auto& s : splats) {
     uint32_t coc;
     std::memcpy(&coc, &s.coc, 4);
-    list.insert(list.end(), {uint32_t(s.x) | uint32_t(s.y) << 15 | (s.hidden ? 1u << 31 : 0u),
-                             packHalf2(s.red, 1.0f), packHalf2(s.blue, s.weight), coc});
+    list.insert(list.end(),
+                {uint32_t(s.x) | uint32_t(s.y) << 15 | s.part << 29 | (s.hidden ? 1u << 31 : 0u),
+                 packHalf2(s.red, 1.0f), packHalf2(s.blue, s.weight), coc});
   }
   pass.setBuffer("splats", list.data(), list.size() * 4);
   pass.setTexture("sharp",

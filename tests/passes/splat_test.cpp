@@ -7,8 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "shared/splat_list.h"
 #include "gl_environment.h"
+#include "pixel_parts_io.h"
+#include "shared/splat_list.h"
 #include "splat_harness.h"
 #include "test_paths.h"
 
@@ -208,6 +209,99 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
     EXPECT_EQ(glPixel(focus, 10, 10)[1], layer ? 1.0f : 0.0f) << inFocus;
     EXPECT_EQ(glPixel(focus, 10, 10)[3], layer ? 1.0f : 0.0f) << inFocus;
     EXPECT_NEAR(energy(focus), layer ? 1.0 : 0.0, 1e-6) << inFocus;
+  }
+}
+
+TEST(SplatPass, AnInFocusNodeSpreadsOverItsNeighboursByItsOwnCocUnderAPixel) {
+  // An in-focus node (green, weight one) resolved in its pixel (10, 10), its CoC c: its colour
+  // is its pixel's mean, so a neighbour gets the disc integrated over both pixels. Along an axis
+  // the disc is a box of its variance, b = c·√3/2 wide, which sends b/8 to each side and keeps
+  // 1 − b/4. At c = 0.98 (b = 0.8487) the pixel keeps 0.6207, an edge neighbour gets 0.0836, a
+  // corner 0.0113 (the disc itself, sampled: 0.6224, 0.0850, 0.0095). CoC 0 stays in its pixel;
+  // past a pixel a CoC counts as one (what ppll_sort resolves in place is under it).
+  for (const float coc : {0.0f, 0.98f, 3.0f}) {
+    SCOPED_TRACE(coc);
+    ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+    float* g = sharp.at(10, kSize - 1 - 10);
+    g[1] = g[3] = 1.0f;
+    PassHarness pass("splat", {{"sharp_spread", true}}, {kSize, kSize});
+    ImageF cocs{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+    for (size_t i = 0; i < cocs.rgba.size(); i += 4) cocs.rgba[i] = -coc;  // signed: in front
+    pass.setTexture("coc", Format::R16F, cocs);
+    runSplat(pass, {}, {}, sharp);
+    const ImageF focus = pass.texture("focus_accum");
+    const double b = 0.8660254 * std::min(coc, 1.0f), kept = 1.0 - b / 4.0, side = b / 8.0;
+    const double expected[3] = {kept * kept, side * kept, side * side};  // by |dx| + |dy|
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const float* p = glPixel(focus, 10 + dx, 10 + dy);
+        const int away = std::abs(dx) + std::abs(dy);
+        const double want = std::abs(dx) > 1 || std::abs(dy) > 1 ? 0.0 : expected[away];
+        EXPECT_NEAR(p[3], want, 2e-4) << dx << ", " << dy;
+        EXPECT_NEAR(p[1], want, 2e-4) << dx << ", " << dy;
+        EXPECT_EQ(p[0], 0.0f);
+      }
+    EXPECT_NEAR(energy(focus), 1.0, 1e-5);
+  }
+  // At c = 0.98 the numbers worked by hand.
+  EXPECT_NEAR((1.0 - 0.98 * 0.8660254 / 4.0) * (1.0 - 0.98 * 0.8660254 / 4.0), 0.6207, 1e-4);
+}
+
+TEST(SplatPass, AnIndexPastThePartsListsCountNamesNoPart) {
+  // A frame that parts no pixel leaves forward's index as it was and its list empty. Here every
+  // pixel's index names a record whose sharper part, of CoC 0.9, fills the pixel, but the list
+  // counts none: the in-focus node at (10, 10) takes its pixel's own CoC (zero) and stays put.
+  // Counted, the record spreads it (0.8 kept).
+  for (const uint32_t count : {0u, uint32_t(kSize * kSize)}) {
+    SCOPED_TRACE(count);
+    ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+    float* g = sharp.at(10, kSize - 1 - 10);
+    g[1] = g[3] = 1.0f;
+    PartsInput parts = everyPixelParted(kSize, kSize, {0.5f, 0.5f, 0.5f, 0.5f}, {-0.9f, 5.0f});
+    const uint32_t wholeBox = packHalf2(1.4142136f, 1.4142136f);  // the pixel's box, and one
+    for (size_t i = 0; i < size_t(kSize) * kSize; ++i)
+      std::memcpy(parts.list.data() + kPixelPartsHeaderBytes + i * kPixelPartsRecordBytes + 20,
+                  &wholeBox, 4);
+    std::memcpy(parts.list.data(), &count, 4);
+    PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
+    pass.setTexture("coc", Format::R16F,
+                    ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)});
+    pass.setTexture("part_index", Format::R32UI, parts.index);
+    pass.setBuffer("parts", parts.list.data(), parts.list.size());
+    runSplat(pass, {}, {}, sharp);
+    const float kept = glPixel(pass.texture("focus_accum"), 10, 10)[3];
+    if (count == 0)
+      EXPECT_EQ(kept, 1.0f);
+    else
+      EXPECT_NEAR(kept, std::pow(1.0 - 0.9 * 0.8660254 / 4.0, 2.0), 1e-3);
+  }
+}
+
+TEST(SplatPass, APartOfAPixelHidesFartherSplatsByTheShareItCovers) {
+  // A red splat of CoC 12 at (28, 32) behind receivers at (30, 32) to (32, 32), CoC 2, blue: its
+  // rays to pixels 31 and 32 cross their depth at q = p + (s − p)·2/12, on pixel 31 (or 30).
+  // Where the receivers are the parts of parted pixels their centres are on, covering 0.6 of
+  // them, the red arrives by the 0.4 they leave; whole, none of it; translucent (weight 0.6, no
+  // part), all of it (a translucent surface lets through what is behind it by its colour, in
+  // ppll_sort's weights).
+  auto redAt = [](float weight, uint32_t part, const char* behindReach, int x) {
+    std::vector<Splat> splats = {{28, 32, 12.0f, false, 1.0f, 0.0f}};
+    for (int rx : {30, 31, 32}) {
+      Splat receiver{rx, 32, 2.0f, false, 0.0f, 1.0f, weight};
+      receiver.part = part;
+      splats.push_back(receiver);
+    }
+    PassHarness pass("splat", {{"spread", "exact"}, {"behind_reach", behindReach}}, {kSize, kSize});
+    runSplat(pass, splats);
+    return double(glPixel(pass.texture("accum"), x, 32)[0]);
+  };
+  for (int x : {31, 32}) {
+    SCOPED_TRACE(x);
+    const double whole = redAt(1.0f, 0, "sprite", x);
+    ASSERT_GT(whole, 5e-3);
+    EXPECT_NEAR(redAt(0.6f, 1, "receiver", x), 0.4 * whole, 0.004 * whole);
+    EXPECT_EQ(redAt(1.0f, 0, "receiver", x), 0.0);
+    EXPECT_NEAR(redAt(0.6f, 0, "receiver", x), whole, 1e-6);
   }
 }
 
