@@ -31,6 +31,20 @@ RenderRequest requestFor(const BenchFile& b, const BenchScene& s, const BenchCon
   return r;
 }
 
+// A configuration measured against the reference. An accumulation buffer of the reference's
+// own sample set would share its first samples with it (the sets are nested: 256 of seed 0 are
+// a quarter of its 1024) and score as if it were the reference in part (builtin:rows f/1.4: 52.9
+// dB, 51.0 on its own samples): it takes a set of its own, seed 2 (the reference's noise is
+// measured against seed 1), where it names none.
+RenderRequest configRequest(const BenchFile& b, const BenchScene& s, const BenchConfig& c) {
+  RenderRequest r = requestFor(b, s, c);
+  const bool seeded = std::any_of(r.overrides.begin(), r.overrides.end(), [](const auto& o) {
+    return o.rfind("accumulation.seed=", 0) == 0;
+  });
+  if (c.method == "accumulation" && !seeded) r.overrides.push_back("accumulation.seed=2");
+  return r;
+}
+
 class Progress {
  public:
   explicit Progress(int total) : total_(total), tty_(isatty(2)) {}
@@ -103,7 +117,7 @@ BenchResult resultOf(const BenchScene& s, const BenchConfig& c, const Timings& t
 
 BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
                     const ImageF& reference, const GlContext& gl) {
-  const RenderRequest request = requestFor(b, s, c);
+  const RenderRequest request = configRequest(b, s, c);
   Renderer renderer(request, gl);
   renderer.render(false);  // warm-up: shaders compile, resources allocate
   Timings timings;
@@ -137,7 +151,7 @@ ImageMetrics sequenceMetrics(const std::vector<ImageF>& frames,
 BenchResult measureShot(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
                         const Shot& shot, const std::vector<ImageF>& reference,
                         const GlContext& gl) {
-  const RenderRequest request = requestFor(b, s, c);
+  const RenderRequest request = configRequest(b, s, c);
   Renderer renderer(request, gl);
   const std::vector<Camera> cameras = renderer.shotCameras(shot, shot.frames - 1);
   renderer.setCamera(cameras[0]);

@@ -201,7 +201,8 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
      << join(b.reference.overrides, " ")
      << "). The reference's own noise is that reference against the same one with another seed "
         "of its sample set (`accumulation.seed=1`): a method scoring near it is as close as the "
-        "reference can tell.\n\nReproduce: `"
+        "reference can tell. An accumulation configuration that names no seed takes a set of its "
+        "own (`accumulation.seed=2`), not the first samples of the reference's.\n\nReproduce: `"
      << command << "`\n\n";
   for (const auto& scene : b.scenes) {
     const bool shot = !scene.shot.empty();

@@ -523,8 +523,8 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_TRUE(fs::is_regular_file(dir_ + "/heat.png"));
   EXPECT_EQ(dofgraph("compare " + a + " " + dir_ + "/none.pfm").code, 2);
 
-  // A tiny bench: its reference is cached, and a configuration equal to it measures inf dB. Its
-  // third scene is a shot of three frames: the camera moved sideways.
+  // A tiny bench: its reference is cached, and a configuration equal to it (its seed said)
+  // measures inf dB. Its third scene is a shot of three frames: the camera moved sideways.
   write("sideways.json", R"({"fps": 2, "frames": 3, "interpolation": "linear",
       "keys": [{"t": 0, "position": [0, 0.3, 6], "target": [0, -0.45, -4]},
                {"t": 1, "position": [0.05, 0.3, 6], "target": [0.05, -0.45, -4]}]})");
@@ -543,7 +543,8 @@ TEST_F(Cli, CompareAndBench) {
                                                    graphFile("ppll_dof.json") + R"("},
                 {"method": "accumulation", "label": "N=16", "graph": ")" +
                                                    graphFile("accumulation.json") +
-                                                   R"(", "set": ["accumulation.samples=16"]}]})");
+                                                   R"(", "set": ["accumulation.samples=16",
+                                                                 "accumulation.seed=0"]}]})");
   const std::string out = dir_ + "/bench", cache = dir_ + "/cache";
   const CommandResult run = dofgraph("bench " + bench + " --out-dir " + out + " --cache " + cache);
   ASSERT_EQ(run.code, 0) << run.output;
@@ -631,6 +632,27 @@ TEST_F(Cli, CompareAndBench) {
   for (const char* plot :
        {"/resolution_cubes_sizes_time.png", "/resolution_cubes_sizes_memory.png"})
     EXPECT_TRUE(fs::is_regular_file(out + plot)) << plot;
+  // Named no seed, an accumulation configuration takes a sample set of its own (seed 2): one of
+  // the reference's, whose first samples are the reference's own, scored inf here.
+  const std::string ownSet =
+      write("own_set.json", R"({"name": "own", "size": [32, 32], "repeats": 1,
+    "reference": {"method": "accumulation", "label": "N=16", "graph": ")" +
+                                graphFile("accumulation.json") +
+                                R"(", "set": ["accumulation.samples=16"]},
+    "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.25"]}],
+    "configs": [{"method": "accumulation", "label": "N=16", "graph": ")" +
+                                graphFile("accumulation.json") +
+                                R"(", "set": ["accumulation.samples=16"]}]})");
+  const CommandResult own =
+      dofgraph("bench " + ownSet + " --out-dir " + dir_ + "/own --cache " + cache);
+  ASSERT_EQ(own.code, 0) << own.output;
+  std::ifstream ownCsv(dir_ + "/own/results.csv");
+  std::string ownLine;
+  std::getline(ownCsv, ownLine);
+  std::getline(ownCsv, ownLine);
+  const double ownPsnr = std::stod(csvFields(ownLine)[7]);
+  EXPECT_LT(ownPsnr, 60.0) << ownLine;
+  EXPECT_NEAR(ownPsnr, noisePsnr, 3.0) << "another set of 16, as the noise's seed 1 is";
   const CommandResult bad = dofgraph("bench " + write("bad.json", R"({"scenes": []})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.json: field 'reference': missing"), std::string::npos)
