@@ -216,8 +216,8 @@ TEST(DofGraphs, TheBackgroundsAmbientLightsEveryGraphAlike) {
 
 // ppll_dof against the anti-aliased accumulation reference (N = 256, sub-pixel jitter) at
 // 192², each graph with its margin past the frame; the floors sit about 1 dB under what it
-// measures (cubes 36.08, plant 36.54, glass 39.63 dB, its panes through tint nodes; 34.37, 36.14
-// and 38.76 before the in-focus spread, the sky's fill and the parts as receivers).
+// measures (cubes 35.57, plant 36.16, glass 39.21 dB, its panes through tint nodes; 34.37, 36.14
+// and 38.76 before the in-focus parts' spread, the sky's fill and the parts as receivers).
 struct Floor {
   const char* scene;
   double floorDb;
@@ -245,8 +245,8 @@ TEST_P(PpllAgainstReference, StaysAboveItsPsnrFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, PpllAgainstReference,
-                         ::testing::Values(Floor{"cubes", 35.0}, Floor{"plant", 35.5},
-                                           Floor{"glass", 38.6}),
+                         ::testing::Values(Floor{"cubes", 34.6}, Floor{"plant", 35.2},
+                                           Floor{"glass", 38.2}),
                          [](const auto& test) { return std::string(test.param.scene); });
 
 TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
@@ -255,7 +255,7 @@ TEST(DofGraphs, PpllBeatsSingleLayerWherePartialOcclusionMatters) {
   const double ppll = compareImages(renderAt("ppll_dof.json", "builtin:plant"), reference).psnr;
   const double single =
       compareImages(renderAt("scatter_single_layer.json", "builtin:plant"), reference).psnr;
-  EXPECT_GT(ppll, single + 5.0);  // measured 36.54 against 29.77 dB (anti-aliased reference)
+  EXPECT_GT(ppll, single + 5.0);  // measured 36.16 against 28.90 dB (anti-aliased reference)
 }
 
 // gather_dof, sayg_dof and layered_dof against the same reference; floors about 1 dB under

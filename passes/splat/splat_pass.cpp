@@ -40,7 +40,12 @@ class SplatPass : public Pass {
         flatBackground_(p.getBool("flat_background")),
         limitReach_(p.getString("behind_reach") == "receiver"),
         partShapes_(p.getBool("part_shapes")),
-        sharpSpread_(p.getBool("sharp_spread")) {}
+        sharpSpread_(p.getBool("sharp_spread")) {
+    if (sharpSpread_ && !partShapes_)
+      throw InputError(
+          "field 'sharp_spread': true needs part_shapes true (the parts say where a part lies in "
+          "its pixel, which it spreads from)");
+  }
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
@@ -66,10 +71,6 @@ class SplatPass : public Pass {
       slots.push_back(SlotDecl::bufferIn(
           "parts", "the records (forward's parts): where each part of the pixel lies in it"));
     }
-    if (sharpSpread_)
-      slots.push_back(SlotDecl::textureIn(
-          "coc", Format::Any,
-          "each pixel's signed CoC, from coc: by which its in-focus node spreads"));
     auto add = [&](std::vector<SlotDecl> internals) {
       for (SlotDecl& s : internals) slots.push_back(std::move(s));
     };
@@ -113,11 +114,7 @@ class SplatPass : public Pass {
                                size.x, size.y);
       const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
       glProgramUniform1i(copy, uniformLocation(copy, "u_spread"), sharpSpread_);
-      glProgramUniform1i(copy, uniformLocation(copy, "u_partShapes"), partShapes_);
-      if (sharpSpread_) {
-        glBindTextureUnit(1, ctx.resource("coc").id());
-        bindParts(ctx);
-      }
+      bindParts(ctx);
       glUseProgram(copy);
       glBindTextureUnit(0, ctx.resource("sharp").id());
       drawFullscreenTriangle();
@@ -322,10 +319,11 @@ PassType makeSplatPassType() {
                      {.name = "sharp_spread",
                       .type = ParamType::Bool,
                       .defaultValue = false,
-                      .doc = "true: input `coc`: an in-focus node resolved in its pixel "
-                             "(ppll_sort's sharp_coc_px) spreads over its neighbours by its own "
-                             "CoC (up to 1 px), the PSF integrated over its pixel and theirs; "
-                             "false: it stays in its pixel"}},
+                      .doc = "true (with part_shapes): the sharper part of a parted pixel, "
+                             "resolved in place (ppll_sort's sharp_coc_px), spreads over the "
+                             "neighbours by its own CoC (up to 1 px), the PSF integrated over the "
+                             "box it fills and theirs; a pixel not parted, or false: it stays in "
+                             "its pixel"}},
           .create = [](const ParamValues& p) { return std::make_unique<SplatPass>(p); }};
 }
 

@@ -1,34 +1,32 @@
 #version 450 core
 // splat: the in-focus layer (or, mixed, the sums) starts from the nodes ppll_sort resolved in
-// their own pixel. With u_spread each spreads by its own CoC, under a pixel, over its eight
-// neighbours: its colour is its pixel's mean, so it reaches a neighbour by the PSF integrated over
-// both pixels (the PSF as a box of the disc's variance along each axis; the weights sum to one).
-// Kept in its pixel, a node of CoC 0.98 px gave the rows at 1.75 m of builtin:rows at f/1.4 no
-// fringe at all, a quarter of the frame's squared error (docs/edge_parts.md). Without u_spread,
-// texel for texel.
+// their own pixel. With u_spread the sharper part of a parted pixel (forward's parts) spreads
+// by its own CoC, under a pixel, over the eight neighbours: a neighbour gets the PSF (a box of
+// the disc's variance along each axis) integrated over the box the part fills and over the
+// neighbour. Kept in its pixel, a cube's edge at CoC 0.98 px in builtin:rows at f/1.4 had no
+// fringe at all (docs/edge_parts.md). A pixel not parted stays in place: where its light lies
+// in it is not known, and spread evenly from an edge it sends the other side light it does
+// not have (builtin:rows at f/11, CoC up to 0.8: 44.0 dB kept in place, 36.0 spread evenly).
+// Without u_spread, texel for texel.
 layout(binding = 0) uniform sampler2D u_source;
-layout(binding = 1) uniform sampler2D u_coc;         // with u_spread: coc's, signed
-layout(binding = 6) uniform usampler2D u_partIndex;   // with u_spread and u_partShapes
+layout(binding = 6) uniform usampler2D u_partIndex;  // with u_spread
 #define PIXEL_PARTS_BINDING 0
 #include "include/pixel_parts.glsl"
 uniform bool u_spread;
-uniform bool u_partShapes;
 layout(location = 0) out vec4 o_color;
 
 // Where what pixel p holds in focus lies in it (mean position from the centre, sides of its
-// box) and its CoC (pixels, at most one): a parted pixel's sharper part's, else the whole pixel
-// and its nearest surface's.
-vec4 sharpShape(ivec2 p, out float coc) {
+// box) and its CoC (pixels, at most one): a parted pixel's sharper part's; false where the
+// pixel is not parted.
+bool sharpShape(ivec2 p, out vec4 shape, out float coc) {
   PixelParts parts;
-  if (u_partShapes && pixelPartsAt(u_partIndex, p, parts)) {
-    bool near = abs(parts.cocs.x) <= abs(parts.cocs.y);
-    coc = min(abs(near ? parts.cocs.x : parts.cocs.y), 1.0);
-    vec4 shape = near ? parts.nearShape : parts.farShape;
-    // The shape's sides count the receiving pixel's own (one, in variance): the part's alone.
-    return vec4(shape.xy, sqrt(max(shape.zw * shape.zw - 1.0, vec2(1e-4))));
-  }
-  coc = min(abs(texelFetch(u_coc, p, 0).r), 1.0);
-  return vec4(0.0, 0.0, 1.0, 1.0);
+  if (!pixelPartsAt(u_partIndex, p, parts)) return false;
+  bool near = abs(parts.cocs.x) <= abs(parts.cocs.y);
+  coc = min(abs(near ? parts.cocs.x : parts.cocs.y), 1.0);
+  shape = near ? parts.nearShape : parts.farShape;
+  // The shape's sides count the receiving pixel's own (one, in variance): the part's alone.
+  shape.zw = sqrt(max(shape.zw * shape.zw - 1.0, vec2(1e-4)));
+  return true;
 }
 
 float ramp2(float u) { return 0.5 * max(u, 0.0) * max(u, 0.0); }
@@ -58,8 +56,9 @@ void main() {
       if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
       vec4 s = texelFetch(u_source, q, 0);
       if (s.a <= 0.0) continue;
-      float coc;
-      vec4 shape = sharpShape(q, coc);
+      vec4 shape;
+      float coc = 0.0;
+      if (!sharpShape(q, shape, coc)) coc = 0.0;
       // The disc of diameter c has the variance of a box c·√3/2 wide along each axis.
       float w = 0.8660254 * coc;
       if (w < 1e-3) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gl_environment.h"
+#include "input_error.h"
 #include "pixel_parts_io.h"
 #include "shared/splat_list.h"
 #include "splat_harness.h"
@@ -212,24 +213,41 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
   }
 }
 
-TEST(SplatPass, AnInFocusNodeSpreadsOverItsNeighboursByItsOwnCocUnderAPixel) {
-  // An in-focus node (green, weight one) resolved in its pixel (10, 10), its CoC c: its colour
-  // is its pixel's mean, so a neighbour gets the disc integrated over both pixels. Along an axis
-  // the disc is a box of its variance, b = c·√3/2 wide, which sends b/8 to each side and keeps
-  // 1 − b/4. At c = 0.98 (b = 0.8487) the pixel keeps 0.6207, an edge neighbour gets 0.0836, a
-  // corner 0.0113 (the disc itself, sampled: 0.6224, 0.0850, 0.0095). CoC 0 stays in its pixel;
-  // past a pixel a CoC counts as one (what ppll_sort resolves in place is under it).
+// Forward's parts of every pixel alike: its sharper part (the near one) of CoC `coc` fills the
+// whole pixel (sides √2: the pixel's own box and the receiver's, in variance), unless `count`
+// says the list holds fewer records (a frame that parted none).
+PartsInput wholePixelParts(float coc, uint32_t count = uint32_t(kSize * kSize)) {
+  PartsInput parts = everyPixelParted(kSize, kSize, {0.5f, 0.5f, 0.5f, 0.5f}, {coc, 5.0f});
+  const uint32_t wholeBox = packHalf2(1.4142136f, 1.4142136f);
+  for (size_t i = 0; i < size_t(kSize) * kSize; ++i)
+    std::memcpy(parts.list.data() + kPixelPartsHeaderBytes + i * kPixelPartsRecordBytes + 20,
+                &wholeBox, 4);
+  std::memcpy(parts.list.data(), &count, 4);
+  return parts;
+}
+
+// The in-focus layer the splat pass starts from: one green node of weight one resolved in its
+// pixel (10, 10), spread as `parts` say.
+ImageF spreadInFocusNode(const PartsInput& parts) {
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+  float* g = sharp.at(10, kSize - 1 - 10);
+  g[1] = g[3] = 1.0f;
+  PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
+  pass.setTexture("part_index", Format::R32UI, parts.index);
+  pass.setBuffer("parts", parts.list.data(), parts.list.size());
+  runSplat(pass, {}, {}, sharp);
+  return pass.texture("focus_accum");
+}
+
+TEST(SplatPass, AnInFocusPartSpreadsOverItsNeighboursByItsOwnCocUnderAPixel) {
+  // The part fills its pixel, so a neighbour gets the disc integrated over both pixels. Along
+  // an axis the disc is a box of its variance, b = c·√3/2 wide, which sends b/8 to each side and
+  // keeps 1 − b/4. At c = 0.98 (b = 0.8487) the pixel keeps 0.6207, an edge neighbour gets
+  // 0.0836, a corner 0.0113 (the disc itself, sampled: 0.6224, 0.0850, 0.0095). CoC 0 stays in
+  // its pixel; past a pixel a CoC counts as one (what ppll_sort resolves in place is under it).
   for (const float coc : {0.0f, 0.98f, 3.0f}) {
     SCOPED_TRACE(coc);
-    ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
-    float* g = sharp.at(10, kSize - 1 - 10);
-    g[1] = g[3] = 1.0f;
-    PassHarness pass("splat", {{"sharp_spread", true}}, {kSize, kSize});
-    ImageF cocs{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
-    for (size_t i = 0; i < cocs.rgba.size(); i += 4) cocs.rgba[i] = -coc;  // signed: in front
-    pass.setTexture("coc", Format::R16F, cocs);
-    runSplat(pass, {}, {}, sharp);
-    const ImageF focus = pass.texture("focus_accum");
+    const ImageF focus = spreadInFocusNode(wholePixelParts(-coc));
     const double b = 0.8660254 * std::min(coc, 1.0f), kept = 1.0 - b / 4.0, side = b / 8.0;
     const double expected[3] = {kept * kept, side * kept, side * side};  // by |dx| + |dy|
     for (int dy = -2; dy <= 2; ++dy)
@@ -243,38 +261,25 @@ TEST(SplatPass, AnInFocusNodeSpreadsOverItsNeighboursByItsOwnCocUnderAPixel) {
       }
     EXPECT_NEAR(energy(focus), 1.0, 1e-5);
   }
-  // At c = 0.98 the numbers worked by hand.
-  EXPECT_NEAR((1.0 - 0.98 * 0.8660254 / 4.0) * (1.0 - 0.98 * 0.8660254 / 4.0), 0.6207, 1e-4);
+  EXPECT_NEAR(std::pow(1.0 - 0.98 * 0.8660254 / 4.0, 2.0), 0.6207, 1e-4);  // worked by hand
 }
 
 TEST(SplatPass, AnIndexPastThePartsListsCountNamesNoPart) {
-  // A frame that parts no pixel leaves forward's index as it was and its list empty. Here every
-  // pixel's index names a record whose sharper part, of CoC 0.9, fills the pixel, but the list
-  // counts none: the in-focus node at (10, 10) takes its pixel's own CoC (zero) and stays put.
-  // Counted, the record spreads it (0.8 kept).
-  for (const uint32_t count : {0u, uint32_t(kSize * kSize)}) {
-    SCOPED_TRACE(count);
-    ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
-    float* g = sharp.at(10, kSize - 1 - 10);
-    g[1] = g[3] = 1.0f;
-    PartsInput parts = everyPixelParted(kSize, kSize, {0.5f, 0.5f, 0.5f, 0.5f}, {-0.9f, 5.0f});
-    const uint32_t wholeBox = packHalf2(1.4142136f, 1.4142136f);  // the pixel's box, and one
-    for (size_t i = 0; i < size_t(kSize) * kSize; ++i)
-      std::memcpy(parts.list.data() + kPixelPartsHeaderBytes + i * kPixelPartsRecordBytes + 20,
-                  &wholeBox, 4);
-    std::memcpy(parts.list.data(), &count, 4);
-    PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
-    pass.setTexture("coc", Format::R16F,
-                    ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)});
-    pass.setTexture("part_index", Format::R32UI, parts.index);
-    pass.setBuffer("parts", parts.list.data(), parts.list.size());
-    runSplat(pass, {}, {}, sharp);
-    const float kept = glPixel(pass.texture("focus_accum"), 10, 10)[3];
-    if (count == 0)
-      EXPECT_EQ(kept, 1.0f);
-    else
-      EXPECT_NEAR(kept, std::pow(1.0 - 0.9 * 0.8660254 / 4.0, 2.0), 1e-3);
-  }
+  // A frame that parts no pixel leaves forward's index as it was and its list empty: here every
+  // index names a record whose sharper part, of CoC 0.9, fills its pixel, but the list counts
+  // none, and the node stays in its pixel, as one not parted does (where its light lies in it is
+  // not known). Counted, the record spreads it.
+  EXPECT_EQ(glPixel(spreadInFocusNode(wholePixelParts(-0.9f, 0)), 10, 10)[3], 1.0f);
+  EXPECT_NEAR(glPixel(spreadInFocusNode(wholePixelParts(-0.9f)), 10, 10)[3],
+              std::pow(1.0 - 0.9 * 0.8660254 / 4.0, 2.0), 1e-3);
+}
+
+TEST(SplatPass, ASpreadWithoutThePartsIsRefusedNamingTheField) {
+  const std::string message = inputErrorOf([] {
+    PassHarness pass("splat", {{"sharp_spread", true}}, {kSize, kSize});
+  });
+  EXPECT_NE(message.find("field 'sharp_spread': true needs part_shapes true"), std::string::npos)
+      << message;
 }
 
 TEST(SplatPass, APartOfAPixelHidesFartherSplatsByTheShareItCovers) {
