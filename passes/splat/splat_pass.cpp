@@ -11,6 +11,7 @@
 // the sky reaches (flat_background.h).
 #include "graph/registry.h"
 #include "scene/gpu_scene.h"
+#include "shared/pixel_parts.h"
 #include "shared/splat_list.h"
 #include "splat/flat_background.h"
 #include "splat/splat_receivers.h"
@@ -112,8 +113,11 @@ class SplatPass : public Pass {
     {
       const RenderTarget sharp({ctx.resource(focusLayer_ ? "focus_accum" : "accum").id()}, 0,
                                size.x, size.y);
-      const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"});
-      glProgramUniform1i(copy, uniformLocation(copy, "u_spread"), sharpSpread_);
+      // A frame that parts no pixel (its parts list holds no record) spreads nothing: the pass
+      // is a copy (builtin:cubes at f/16, 512²: 18.4 ms of the nine taps a pixel, 2 copied).
+      const bool spread = sharpSpread_ && ctx.resource("parts").bytes > kPixelPartsHeaderBytes;
+      const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"},
+                                      spread ? "#define SPREAD\n" : "");
       bindParts(ctx);
       glUseProgram(copy);
       glBindTextureUnit(0, ctx.resource("sharp").id());

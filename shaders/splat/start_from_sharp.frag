@@ -1,19 +1,22 @@
 #version 450 core
 // splat: the in-focus layer (or, mixed, the sums) starts from the nodes ppll_sort resolved in
-// their own pixel. With u_spread the sharper part of a parted pixel (forward's parts) spreads
+// their own pixel. With SPREAD the sharper part of a parted pixel (forward's parts) spreads
 // by its own CoC, under a pixel, over the eight neighbours: a neighbour gets the PSF (a box of
 // the disc's variance along each axis) integrated over the box the part fills and over the
 // neighbour. Kept in its pixel, a cube's edge at CoC 0.98 px in builtin:rows at f/1.4 had no
 // fringe at all (docs/edge_parts.md). A pixel not parted stays in place: where its light lies
 // in it is not known, and spread evenly from an edge it sends the other side light it does
 // not have (builtin:rows at f/11, CoC up to 0.8: 44.0 dB kept in place, 36.0 spread evenly).
-// Without u_spread, texel for texel.
+// Without SPREAD, texel for texel.
 layout(binding = 0) uniform sampler2D u_source;
-layout(binding = 6) uniform usampler2D u_partIndex;  // with u_spread
+layout(location = 0) out vec4 o_color;
+
+#ifndef SPREAD
+void main() { o_color = texelFetch(u_source, ivec2(gl_FragCoord.xy), 0); }
+#else
+layout(binding = 6) uniform usampler2D u_partIndex;
 #define PIXEL_PARTS_BINDING 0
 #include "include/pixel_parts.glsl"
-uniform bool u_spread;
-layout(location = 0) out vec4 o_color;
 
 // Where what pixel p holds in focus lies in it (mean position from the centre, sides of its
 // box) and its CoC (pixels, at most one): a parted pixel's sharper part's; false where the
@@ -44,10 +47,6 @@ float shareOnAxis(float x0, float x1, float w, float p) {
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  if (!u_spread) {
-    o_color = texelFetch(u_source, p, 0);
-    return;
-  }
   ivec2 size = textureSize(u_source, 0);
   vec4 sum = vec4(0.0);
   for (int dy = -1; dy <= 1; ++dy)
@@ -75,3 +74,4 @@ void main() {
     }
   o_color = sum;
 }
+#endif
