@@ -7,6 +7,7 @@
 #include "base/error.h"
 #include "fake_passes.h"
 #include "graph/graph_file.h"
+#include "graph/renderer.h"
 #include "input_error.h"
 #include "scene/view_settings.h"
 #include "test_paths.h"
@@ -170,6 +171,40 @@ TEST(GraphValidation, UnknownTopLevelFieldAndBadSetOverride) {
   EXPECT_EQ(g.camera["position"], nlohmann::json::parse("[0,1,5]"));
   applyOverride(g, "s.mode=b");  // not JSON: taken as a string
   EXPECT_EQ(g.passes[0].params["mode"], "b");
+}
+
+TEST(GraphValidation, ASetThatTurnsASlotOffLeavesItsConnectionsOut) {
+  // The default graph connects coc.coc to normalize.coc; with sky_fill false normalize has no
+  // such input, and a --set must not leave the graph refused for the connection the file made.
+  PassRegistry registry = PassRegistry::withBuiltins();
+  const std::string path = sourceDir() + "/graphs/ppll_dof.json";
+  auto compiled = [&](std::vector<std::string> overrides) {
+    return compileGraph(loadGraphFile(path, overrides, registry), registry, {{64, 64}});
+  };
+  EXPECT_TRUE(compiled({}).droppedConnections.empty());
+  const CompiledGraph noSkyFill = compiled({"normalize.sky_fill=false"});
+  ASSERT_EQ(noSkyFill.droppedConnections.size(), 1u);
+  EXPECT_EQ(noSkyFill.droppedConnections[0],
+            "coc.coc -> normalize.coc ('normalize' has no input 'coc' with its params as set)");
+  EXPECT_TRUE(noSkyFill.passes[noSkyFill.findPass("coc")].culled);  // nothing else reads it
+  EXPECT_FALSE(noSkyFill.passes[noSkyFill.findPass("normalize")].culled);
+
+  // An input left without its connection is refused, saying which --set took it.
+  const auto m = inputErrorOf([&] { compiled({"pinhole.part_coc_px=0"}); });
+  EXPECT_NE(m.find("pass 'sort': field 'pinhole_part_index': input is not connected: "
+                   "pinhole.part_index left out, 'pinhole' has no output 'part_index' with its "
+                   "params as set"),
+            std::string::npos)
+      << m;
+
+  // A slot the pass declares with no params at all is still a mistake of the file's.
+  GraphFile g = parseGraphText(
+      R"({"passes": [{"name": "s", "type": "source"}, {"name": "p", "type": "pipe"}],
+          "connections": [{"from": "s.nope", "to": "p.in"}], "outputs": ["p.out"]})",
+      "t.json");
+  applyOverride(g, "s.gain=2");
+  const auto typo = inputErrorOf([&] { compileGraph(g, fakeRegistry(), {{64, 64}}); });
+  EXPECT_NE(typo.find("no output slot 'nope'"), std::string::npos) << typo;
 }
 
 TEST(GraphValidation, TheSchemaKnowsTheFieldsTheLoaderReads) {

@@ -88,8 +88,9 @@ class GraphCompiler {
       for (size_t s = 0; s < node.slots.size(); ++s)
         if (node.slots[s].dir == SlotDir::Input && inputSource_[p][s].first < 0)
           fail(where().withPass(node.name).withField(node.slots[s].name),
-               "input is not connected (connect it with {\"from\": \"PASS.SLOT\", \"to\": \"" +
-                   node.name + "." + node.slots[s].name + "\"})");
+               "input is not connected" + whyLeftOut({node.name, node.slots[s].name}) +
+                   " (connect it with {\"from\": \"PASS.SLOT\", \"to\": \"" + node.name + "." +
+                   node.slots[s].name + "\"})");
     }
     for (const auto& out : graph_.file.outputs) {
       const Where at = where().withField("outputs");
@@ -109,9 +110,45 @@ class GraphCompiler {
     }
   }
 
+  // Where a --set left out the connection into `input`, that connection and why.
+  std::string whyLeftOut(const Endpoint& input) const {
+    for (const auto& [c, why] : leftOut_)
+      if (c.to.text() == input.text()) return ": " + c.from.text() + " left out, " + why;
+    return "";
+  }
+
+  // Whether the slot of `e` is one a --set turned off: its pass has no such slot with the set
+  // params, and has it with the file's.
+  bool turnedOffBySet(const Endpoint& e, SlotDir dir) const {
+    const int p = graph_.findPass(e.pass);
+    if (p < 0 || slotIndex(graph_.passes[p], e.slot, dir) >= 0) return false;
+    const PassSpec& spec = graph_.file.passes[graph_.passes[p].fileIndex];
+    if (!spec.paramsBeforeSet) return false;
+    try {
+      const PassNode& node = graph_.passes[p];
+      PassNode written;
+      written.slots =
+          node.type->create(checkParams(node.type->params, *spec.paramsBeforeSet, where()))
+              ->slots();
+      return slotIndex(written, e.slot, dir) >= 0;
+    } catch (const InputError&) {
+      return false;  // the file's own params are refused: nothing to compare with
+    }
+  }
+
   void validateConnection(size_t i) {
     const auto& c = graph_.file.connections[i];
     const Where at = where().withField("connections[" + std::to_string(i) + "]");
+    for (const auto& [e, dir] : {std::pair{c.from, SlotDir::Output}, {c.to, SlotDir::Input}})
+      if (turnedOffBySet(e, dir)) {
+        const std::string why = "'" + e.pass + "' has no " +
+                                (dir == SlotDir::Input ? "input" : "output") + " '" + e.slot +
+                                "' with its params as set";
+        leftOut_.emplace_back(c, why);
+        graph_.droppedConnections.push_back(c.from.text() + " -> " + c.to.text() + " (" + why +
+                                            ")");
+        return;
+      }
     auto endpoint = [&](const Endpoint& e, SlotDir dir, const char* role) {
       const int p = graph_.findPass(e.pass);
       if (p < 0) {
@@ -323,6 +360,7 @@ class GraphCompiler {
   const PassRegistry& registry_;
   CompileOptions options_;
   std::vector<std::vector<std::pair<int, int>>> inputSource_;  // [pass][slot] → (pass, slot)
+  std::vector<std::pair<Connection, std::string>> leftOut_;    // by a --set, and why
   std::vector<int> topological_;
 };
 

@@ -48,6 +48,9 @@ struct CompiledGraph {
   int physicalCount = 0;
   // (pass, slot) → resource index, for inputs and outputs alike
   std::vector<std::vector<int>> slotResource;  // [pass][slot index]
+  // Connections to or from a slot that a --set turned off (the pass declares it with the
+  // file's params, not with the set ones), left out: "from → to (why)".
+  std::vector<std::string> droppedConnections;
 
   int findPass(const std::string& name) const;
   int resourceOf(const Endpoint& endpoint) const;  // -1 if none

@@ -170,6 +170,7 @@ void applyOverride(GraphFile& graph, const std::string& assignment) {
   for (auto& pass : graph.passes) {
     names.push_back(pass.name);
     if (pass.name == target) {
+      if (!pass.paramsBeforeSet) pass.paramsBeforeSet = pass.params;
       pass.params[field] = value;
       return;
     }

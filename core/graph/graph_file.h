@@ -21,6 +21,9 @@ struct PassSpec {
   std::string name;
   std::string type;
   nlohmann::json params = nlohmann::json::object();
+  // The params as the file wrote them, where a --set changed them: a slot those declare and the
+  // set ones do not was turned off by the --set, and its connections go with it.
+  std::optional<nlohmann::json> paramsBeforeSet;
   // The pass runs at this multiple of the graph's output size: 2 renders supersampled, for a
   // resolve pass to filter down.
   double scale = 1.0;
