@@ -58,8 +58,8 @@ int validate(const RenderRequest& request) {
   std::cout << request.graphPath << ": ok (" << graph.passes.size() << " passes, "
             << graph.order.size() << " live, " << graph.resources.size() << " resources in "
             << graph.physicalCount << " allocations)\n";
-  for (const std::string& dropped : graph.droppedConnections)
-    std::cout << "  connection left out: " << dropped << "\n";
+  for (const DroppedConnection& dropped : graph.droppedConnections)
+    std::cout << "  connection left out: " << dropped.text() << "\n";
   return 0;
 }
 

@@ -24,12 +24,14 @@ add_library(dofgraph_core STATIC
   graph/executor.cpp
   graph/frame_timer.cpp
   graph/graph.cpp
+  graph/graph_dot.cpp
   graph/graph_file.cpp
   graph/params.cpp
   graph/plugin_loader.cpp
   graph/registry.cpp
   graph/renderer.cpp
   graph/resources.cpp
+  graph/slot_turned_off.cpp
 )
 add_library(dofgraph::core ALIAS dofgraph_core)
 target_include_directories(dofgraph_core PUBLIC

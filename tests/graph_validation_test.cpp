@@ -184,8 +184,10 @@ TEST(GraphValidation, ASetThatTurnsASlotOffLeavesItsConnectionsOut) {
   EXPECT_TRUE(compiled({}).droppedConnections.empty());
   const CompiledGraph noSkyFill = compiled({"normalize.sky_fill=false"});
   ASSERT_EQ(noSkyFill.droppedConnections.size(), 1u);
-  EXPECT_EQ(noSkyFill.droppedConnections[0],
+  EXPECT_EQ(noSkyFill.droppedConnections[0].text(),
             "coc.coc -> normalize.coc ('normalize' has no input 'coc' with its params as set)");
+  EXPECT_EQ(toDot(noSkyFill).find("\"coc\" -> \"normalize\""), std::string::npos);
+  EXPECT_NE(toDot(compiled({})).find("\"coc\" -> \"normalize\""), std::string::npos);
   EXPECT_TRUE(noSkyFill.passes[noSkyFill.findPass("coc")].culled);  // nothing else reads it
   EXPECT_FALSE(noSkyFill.passes[noSkyFill.findPass("normalize")].culled);
 

@@ -4,18 +4,12 @@
 #include <cmath>
 #include <functional>
 #include <queue>
-#include <sstream>
 
 #include "base/text.h"
+#include "graph/slot_turned_off.h"
 
 namespace dof {
 namespace {
-
-int slotIndex(const PassNode& node, const std::string& slot, SlotDir dir) {
-  for (size_t i = 0; i < node.slots.size(); ++i)
-    if (node.slots[i].name == slot && node.slots[i].dir == dir) return static_cast<int>(i);
-  return -1;
-}
 
 std::vector<std::string> slotNames(const PassNode& node, SlotDir dir) {
   std::vector<std::string> names;
@@ -82,7 +76,14 @@ class GraphCompiler {
       graph_.slotResource[p].assign(graph_.passes[p].slots.size(), -1);
       inputSource_[p].assign(graph_.passes[p].slots.size(), {-1, -1});
     }
-    for (size_t i = 0; i < graph_.file.connections.size(); ++i) validateConnection(i);
+    // What a --set left out is no connection of the compiled graph (toDot draws none of it).
+    std::vector<Connection> kept;
+    for (size_t i = 0; i < graph_.file.connections.size(); ++i)
+      if (!leftOutBySet(graph_.file.connections[i])) {
+        validateConnection(i);
+        kept.push_back(graph_.file.connections[i]);
+      }
+    graph_.file.connections = std::move(kept);
     for (size_t p = 0; p < graph_.passes.size(); ++p) {
       const auto& node = graph_.passes[p];
       for (size_t s = 0; s < node.slots.size(); ++s)
@@ -96,8 +97,8 @@ class GraphCompiler {
       const Where at = where().withField("outputs");
       const int p = graph_.findPass(out.pass);
       if (p < 0) fail(at, "'" + out.text() + "': no pass named '" + out.pass + "'");
-      const int s = slotIndex(graph_.passes[p], out.slot, SlotDir::Output);
-      if (s < 0 && slotIndex(graph_.passes[p], out.slot, SlotDir::Internal) >= 0)
+      const int s = slotIndex(graph_.passes[p].slots, out.slot, SlotDir::Output);
+      if (s < 0 && slotIndex(graph_.passes[p].slots, out.slot, SlotDir::Internal) >= 0)
         fail(at, "'" + out.text() + "' is internal to pass '" + out.pass +
                      "' (its scratch while it runs), not an output");
       if (s < 0)
@@ -112,43 +113,32 @@ class GraphCompiler {
 
   // Where a --set left out the connection into `input`, that connection and why.
   std::string whyLeftOut(const Endpoint& input) const {
-    for (const auto& [c, why] : leftOut_)
-      if (c.to.text() == input.text()) return ": " + c.from.text() + " left out, " + why;
+    for (const auto& d : graph_.droppedConnections)
+      if (d.connection.to.text() == input.text())
+        return ": " + d.connection.from.text() + " left out, " + d.why;
     return "";
   }
 
-  // Whether the slot of `e` is one a --set turned off: its pass has no such slot with the set
-  // params, and has it with the file's.
-  bool turnedOffBySet(const Endpoint& e, SlotDir dir) const {
-    const int p = graph_.findPass(e.pass);
-    if (p < 0 || slotIndex(graph_.passes[p], e.slot, dir) >= 0) return false;
-    const PassSpec& spec = graph_.file.passes[graph_.passes[p].fileIndex];
-    if (!spec.paramsBeforeSet) return false;
-    try {
+  // Whether connection `c` is left out: a --set turned off the slot at one of its ends.
+  bool leftOutBySet(const Connection& c) {
+    for (const auto& [e, dir] : {std::pair{c.from, SlotDir::Output}, {c.to, SlotDir::Input}}) {
+      const int p = graph_.findPass(e.pass);
+      if (p < 0) continue;
       const PassNode& node = graph_.passes[p];
-      PassNode written;
-      written.slots =
-          node.type->create(checkParams(node.type->params, *spec.paramsBeforeSet, where()))
-              ->slots();
-      return slotIndex(written, e.slot, dir) >= 0;
-    } catch (const InputError&) {
-      return false;  // the file's own params are refused: nothing to compare with
+      if (!slotTurnedOffBySet(*node.type, graph_.file.passes[node.fileIndex], node.slots, e.slot,
+                              dir))
+        continue;
+      graph_.droppedConnections.push_back({c, "'" + e.pass + "' has no " +
+                                                  (dir == SlotDir::Input ? "input" : "output") +
+                                                  " '" + e.slot + "' with its params as set"});
+      return true;
     }
+    return false;
   }
 
   void validateConnection(size_t i) {
     const auto& c = graph_.file.connections[i];
     const Where at = where().withField("connections[" + std::to_string(i) + "]");
-    for (const auto& [e, dir] : {std::pair{c.from, SlotDir::Output}, {c.to, SlotDir::Input}})
-      if (turnedOffBySet(e, dir)) {
-        const std::string why = "'" + e.pass + "' has no " +
-                                (dir == SlotDir::Input ? "input" : "output") + " '" + e.slot +
-                                "' with its params as set";
-        leftOut_.emplace_back(c, why);
-        graph_.droppedConnections.push_back(c.from.text() + " -> " + c.to.text() + " (" + why +
-                                            ")");
-        return;
-      }
     auto endpoint = [&](const Endpoint& e, SlotDir dir, const char* role) {
       const int p = graph_.findPass(e.pass);
       if (p < 0) {
@@ -157,8 +147,8 @@ class GraphCompiler {
         fail(at, std::string(role) + " '" + e.text() + "': no pass named '" + e.pass + "'" +
                      suggestion(e.pass, names));
       }
-      const int s = slotIndex(graph_.passes[p], e.slot, dir);
-      if (s < 0 && slotIndex(graph_.passes[p], e.slot, SlotDir::Internal) >= 0)
+      const int s = slotIndex(graph_.passes[p].slots, e.slot, dir);
+      if (s < 0 && slotIndex(graph_.passes[p].slots, e.slot, SlotDir::Internal) >= 0)
         fail(at.withPass(e.pass), std::string(role) + " '" + e.text() + "': '" + e.slot +
                                       "' is internal to the pass, not an input or output");
       if (s < 0)
@@ -360,7 +350,6 @@ class GraphCompiler {
   const PassRegistry& registry_;
   CompileOptions options_;
   std::vector<std::vector<std::pair<int, int>>> inputSource_;  // [pass][slot] → (pass, slot)
-  std::vector<std::pair<Connection, std::string>> leftOut_;    // by a --set, and why
   std::vector<int> topological_;
 };
 
@@ -383,34 +372,6 @@ int CompiledGraph::resourceOf(const Endpoint& endpoint) const {
 CompiledGraph compileGraph(GraphFile file, const PassRegistry& registry,
                            const CompileOptions& options) {
   return GraphCompiler(std::move(file), registry, options).run();
-}
-
-std::string toDot(const CompiledGraph& graph) {
-  std::ostringstream dot;
-  dot << "digraph \"" << graph.file.name
-      << "\" {\n  rankdir=LR;\n  node [shape=box, style=filled];\n";
-  for (const auto& node : graph.passes) {
-    dot << "  \"" << node.name << "\" [label=\"" << node.name << "\\n(" << node.type->name << ")\"";
-    if (node.culled)
-      dot << ", fillcolor=\"#dddddd\", fontcolor=\"#888888\", color=\"#aaaaaa\", "
-             "tooltip=\"culled\"";
-    else
-      dot << ", fillcolor=\"#cfe2ff\"";
-    dot << "];\n";
-  }
-  for (const auto& c : graph.file.connections) {
-    const int to = graph.findPass(c.to.pass);
-    dot << "  \"" << c.from.pass << "\" -> \"" << c.to.pass << "\" [label=\"" << c.from.slot
-        << " → " << c.to.slot << "\"";
-    if (graph.passes[to].culled) dot << ", color=\"#aaaaaa\", fontcolor=\"#888888\"";
-    dot << "];\n";
-  }
-  for (const auto& out : graph.file.outputs) {
-    dot << "  \"out:" << out.text() << "\" [shape=ellipse, fillcolor=\"#d1e7dd\", label=\""
-        << out.text() << "\"];\n  \"" << out.pass << "\" -> \"out:" << out.text() << "\";\n";
-  }
-  dot << "}\n";
-  return dot.str();
 }
 
 }  // namespace dof

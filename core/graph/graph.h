@@ -22,6 +22,15 @@ struct PassNode {
   int fileIndex = 0;
 };
 
+// A connection of the file left out because a --set turned off a slot at one of its ends.
+struct DroppedConnection {
+  Connection connection;
+  std::string why;  // "'PASS' has no input 'SLOT' with its params as set"
+  std::string text() const {
+    return connection.from.text() + " -> " + connection.to.text() + " (" + why + ")";
+  }
+};
+
 // One output slot's resource. Inputs refer to the producer's VirtualResource.
 struct VirtualResource {
   int producer = 0;  // index into CompiledGraph::passes
@@ -48,9 +57,9 @@ struct CompiledGraph {
   int physicalCount = 0;
   // (pass, slot) → resource index, for inputs and outputs alike
   std::vector<std::vector<int>> slotResource;  // [pass][slot index]
-  // Connections to or from a slot that a --set turned off (the pass declares it with the
-  // file's params, not with the set ones), left out: "from → to (why)".
-  std::vector<std::string> droppedConnections;
+  // Connections to or from a slot that a --set turned off (slot_turned_off.h), taken out of
+  // file.connections.
+  std::vector<DroppedConnection> droppedConnections;
 
   int findPass(const std::string& name) const;
   int resourceOf(const Endpoint& endpoint) const;  // -1 if none

@@ -61,6 +61,12 @@ Format parseFormat(const std::string& name) {
   return Format::Any;
 }
 
+int slotIndex(const std::vector<SlotDecl>& slots, const std::string& name, SlotDir dir) {
+  for (size_t i = 0; i < slots.size(); ++i)
+    if (slots[i].name == name && slots[i].dir == dir) return static_cast<int>(i);
+  return -1;
+}
+
 size_t textureBytes(Format format, int width, int height, int levels, int samples) {
   if (levels == 0) levels = mipLevelCount(width, height);
   size_t texels = 0;
