@@ -37,19 +37,19 @@ double meanSignedError(const ImageF& a, const ImageF& b) {
   return 255.0 * sum / (3.0 * a.width * a.height);
 }
 
-// Measured 43.0 dB and −0.01/255 against these 256 samples (38.7 dB before a parted pixel's
-// sharper part spread by its own CoC, the sky filled what the splats leave of its pixels and a
-// parted pixel's own part hid what is behind by its share; a pixel's nearest node in the pinhole's
-// colour, splatted at its own CoC: 33.2 dB, +0.53/255). Not within 3 dB of 256 lens samples
-// (docs/edge_parts.md): the pinhole's 16 samples a pixel alone score 46.8 dB on the rows all
-// in focus (f/64).
+// Measured 45.0 dB and +0.03/255 against these 256 samples (43.0 before a pixel not parted
+// spread into a neighbour on another surface; 38.7 before a parted pixel's sharper part spread
+// by its own CoC, the sky filled what the splats leave of its pixels and a parted pixel's own
+// part hid what is behind by its share; a pixel's nearest node in the pinhole's colour, splatted
+// at its own CoC: 33.2 dB, +0.53/255). Not within 3 dB of 256 lens samples (docs/edge_parts.md):
+// the pinhole's 16 samples a pixel alone score 46.8 dB on the rows all in focus (f/64).
 TEST(FocusZone, TheRowsAcrossTheFocusComeOutUnbiased) {
   const ImageF truth = rowsReference();
   const ImageF image = rowsBy("ppll_dof.json");
   const double psnr = compareImages(image, truth).psnr;
   const double bias = meanSignedError(truth, image);
   std::cout << "builtin:rows f/1.4: " << psnr << " dB, mean signed error " << bias << "/255\n";
-  EXPECT_GT(psnr, 42.5);
+  EXPECT_GT(psnr, 44.5);
   EXPECT_LT(std::abs(bias), 0.5);
 }
 
@@ -76,6 +76,24 @@ TEST(FocusZone, AnEdgePixelGivesTheBlurredSkyNoneOfTheSharpCubesColour) {
   ASSERT_GT(gap, 4000);  // most of the band is sky
   EXPECT_LT(most, 2e-3);
   EXPECT_LT(sum / gap, 1e-4);
+}
+
+TEST(FocusZone, ACubesEdgeOnThePixelGridSpillsOntoTheSkyAsTheLensDoes) {
+  // A cube of the row before the focus (CoC −0.9 px) ends on the line between pixel columns 159
+  // and 160 (image rows 176 to 179): no pixel there is part cube, part sky, so none is parted.
+  // The lens spills 0.09 of the cube's red onto the sky pixel and takes as much from the cube's
+  // (0.947 of 1.065). Kept in place, the sky pixel got none and the cube's kept it all; a pixel
+  // not parted now spreads into a neighbour on another surface and takes the sky for what it
+  // sent.
+  const ImageF truth = rowsReference();
+  const ImageF image = rowsBy("ppll_dof.json");
+  for (int y = 176; y < 180; ++y) {
+    SCOPED_TRACE(y);
+    EXPECT_GT(truth.at(160, y)[0], 0.07f);
+    EXPECT_GT(image.at(160, y)[0], 0.07f);
+    EXPECT_NEAR(image.at(160, y)[0], truth.at(160, y)[0], 0.03f);
+    EXPECT_NEAR(image.at(159, y)[0], truth.at(159, y)[0], 0.03f);
+  }
 }
 
 }  // namespace

@@ -188,8 +188,11 @@ TEST(GraphValidation, ASetThatTurnsASlotOffLeavesItsConnectionsOut) {
             "coc.coc -> normalize.coc ('normalize' has no input 'coc' with its params as set)");
   EXPECT_EQ(toDot(noSkyFill).find("\"coc\" -> \"normalize\""), std::string::npos);
   EXPECT_NE(toDot(compiled({})).find("\"coc\" -> \"normalize\""), std::string::npos);
-  EXPECT_TRUE(noSkyFill.passes[noSkyFill.findPass("coc")].culled);  // nothing else reads it
+  EXPECT_FALSE(noSkyFill.passes[noSkyFill.findPass("coc")].culled);  // splat reads it too
   EXPECT_FALSE(noSkyFill.passes[noSkyFill.findPass("normalize")].culled);
+  const CompiledGraph noCoc = compiled({"normalize.sky_fill=false", "splat.sharp_spread=false"});
+  EXPECT_EQ(noCoc.droppedConnections.size(), 2u);
+  EXPECT_TRUE(noCoc.passes[noCoc.findPass("coc")].culled);  // nothing else reads it
 
   // An input left without its connection is refused, saying which --set took it.
   const auto m = inputErrorOf([&] { compiled({"pinhole.part_coc_px=0"}); });

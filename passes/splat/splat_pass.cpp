@@ -72,6 +72,11 @@ class SplatPass : public Pass {
       slots.push_back(SlotDecl::bufferIn(
           "parts", "the records (forward's parts): where each part of the pixel lies in it"));
     }
+    if (sharpSpread_)
+      slots.push_back(SlotDecl::textureIn(
+          "coc", Format::Any,
+          "each pixel's signed CoC, from coc: an in-focus pixel spreads into a neighbour on "
+          "another surface"));
     auto add = [&](std::vector<SlotDecl> internals) {
       for (SlotDecl& s : internals) slots.push_back(std::move(s));
     };
@@ -119,6 +124,7 @@ class SplatPass : public Pass {
       const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"},
                                       spread ? "#define SPREAD\n" : "");
       bindParts(ctx);
+      if (spread) glBindTextureUnit(7, ctx.resource("coc").id());
       glUseProgram(copy);
       glBindTextureUnit(0, ctx.resource("sharp").id());
       drawFullscreenTriangle();

@@ -24,6 +24,17 @@ void over(vec4 layer, inout vec3 color, inout bool filled) {
   filled = true;
 }
 
+// Whether pixel p or one of its eight neighbours sees the sky.
+bool nearSky(ivec2 p) {
+  ivec2 size = textureSize(u_coc, 0);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 q = clamp(p + ivec2(dx, dy), ivec2(0), size - 1);
+      if (texelFetch(u_coc, q, 0).r >= u_skyCoc * (1.0 - 1e-3)) return true;
+    }
+  return false;
+}
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 c = texelFetch(u_accum, p, 0);
@@ -33,7 +44,11 @@ void main() {
   // On a pixel of a one-coloured sky nothing hides what is behind: every lens ray the splats do
   // not account for meets the sky. Its own splats fall short where the sky lies hidden in the
   // image, behind a blurred object (the rays from the pixel pass that object and meet the sky).
-  if (u_skyFill && texelFetch(u_coc, p, 0).r >= u_skyCoc * (1.0 - 1e-3)) {
+  // So on a pixel beside the sky: what its light spread over the sky (splat's sharp_spread, and
+  // a sprite's reach past its pixel) leaves of its weight is the sky's, where renormalized it
+  // would shine whole (a cube's edge on the pixel grid at CoC 0.9 px in builtin:rows: 1.065
+  // where the lens gives 0.947).
+  if (u_skyFill && c.a < 1.0 && nearSky(p)) {  // where the splats cover it, it is theirs
     color = (c.rgb + u_background * max(1.0 - c.a, 0.0)) / max(c.a, 1.0);
     c.a = max(c.a, 1.0);
     filled = true;

@@ -77,34 +77,69 @@ TEST(NormalizePass, PutsTheInFocusLayerBetweenTheNearFieldAndWhatIsBehind) {
 }
 
 TEST(NormalizePass, FillsWhatTheSplatsLeaveOfASkyPixelWithTheSky) {
-  // Three pixels whose splats behind sum red with weight 0.6, and one with weight 2: the first
-  // and the last see the sky (their CoC the lens' at infinity or more), the second a surface.
-  // A sky pixel's rays that no splat accounts for meet the sky: 0.6 red and 0.4 of the
-  // background; a surface's are normalized as before (what its splats leave is not known to be
-  // sky), and so is a sky pixel that its splats cover. Without sky_fill, every one normalized.
+  // Six pixels whose splats behind sum red with weight 0.6, but the fifth's weight 2: the first,
+  // fifth and sixth see the sky (their CoC the lens' at infinity or more), the others a surface.
+  // The rays of a pixel at or beside the sky that no splat accounts for meet the sky: 0.6 red
+  // and 0.4 of the background (the first, second, fourth and sixth); a surface's with no sky
+  // beside it are normalized as before (what its splats leave is not known to be sky), and so
+  // is a sky pixel that its splats cover (the fifth). Without sky_fill, every one normalized.
   const Background background{.color = {0.1f, 0.2f, 0.3f}};
   for (const bool fill : {true, false}) {
     SCOPED_TRACE(fill);
-    PassHarness pass("normalize", {{"sky_fill", fill}}, {4, 1}, {}, background);
-    pass.setTexture(
-        "accum",
-        ImageF{4, 1, {0.3f, 0, 0, 0.6f, 0.3f, 0, 0, 0.6f, 0.3f, 0, 0, 0.6f, 1.0f, 0, 0, 2.0f}});
-    pass.setTexture("focus_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
-    pass.setTexture("near_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
+    PassHarness pass("normalize", {{"sky_fill", fill}}, {6, 1}, {}, background);
+    std::vector<float> accum;
+    for (int x = 0; x < 6; ++x)
+      accum.insert(accum.end(), {x == 4 ? 1.0f : 0.3f, 0, 0, x == 4 ? 2.0f : 0.6f});
+    pass.setTexture("accum", ImageF{6, 1, accum});
+    pass.setTexture("focus_accum", ImageF{6, 1, std::vector<float>(24, 0.0f)});
+    pass.setTexture("near_accum", ImageF{6, 1, std::vector<float>(24, 0.0f)});
     if (fill) {
-      const float sky = float(Lens::of(pass.camera(), 4).cocPixelsAtInfinity());
-      pass.setTexture(
-          "coc", Format::R16F,
-          ImageF{4, 1, {sky, 0, 0, 0, 0.5f * sky, 0, 0, 0, 2.0f * sky, 0, 0, 0, sky, 0, 0, 0}});
+      const float sky = float(Lens::of(pass.camera(), 6).cocPixelsAtInfinity());
+      const float coc[6] = {2.0f * sky, 0.5f * sky, 0.5f * sky, 0.5f * sky, sky, sky};
+      std::vector<float> cocs;
+      for (float c : coc) cocs.insert(cocs.end(), {c, 0, 0, 0});
+      pass.setTexture("coc", Format::R16F, ImageF{6, 1, cocs});
     }
     pass.run();
     const ImageF out = pass.texture("color");
     const float filled[3] = {0.3f + 0.4f * 0.1f, 0.4f * 0.2f, 0.4f * 0.3f};
     const float normalized[3] = {0.5f, 0.0f, 0.0f};
+    const bool fills[6] = {true, true, false, true, false, true};
+    for (int x = 0; x < 6; ++x)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(out.at(x, 0)[c], fill && fills[x] ? filled[c] : normalized[c], 1e-6f) << x << c;
+  }
+}
+
+TEST(NormalizePass, AnInFocusPixelBesideTheSkyTakesTheSkyForTheWeightItLeaves) {
+  // Four pixels: the first sees the sky, the others a surface in focus, each of those holding
+  // green 0.45 of weight 0.9 in the in-focus layer and nothing behind. The second, beside the
+  // sky, spread a tenth of its light over it (splat's sharp_spread): that tenth of its rays meets
+  // the sky, 0.9 · 0.5 green + 0.1 of the background. The third and fourth see no sky beside
+  // them and are normalized, green 0.5, as every one is without sky_fill.
+  const Background background{.color = {0.1f, 0.2f, 0.3f}};
+  for (const bool fill : {true, false}) {
+    SCOPED_TRACE(fill);
+    PassHarness pass("normalize", {{"sky_fill", fill}}, {4, 1}, {}, background);
+    pass.setTexture("accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
+    pass.setTexture(
+        "focus_accum",
+        ImageF{4, 1, {0, 0, 0, 0, 0, 0.45f, 0, 0.9f, 0, 0.45f, 0, 0.9f, 0, 0.45f, 0, 0.9f}});
+    pass.setTexture("near_accum", ImageF{4, 1, std::vector<float>(16, 0.0f)});
+    if (fill) {
+      const float sky = float(Lens::of(pass.camera(), 4).cocPixelsAtInfinity());
+      pass.setTexture(
+          "coc", Format::R16F,
+          ImageF{
+              4, 1, {sky, 0, 0, 0, 0.5f * sky, 0, 0, 0, 0.5f * sky, 0, 0, 0, 0.5f * sky, 0, 0, 0}});
+    }
+    pass.run();
+    const ImageF out = pass.texture("color");
+    const float beside[3] = {0.1f * 0.1f, 0.45f + 0.1f * 0.2f, 0.1f * 0.3f};
+    const float normalized[3] = {0.0f, 0.5f, 0.0f};
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(out.at(0, 0)[c], fill ? filled[c] : normalized[c], 1e-6f) << c;
-      EXPECT_NEAR(out.at(1, 0)[c], normalized[c], 1e-6f) << c;
-      EXPECT_NEAR(out.at(2, 0)[c], fill ? filled[c] : normalized[c], 1e-6f) << c;
+      EXPECT_NEAR(out.at(1, 0)[c], fill ? beside[c] : normalized[c], 1e-6f) << c;
+      EXPECT_NEAR(out.at(2, 0)[c], normalized[c], 1e-6f) << c;
       EXPECT_NEAR(out.at(3, 0)[c], normalized[c], 1e-6f) << c;
     }
   }

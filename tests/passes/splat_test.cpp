@@ -213,11 +213,13 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
   }
 }
 
-// Forward's parts of every pixel alike: its sharper part (the near one) of CoC `coc` fills the
-// whole pixel (sides √2: the pixel's own box and the receiver's, in variance), unless `count`
-// says the list holds fewer records (a frame that parted none).
-PartsInput wholePixelParts(float coc, uint32_t count = uint32_t(kSize * kSize)) {
-  PartsInput parts = everyPixelParted(kSize, kSize, {0.5f, 0.5f, 0.5f, 0.5f}, {coc, 5.0f});
+// Forward's parts of every pixel alike: its sharper part (the near one, `nearPart` its colour ×
+// coverage and coverage) of CoC `coc` fills the whole pixel (sides √2: the pixel's own box and
+// the receiver's, in variance), unless `count` says the list holds fewer records (a frame that
+// parted none).
+PartsInput wholePixelParts(float coc, uint32_t count = uint32_t(kSize * kSize),
+                           glm::vec4 nearPart = {0.0f, 1.0f, 0.0f, 1.0f}) {
+  PartsInput parts = everyPixelParted(kSize, kSize, nearPart, {coc, 5.0f});
   const uint32_t wholeBox = packHalf2(1.4142136f, 1.4142136f);
   for (size_t i = 0; i < size_t(kSize) * kSize; ++i)
     std::memcpy(parts.list.data() + kPixelPartsHeaderBytes + i * kPixelPartsRecordBytes + 20,
@@ -226,15 +228,24 @@ PartsInput wholePixelParts(float coc, uint32_t count = uint32_t(kSize * kSize)) 
   return parts;
 }
 
-// The in-focus layer the splat pass starts from: one green node of weight one resolved in its
-// pixel (10, 10), spread as `parts` say.
-ImageF spreadInFocusNode(const PartsInput& parts) {
+// Every pixel's signed CoC alike (one surface), as the coc pass gives it.
+ImageF uniformCoc(float coc) {
+  ImageF image{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
+  for (size_t i = 0; i < image.rgba.size(); i += 4) image.rgba[i] = coc;
+  return image;
+}
+
+// The in-focus layer the splat pass starts from: a node resolved in its pixel (10, 10), green
+// of weight one unless `light` says otherwise, spread as `parts` and `coc` say.
+ImageF spreadInFocusNode(const PartsInput& parts, const ImageF& coc = uniformCoc(0.0f),
+                         glm::vec4 light = {0.0f, 1.0f, 0.0f, 1.0f}) {
   ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
   float* g = sharp.at(10, kSize - 1 - 10);
-  g[1] = g[3] = 1.0f;
+  for (int c = 0; c < 4; ++c) g[c] = light[c];
   PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
   pass.setTexture("part_index", Format::R32UI, parts.index);
   pass.setBuffer("parts", parts.list.data(), parts.list.size());
+  pass.setTexture("coc", Format::R16F, coc);
   runSplat(pass, {}, {}, sharp);
   return pass.texture("focus_accum");
 }
@@ -272,6 +283,51 @@ TEST(SplatPass, AnIndexPastThePartsListsCountNamesNoPart) {
   EXPECT_EQ(glPixel(spreadInFocusNode(wholePixelParts(-0.9f, 0)), 10, 10)[3], 1.0f);
   EXPECT_NEAR(glPixel(spreadInFocusNode(wholePixelParts(-0.9f)), 10, 10)[3],
               std::pow(1.0 - 0.9 * 0.8660254 / 4.0, 2.0), 1e-3);
+}
+
+TEST(SplatPass, APixelNotPartedSpreadsOnlyIntoNeighboursOnAnotherSurface) {
+  // No pixel parted (the list counts none); the node's pixel (10, 10) and the column left of it
+  // are one surface at CoC −0.98, the rest another at 6. Along an axis the whole pixel's box and
+  // the disc's (b = 0.98·√3/2 = 0.8487 wide) send b/8 = 0.10609 to each side and keep
+  // 1 − b/4 = 0.78783: an edge neighbour gets 0.10609 · 0.78783 = 0.08358, a corner 0.01126.
+  // It sends to the three edge and two corner neighbours on the other surface and keeps the
+  // rest, 1 − 3 · 0.08358 − 2 · 0.01126 = 0.72675; none crosses to its own surface.
+  ImageF coc = uniformCoc(6.0f);
+  for (int y = 0; y < kSize; ++y)
+    for (int x : {9, 10}) {
+      if (x == 10 && y != kSize - 1 - 10) continue;
+      coc.at(x, y)[0] = -0.98f;
+    }
+  const ImageF focus = spreadInFocusNode(wholePixelParts(-0.98f, 0), coc);
+  const double edge = 0.08358, corner = 0.01126;
+  const double expected[3][3] = {{0.0, edge, corner}, {0.0, 0.72675, edge}, {0.0, edge, corner}};
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const float* p = glPixel(focus, 10 + dx, 10 + dy);
+      EXPECT_NEAR(p[3], expected[dy + 1][dx + 1], 2e-4) << dx << ", " << dy;
+      EXPECT_NEAR(p[1], expected[dy + 1][dx + 1], 2e-4) << dx << ", " << dy;
+    }
+  EXPECT_NEAR(energy(focus), 1.0, 1e-4);
+  // All one surface, it stays where it is.
+  EXPECT_EQ(glPixel(spreadInFocusNode(wholePixelParts(-0.98f, 0), uniformCoc(-0.98f)), 10, 10)[3],
+            1.0f);
+}
+
+TEST(SplatPass, APixelHoldingMoreThanItsSharperPartSpreadsOnlyThatPart) {
+  // A pixel with no list keeps the pinhole's whole colour: here its near part, green, covers
+  // 0.6 of it, and the sky (black) the rest, weight one in all. The part spreads (the pixel's
+  // box, CoC 0.98: kept 0.78783² = 0.62068, an edge neighbour 0.08358, as above) in its own
+  // colour, green one a weight; the sky's 0.4 of weight stays in the pixel. Spread whole, the
+  // neighbours got the pixel's mixed colour, 0.6 a weight, and darkened the cube beside it.
+  const PartsInput parts = wholePixelParts(-0.98f, uint32_t(kSize * kSize), {0, 0.6f, 0, 0.6f});
+  const ImageF focus = spreadInFocusNode(parts, uniformCoc(-0.98f), {0.0f, 0.6f, 0.0f, 1.0f});
+  const float* centre = glPixel(focus, 10, 10);
+  EXPECT_NEAR(centre[1], 0.6 * 0.62068, 2e-4);
+  EXPECT_NEAR(centre[3], 0.4 + 0.6 * 0.62068, 2e-4);
+  const float* side = glPixel(focus, 11, 10);
+  EXPECT_NEAR(side[3], 0.6 * 0.08358, 2e-4);
+  EXPECT_NEAR(side[1] / side[3], 1.0, 1e-3);
+  EXPECT_NEAR(energy(focus), 1.0, 1e-4);
 }
 
 TEST(SplatPass, ASpreadWithoutThePartsIsRefusedNamingTheField) {
