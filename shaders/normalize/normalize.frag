@@ -24,14 +24,17 @@ void over(vec4 layer, inout vec3 color, inout bool filled) {
   filled = true;
 }
 
-// Whether pixel p or one of its eight neighbours sees the sky.
+bool seesSky(ivec2 p) { return texelFetch(u_coc, p, 0).r >= u_skyCoc * (1.0 - 1e-3); }
+
+// Whether pixel p or one of its eight neighbours sees the sky (p first: most that pass the test
+// see it themselves).
 bool nearSky(ivec2 p) {
+  if (seesSky(p)) return true;
   ivec2 size = textureSize(u_coc, 0);
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      ivec2 q = clamp(p + ivec2(dx, dy), ivec2(0), size - 1);
-      if (texelFetch(u_coc, q, 0).r >= u_skyCoc * (1.0 - 1e-3)) return true;
-    }
+    for (int dx = -1; dx <= 1; ++dx)
+      if ((dx != 0 || dy != 0) && seesSky(clamp(p + ivec2(dx, dy), ivec2(0), size - 1)))
+        return true;
   return false;
 }
 
@@ -48,7 +51,8 @@ void main() {
   // a sprite's reach past its pixel) leaves of its weight is the sky's, where renormalized it
   // would shine whole (a cube's edge on the pixel grid at CoC 0.9 px in builtin:rows: 1.065
   // where the lens gives 0.947).
-  if (u_skyFill && c.a < 1.0 && nearSky(p)) {  // where the splats cover it, it is theirs
+  // Where the splats behind or the in-focus layer cover the pixel, the sky has no share of it.
+  if (u_skyFill && c.a < 1.0 && focus.a < 1.0 && nearSky(p)) {
     color = (c.rgb + u_background * max(1.0 - c.a, 0.0)) / max(c.a, 1.0);
     c.a = max(c.a, 1.0);
     filled = true;
