@@ -32,11 +32,14 @@ PixelParts loadPixelParts(uint record) {
                     unpackHalves(b.zw));
 }
 
-// Pixel p's parts, where forward parted it this frame: a frame that parts none leaves the index
+// Whether index value i names a record of this frame: a frame that parts none leaves the index
 // as it was and the list empty, so an index past the list's count is no part.
+bool namesParts(uint i) { return i != 0u && i <= pixelPartsCount; }
+
+// Pixel p's parts, where forward parted it this frame.
 bool pixelPartsAt(usampler2D index, ivec2 p, out PixelParts q) {
   uint i = texelFetch(index, p, 0).r;
-  if (i == 0u || i > pixelPartsCount) return false;
+  if (!namesParts(i)) return false;
   q = loadPixelParts(i - 1u);
   return true;
 }

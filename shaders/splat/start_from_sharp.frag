@@ -40,16 +40,17 @@ struct SharpSource {
 // The disc of diameter c has the variance of a box c·√3/2 wide along each axis.
 float boxWidth(float coc) { return 0.8660254 * min(abs(coc), 1.0); }
 
-SharpSource sourceAt(ivec2 p) {
+// A pixel as a source: its in-focus light, its CoC and its parts index.
+SharpSource sourceOf(vec4 light, float coc, uint index) {
   SharpSource q;
-  q.light = texelFetch(u_source, p, 0);
-  q.coc = texelFetch(u_coc, p, 0).r;
-  q.spread = q.light;
+  q.light = light;
+  q.coc = coc;
+  q.spread = light;
   q.box = vec4(-0.5, -0.5, 0.5, 0.5);
-  q.width = boxWidth(q.coc);
-  PixelParts parts;
-  q.parted = pixelPartsAt(u_partIndex, p, parts);
+  q.width = boxWidth(coc);
+  q.parted = namesParts(index);
   if (!q.parted) return q;
+  PixelParts parts = loadPixelParts(index - 1u);
   bool near = abs(parts.cocs.x) <= abs(parts.cocs.y);
   q.width = boxWidth(near ? parts.cocs.x : parts.cocs.y);
   vec4 shape = near ? parts.nearShape : parts.farShape;
@@ -61,9 +62,9 @@ SharpSource sourceAt(ivec2 p) {
   // Where the pixel holds more than that part (one with no list keeps the pinhole's whole
   // colour: the part and the sky beside it), the rest stays in place.
   float coverage = near ? parts.nearPart.a : 1.0 - parts.nearPart.a;
-  if (q.light.a > coverage + 1e-3)
+  if (light.a > coverage + 1e-3)
     q.spread = near ? parts.nearPart
-                    : vec4(max(q.light.rgb - parts.nearPart.rgb, vec3(0.0)), coverage);
+                    : vec4(max(light.rgb - parts.nearPart.rgb, vec3(0.0)), coverage);
   return q;
 }
 
@@ -91,7 +92,8 @@ float shareAt(SharpSource q, ivec2 offset) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(u_source, 0);
-  SharpSource own = sourceAt(p);
+  SharpSource own = sourceOf(texelFetch(u_source, p, 0), texelFetch(u_coc, p, 0).r,
+                             texelFetch(u_partIndex, p, 0).r);
   vec4 sum = own.parted ? own.light - own.spread + own.spread * shareAt(own, ivec2(0)) : vec4(0.0);
   float kept = 1.0;  // of a whole pixel's light: what it sends its neighbours is not kept
   for (int dy = -1; dy <= 1; ++dy)
@@ -99,12 +101,16 @@ void main() {
       ivec2 q = p + ivec2(dx, dy);
       if ((dx == 0 && dy == 0) || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)))
         continue;
-      SharpSource from = sourceAt(q);
-      // Light crosses only between two surfaces: within one the exchange is even.
-      bool apart = own.parted || from.parted || abs(from.coc - own.coc) >= kApartCocPx;
-      if (!apart) continue;
+      // Light crosses only between two surfaces: within one the exchange is even. Most
+      // neighbours are one surface with the pixel, and their parts are not read.
+      uint index = texelFetch(u_partIndex, q, 0).r;
+      float coc = texelFetch(u_coc, q, 0).r;
+      if (!own.parted && !namesParts(index) && abs(coc - own.coc) < kApartCocPx) continue;
       if (!own.parted) kept -= shareAt(own, ivec2(dx, dy));
-      if (from.light.a > 0.0) sum += from.spread * shareAt(from, -ivec2(dx, dy));
+      vec4 light = texelFetch(u_source, q, 0);
+      if (light.a <= 0.0) continue;
+      SharpSource from = sourceOf(light, coc, index);
+      sum += from.spread * shareAt(from, -ivec2(dx, dy));
     }
   if (!own.parted) sum += own.light * kept;
   o_color = sum;
