@@ -119,7 +119,8 @@ class GraphCompiler {
     return "";
   }
 
-  // Whether connection `c` is left out: a --set turned off the slot at one of its ends.
+  // Whether connection `c` is left out: a --set turned off the slot at one of its ends (then
+  // recorded in droppedConnections, with why).
   bool leftOutBySet(const Connection& c) {
     for (const auto& [e, dir] : {std::pair{c.from, SlotDir::Output}, {c.to, SlotDir::Input}}) {
       const int p = graph_.findPass(e.pass);

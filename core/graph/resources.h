@@ -229,9 +229,9 @@ struct Resource {
   GLuint id() const { return kind == ResourceKind::Texture2D ? texture.id() : buffer.id(); }
 };
 
-// A texture's bytes: every mip level (`levels` 0: the full chain) and every sample.
 // The index of the slot `name` of direction `dir` in `slots`, -1 where there is none.
 int slotIndex(const std::vector<SlotDecl>& slots, const std::string& name, SlotDir dir);
+// A texture's bytes: every mip level (`levels` 0: the full chain) and every sample.
 size_t textureBytes(Format format, int width, int height, int levels = 1, int samples = 1);
 // Planned, not yet created (createPlanned makes the GL object; for a view, its storage's
 // object first).

@@ -50,8 +50,8 @@ void main() {
   // So on a pixel beside the sky: what its light spread over the sky (splat's sharp_spread, and
   // a sprite's reach past its pixel) leaves of its weight is the sky's, where renormalized it
   // would shine whole (a cube's edge on the pixel grid at CoC 0.9 px in builtin:rows: 1.065
-  // where the lens gives 0.947).
-  // Where the splats behind or the in-focus layer cover the pixel, the sky has no share of it.
+  // where the lens gives 0.947). Where the splats behind or the in-focus layer cover the
+  // pixel, the sky has no share of it.
   if (u_skyFill && c.a < 1.0 && focus.a < 1.0 && nearSky(p)) {
     color = (c.rgb + u_background * max(1.0 - c.a, 0.0)) / max(c.a, 1.0);
     c.a = max(c.a, 1.0);
