@@ -19,6 +19,24 @@
 namespace dof {
 namespace {
 
+// edge_supersample: the fine tiles a tile's edge pixels are drawn again in, up to 8 × 8 of
+// them (at most a quarter of a tile's side or of the multisampled target's a side); a count of
+// their edge pixels and the box of those each (forward/edge_mask.comp).
+constexpr int kEdgeTilePx = 64;
+constexpr int kEdgeTilesAcross = 8;
+struct EdgeTiles {
+  uint32_t counts[kEdgeTilesAcross * kEdgeTilesAcross];
+  glm::ivec4 boxes[kEdgeTilesAcross * kEdgeTilesAcross];  // least x, y, greatest x, y
+};
+
+// The edge pixels drawn again finer, for ForwardPass::resolveParts: their samples' supersample,
+// and whether their parts are resolved too (or their colour alone).
+struct FineResolve {
+  int supersample = 0;  // 0: not the edge pixels, every pixel of the box
+  bool parts = true;
+  glm::ivec2 edgesLo{0, 0};  // the pixel the tile's edge mask starts at
+};
+
 class ForwardPass : public Pass {
  public:
   explicit ForwardPass(const ParamValues& params)
@@ -28,7 +46,24 @@ class ForwardPass : public Pass {
         aaCocPx_(static_cast<float>(params.getFloat("aa_coc_px"))),
         msCocPx_(static_cast<float>(params.getFloat("ms_coc_px"))),
         tilePx_(params.getInt("tile_px")),
-        outsideAaDrawn_(params.getString("outside_aa") == "one_sample") {}
+        outsideAaDrawn_(params.getString("outside_aa") == "one_sample"),
+        edgeSupersample_(params.getInt("edge_supersample")),
+        edgeContrast_(float(params.getFloat("edge_contrast"))),
+        edgeCocPx_(float(params.getFloat("edge_coc_px"))) {
+    // Without multisamples there is no multisampled box to find edge pixels in: nothing is
+    // drawn again (the pinhole graph at one sample a pixel, or supersampled alone).
+    if (edgeSupersample_ <= 1 || samples_ == 1) {
+      edgeSupersample_ = 1;
+      return;
+    }
+    const int ratio = edgeSupersample_ / supersample_;
+    if (supersample_ != 2 || ratio * supersample_ != edgeSupersample_ || ratio < 2 || ratio > 4)
+      throw InputError("field 'edge_supersample': " + std::to_string(edgeSupersample_) +
+                       " must be 4, 6 or 8, with supersample 2 (the edge pixels are found in "
+                       "both renders and drawn again into the multisampled targets), or 1; "
+                       "supersample is " +
+                       std::to_string(supersample_));
+  }
 
   std::vector<SlotDecl> slots() const override {
     std::vector<SlotDecl> slots = {
@@ -42,7 +77,7 @@ class ForwardPass : public Pass {
       slots.push_back(SlotDecl::textureOut(
           "part_index", Format::R32UI,
           "where a pixel's samples' CoCs span part_coc_px or more: one more than its record in "
-          "`parts` (zero elsewhere)"));
+          "`parts`; kSampledWhole (2^31) where sampled and not parted, zero where not sampled"));
       slots.push_back(SlotDecl::bufferOut(
           "parts", BufferSize::dynamic(kPixelPartsEstimatePerPixel),
           "a record a parted pixel (a count, then 32 B each): the samples nearer than the span's "
@@ -64,6 +99,16 @@ class ForwardPass : public Pass {
           SlotDecl::textureInternal("ss_color", Format::RGBA16F,
                                     "the supersampled render's colour (one sample a texel)", big));
       slots.push_back(SlotDecl::textureInternal("ss_depth", Format::Depth32F, "its depth", big));
+    }
+    if (edgeSupersample_ > 1) {
+      slots.push_back(SlotDecl::textureInternal(
+          "edges", Format::R32UI,
+          "1 where a pixel of a tile's multisampled box shows an edge among its samples "
+          "(edge_mask.comp), drawn again at edge_supersample",
+          TextureSize::ofOutput(1).atMost(tilePx_)));
+      slots.push_back(SlotDecl::bufferInternal(
+          "edge_tiles", BufferSize::fixed(sizeof(EdgeTiles)),
+          "the count and the box of the edge pixels of each fine tile of a tile, read back"));
     }
     if (aaCocPx_ > 0)
       slots.push_back(SlotDecl::bufferInternal(
@@ -128,11 +173,13 @@ class ForwardPass : public Pass {
         splits && partial && boxes.ms.area() <= 0.5 * region.area() ? boxes.ms : region;
     if (splits) ctx.report("ms_pixels", msRegion.area());
     int tiles = 0;
+    edgePixels_ = 0;
     for (const PixelBox& tile : region.tiles(tilePx_)) {
       renderTile(ctx, tile, region.intersect(tile), msRegion.intersect(tile), big, partsResolved);
       ++tiles;
     }
     ctx.report("aa_tiles", tiles);
+    if (edgeSupersample_ > 1) ctx.report("edge_pixels", double(edgePixels_));
   }
 
   // The anti-aliased render of `region` and the multisampled one of `msRegion` within `tile`
@@ -156,6 +203,88 @@ class ForwardPass : public Pass {
     if (parts && ms && msRegion.area() > 0)
       resolveParts(ctx, msRegion, origin, ctx.resource("ms_color").id(),
                    ctx.resource("ms_depth").id(), true);
+    if (edgeSupersample_ > 1 && ms && msRegion.area() > 0)
+      refineEdges(ctx, tile, region, msRegion, parts);
+  }
+
+  // The edge pixels of `msRegion` (of `tile`, drawn over `region`), whose supersamples' colours
+  // (or the neighbours' beside them) stand apart where the image is sharp (edge_mask.comp):
+  // drawn again at edge_supersample, a fine tile at a time into the multisampled targets (as
+  // many texels as the tile's at supersample, their samples read already), every other
+  // fragment discarded before it is shaded, and resolved into the colour and, where `parts`,
+  // their parts.
+  void refineEdges(PassContext& ctx, PixelBox tile, PixelBox region, PixelBox msRegion,
+                   bool parts) {
+    // Fine tiles small enough that the render's scissor, the box of their edge pixels, leaves
+    // out most of what has none (each one more draw of the scene), and each within the targets.
+    const Resource& target = ctx.resource("ms_color");
+    const glm::ivec2 texels(target.width, target.height), extent = texels / supersample_;
+    const glm::ivec2 finePx = glm::min(
+        glm::max(glm::ivec2(kEdgeTilePx), (extent + kEdgeTilesAcross - 1) / kEdgeTilesAcross),
+        texels / edgeSupersample_);
+    const glm::ivec2 across = (extent + finePx - 1) / finePx;
+    const GLuint fineTiles = ctx.resource("edge_tiles").id();
+    EdgeTiles found{};
+    for (glm::ivec4& box : found.boxes) box = {1 << 30, 1 << 30, -1, -1};
+    glNamedBufferSubData(fineTiles, 0, sizeof(found), &found);
+    const GLuint mask = ctx.program({"forward/edge_mask.comp"});
+    glProgramUniform4i(mask, uniformLocation(mask, "u_box"), msRegion.lo.x, msRegion.lo.y,
+                       msRegion.hi.x, msRegion.hi.y);
+    glProgramUniform4i(mask, uniformLocation(mask, "u_drawn"), region.lo.x, region.lo.y,
+                       region.hi.x, region.hi.y);
+    glProgramUniform1i(mask, uniformLocation(mask, "u_supersample"), supersample_);
+    const glm::ivec2 origin = tile.lo * supersample_;
+    glProgramUniform2i(mask, uniformLocation(mask, "u_sampleOrigin"), origin.x, origin.y);
+    glProgramUniform2i(mask, uniformLocation(mask, "u_tileLo"), tile.lo.x, tile.lo.y);
+    glProgramUniform2i(mask, uniformLocation(mask, "u_fineTilePx"), finePx.x, finePx.y);
+    glProgramUniform2i(mask, uniformLocation(mask, "u_fineTiles"), across.x, across.y);
+    glProgramUniform1f(mask, uniformLocation(mask, "u_contrast"), edgeContrast_);
+    // Without a depth (no aa_coc_px), every edge is sharp.
+    const bool limited = aaCocPx_ > 0;
+    glProgramUniform1i(mask, uniformLocation(mask, "u_limitToSharp"), limited);
+    glProgramUniform1f(mask, uniformLocation(mask, "u_sharpCocPx"), edgeCocPx_);
+    setLensUniforms(mask, ctx.lens(), 1e30);
+    glBindTextureUnit(1, limited ? ctx.resource("linear_depth").id() : 0);
+    glBindTextureUnit(0, ctx.resource("ss_color").id());
+    glBindImageTexture(0, ctx.resource("edges").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, fineTiles);
+    glUseProgram(mask);
+    glDispatchCompute((msRegion.size().x + 7) / 8, (msRegion.size().y + 7) / 8, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    glGetNamedBufferSubData(fineTiles, 0, sizeof(found), &found);
+    const glm::ivec2 fineImage = ctx.outputSize() * edgeSupersample_;
+    for (int i = 0; i < across.x * across.y; ++i) {
+      if (found.counts[i] == 0) continue;
+      edgePixels_ += found.counts[i];
+      const glm::ivec4 b = found.boxes[i];
+      const PixelBox box{{b.x, b.y}, glm::ivec2(b.z, b.w) + 1};
+      const glm::ivec2 fineOrigin = box.lo * edgeSupersample_;
+      drawEdgePixels(ctx, box, tile.lo, fineOrigin, fineImage);
+      // llvmpipe (Mesa 22.3) lets the compute pass below sample the multisampled target before
+      // the draw into it is done: two frames alike differed by 0.004 where the wait is not.
+      glFinish();
+      resolveParts(ctx, box, fineOrigin, ctx.resource("ms_color").id(),
+                   ctx.resource("ms_depth").id(), true, {edgeSupersample_, parts, tile.lo});
+    }
+  }
+
+  // The render of the edge pixels of `box` at edge_supersample into the multisampled targets,
+  // which start at fine texel `origin` of the fine image `fineImage` (nothing else shaded; the
+  // tile's edge mask from pixel `tileLo`).
+  void drawEdgePixels(PassContext& ctx, PixelBox box, glm::ivec2 tileLo, glm::ivec2 origin,
+                      glm::ivec2 fineImage) {
+    const Resource& color = ctx.resource("ms_color");
+    const PixelBox local = box.scaled(edgeSupersample_).shifted(-origin);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(local.lo.x, local.lo.y, local.size().x, local.size().y);
+    renderPinhole(ctx, viewUniformsFor(ctx.camera(), fineImage), color.id(),
+                  ctx.resource("ms_depth").id(), fineImage,
+                  {origin,
+                   {color.width, color.height},
+                   ctx.resource("edges").id(),
+                   edgeSupersample_,
+                   tileLo});
+    glDisable(GL_SCISSOR_TEST);
   }
 
   // outside_aa "none": what the box leaves is not drawn, colour, alpha and depth zero (the far
@@ -167,9 +296,9 @@ class ForwardPass : public Pass {
   }
 
   // An empty list, and where this frame parts pixels (`resolving`) the index zero: no pixel
-  // parted until resolveParts says otherwise. A frame that parts none leaves the index as it
-  // was: its readers see the empty list and take no index past its count
-  // (include/pixel_parts.glsl's pixelPartsAt).
+  // sampled until resolveParts marks it, whole or parted. A frame that parts none leaves the
+  // index as it was: its readers see the empty list, unmarked, and take no index past its
+  // count (include/pixel_parts.glsl's pixelPartsAt, sampledWhole).
   void clearParts(PassContext& ctx, bool resolving) {
     const uint32_t zero[4] = {0, 0, 0, 0};
     if (resolving)
@@ -177,7 +306,8 @@ class ForwardPass : public Pass {
     partsListed_ = 0;
     if (ctx.resource("parts").bytes < kPixelPartsHeaderBytes)
       ctx.resizeBuffer("parts", kPixelPartsHeaderBytes);
-    glNamedBufferSubData(ctx.resource("parts").buffer.id(), 0, sizeof(zero), zero);
+    const uint32_t header[4] = {0, resolving ? 1u : 0u, 0, 0};
+    glNamedBufferSubData(ctx.resource("parts").buffer.id(), 0, sizeof(header), header);
   }
 
   // The parts list resized to `records` records, keeping the first partsListed_ (a GL buffer
@@ -195,20 +325,33 @@ class ForwardPass : public Pass {
   // The parts of the pixels of `box` (records and their index), from the samples of the render
   // before its resolve: `color` and `depth` a tile of the supersampled image from `origin`,
   // multisampled where `multisampled`. The list first grows to hold every pixel of the box.
+  // With `fine`, the edge pixels' alone, from their finer samples, and their colour as well.
   void resolveParts(PassContext& ctx, PixelBox box, glm::ivec2 origin, GLuint color, GLuint depth,
-                    bool multisampled) {
-    const size_t room =
-        (ctx.resource("parts").bytes - kPixelPartsHeaderBytes) / kPixelPartsRecordBytes;
-    const size_t wanted = partsListed_ + size_t(box.area());
-    if (wanted > room) fitPartsList(ctx, std::max(wanted, 2 * room));
-    const GLuint program =
-        ctx.program({"forward/resolve_parts.comp"}, multisampled ? "#define MULTISAMPLED" : "");
+                    bool multisampled, FineResolve fine = {}) {
+    if (fine.parts) {
+      const size_t room =
+          (ctx.resource("parts").bytes - kPixelPartsHeaderBytes) / kPixelPartsRecordBytes;
+      const size_t wanted = partsListed_ + size_t(box.area());
+      if (wanted > room) fitPartsList(ctx, std::max(wanted, 2 * room));
+    }
+    const bool refined = fine.supersample > 0;
+    const GLuint program = ctx.program({"forward/resolve_parts.comp"},
+                                       std::string(multisampled ? "#define MULTISAMPLED\n" : "") +
+                                           (refined ? "#define FINE\n" : "") +
+                                           (fine.parts ? "" : "#define NO_PARTS\n"));
     setLensUniforms(program, ctx.lens(), 1e30);
     glProgramUniform4i(program, uniformLocation(program, "u_box"), box.lo.x, box.lo.y, box.hi.x,
                        box.hi.y);
     glProgramUniform1i(program, uniformLocation(program, "u_samples"), multisampled ? samples_ : 1);
-    glProgramUniform1i(program, uniformLocation(program, "u_supersample"), supersample_);
+    glProgramUniform1i(program, uniformLocation(program, "u_supersample"),
+                       refined ? fine.supersample : supersample_);
     glProgramUniform2i(program, uniformLocation(program, "u_sampleOrigin"), origin.x, origin.y);
+    if (refined) {
+      glBindImageTexture(1, ctx.resource("color").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+      glBindTextureUnit(2, ctx.resource("edges").id());
+      glProgramUniform2i(program, uniformLocation(program, "u_edgesLo"), fine.edgesLo.x,
+                         fine.edgesLo.y);
+    }
     const glm::vec2 windowToDepth(windowDepthTerms(ctx.camera()));
     glProgramUniform2f(program, uniformLocation(program, "u_windowToDepth"), windowToDepth.x,
                        windowToDepth.y);
@@ -219,13 +362,17 @@ class ForwardPass : public Pass {
                         multisampled ? samplePositions_.data() : centre);
     glBindTextureUnit(0, color);
     glBindTextureUnit(1, depth);
-    glBindImageTexture(0, ctx.resource("part_index").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
-    const GLuint list = ctx.resource("parts").buffer.id();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list);
+    const GLuint list = fine.parts ? ctx.resource("parts").buffer.id() : 0;
+    if (fine.parts) {
+      glBindImageTexture(0, ctx.resource("part_index").id(), 0, GL_FALSE, 0,
+                         refined ? GL_READ_WRITE : GL_WRITE_ONLY, GL_R32UI);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list);
+    }
     glUseProgram(program);
     glDispatchCompute((box.size().x + 7) / 8, (box.size().y + 7) / 8, 1);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    if (!fine.parts) return;
     uint32_t listed = 0;
     glGetNamedBufferSubData(list, 0, 4, &listed);
     partsListed_ = listed;
@@ -296,7 +443,11 @@ class ForwardPass : public Pass {
   float aaCocPx_;
   float msCocPx_;
   int tilePx_;
-  bool outsideAaDrawn_;  // outside_aa "one_sample"
+  bool outsideAaDrawn_;
+  int edgeSupersample_;  // 1: no edge pixel drawn again
+  float edgeContrast_;
+  float edgeCocPx_;
+  double edgePixels_ = 0;  // drawn again this frame  // outside_aa "one_sample"
   bool samplesPlaced_ = false;
   std::array<GLfloat, 32> samplePositions_{};  // the multisamples' in a texel, x and y each
 };
@@ -362,6 +513,34 @@ PassType makeForwardPassType() {
                              "pixels square at a time (pinhole.aa_tiles): its multisampled and "
                              "supersampled targets are a tile, not the frame, at a scene draw a "
                              "tile"},
+                     {.name = "edge_supersample",
+                      .type = ParamType::Int,
+                      .defaultValue = 1,
+                      .min = 1.0,
+                      .max = 8.0,
+                      .doc = "4, 6 or 8 (with supersample 2; nothing without samples): the "
+                             "pixels of the "
+                             "multisampled box on or beside a surface under edge_coc_px (with "
+                             "aa_coc_px; any without) whose samples' colours (or the "
+                             "neighbours' beside them) stand edge_contrast apart are drawn again "
+                             "at this supersample × samples (64 a pixel at 4 × "
+                             "4), depth-masked so that no other pixel is shaded, their colour and "
+                             "parts resolved from those (pinhole.edge_pixels): the edges where "
+                             "the image is sharp, anti-aliased finely where they need it"},
+                     {.name = "edge_contrast",
+                      .type = ParamType::Float,
+                      .defaultValue = 0.02,
+                      .min = 0.0,
+                      .max = 1.0,
+                      .doc = "with edge_supersample: how far apart (square-root encoded, 0 to 1 "
+                             "a channel) a pixel's samples' colours stand to be drawn again"},
+                     {.name = "edge_coc_px",
+                      .type = ParamType::Float,
+                      .defaultValue = 1.0,
+                      .min = 0.0,
+                      .max = 1024.0,
+                      .doc = "with edge_supersample and aa_coc_px: an edge pixel is drawn again "
+                             "where it or a neighbour is a surface of a CoC under this"},
                      {.name = "outside_aa",
                       .type = ParamType::Enum,
                       .defaultValue = "one_sample",

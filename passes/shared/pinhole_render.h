@@ -14,9 +14,14 @@ namespace dof {
 struct PinholeTile {
   glm::ivec2 origin{0, 0};
   glm::ivec2 extent{0, 0};
+  // Where not 0, an r32ui texture of the image's pixels from `edgesLo`, one where one is drawn
+  // and zero where it is not (forward's edge pixels, drawn again `edgeFactor` times finer).
+  GLuint edges = 0;
+  int edgeFactor = 1;
+  glm::ivec2 edgesLo{0, 0};
 };
 
-// Clears `color` to the background (and `depth` to the far plane), draws the environment at
+// Clears `color` to the background and `depth` to the far plane, draws the environment at
 // infinity and then the scene with shaders/forward/shade.frag: the opaque surfaces, then the
 // translucent ones far to near, each letting its transmittance of what is behind through. `color`
 // and `depth` are GL textures holding `tile` of an image of `size` (the pass' output size
@@ -34,12 +39,25 @@ inline void renderPinhole(PassContext& ctx, const ViewUniforms& view, GLuint col
   const float clearDepth = 0.0f;  // reversed Z: 0 is the far plane
   glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clearColor);
   glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &clearDepth);
-  if (scene.hasEnvironment())
-    scene.drawEnvironment(ctx.program({"include/fullscreen.vert", "include/environment.frag"}),
-                          view);
+  const std::string only = tile.edges ? "#define EDGES_ONLY\n" : "";
+  auto limitToEdges = [&](GLuint program) {
+    if (!tile.edges) return;
+    glProgramUniform2i(program, glGetUniformLocation(program, "u_edgeOrigin"), tile.origin.x,
+                       tile.origin.y);
+    glProgramUniform1i(program, glGetUniformLocation(program, "u_edgeFactor"), tile.edgeFactor);
+    glProgramUniform2i(program, glGetUniformLocation(program, "u_edgesLo"), tile.edgesLo.x,
+                       tile.edgesLo.y);
+    glBindTextureUnit(15, tile.edges);
+  };
+  if (scene.hasEnvironment()) {
+    const GLuint sky = ctx.program({"include/fullscreen.vert", "include/environment.frag"}, only);
+    limitToEdges(sky);
+    scene.drawEnvironment(sky, view);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
-  const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"});
+  const GLuint program = ctx.program({"include/scene.vert", "forward/shade.frag"}, only);
+  limitToEdges(program);
   scene.setViewUniforms(program, view);
   glProgramUniform1f(program, glGetUniformLocation(program, "u_ambient"),
                      scene.background().ambient);

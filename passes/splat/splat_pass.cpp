@@ -161,21 +161,28 @@ class SplatPass : public Pass {
                   const std::string& layer) const {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
-    const GLuint program =
-        ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define());
-    pyramid_.setLayout(program);
-    flat_.bind(program);
-    bindReceivers(ctx, program, 0);
-    glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
-    glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
-                       float(size.y));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-    glBindTextureUnit(0, ctx.resource("psf_sat").id());
-    glProgramUniform1i(program, uniformLocation(program, "u_partShapes"), partShapes_);
-    bindParts(ctx);
     enableAdditiveBlending();
-    glUseProgram(program);
-    draw.draw(GLsizei(count));
+    // With sharp_spread, a second draw adds what whole pixels' light crossing the ends of their
+    // surfaces from their boxes changes (sprite.frag's ENDS_ONLY): few sprites have any.
+    for (const char* ends : {"", "#define ENDS_ONLY\n"}) {
+      if (*ends && !sharpSpread_) break;
+      const GLuint program =
+          ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define() + ends);
+      pyramid_.setLayout(program);
+      flat_.bind(program);
+      bindReceivers(ctx, program, 0);
+      glProgramUniform2f(program, glGetUniformLocation(program, "u_regionOrigin"), 0.0f, 0.0f);
+      glProgramUniform2f(program, glGetUniformLocation(program, "u_viewport"), float(size.x),
+                         float(size.y));
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
+      glBindTextureUnit(0, ctx.resource("psf_sat").id());
+      glProgramUniform1i(program, uniformLocation(program, "u_partShapes"), partShapes_);
+      glProgramUniform1i(program, uniformLocation(program, "u_surfaceEnds"), sharpSpread_);
+      if (sharpSpread_) glBindTextureUnit(7, ctx.resource("coc").id());
+      bindParts(ctx);
+      glUseProgram(program);
+      draw.draw(GLsizei(count));
+    }
     glDisable(GL_BLEND);
   }
 

@@ -7,9 +7,10 @@
 // that is the CoC of the part's mean inverse depth), and where in the pixel each part lies: the
 // mean of its samples' positions (pixels from the pixel's centre) and the sides of the box of
 // the same variance (a part of n of the N samples, each standing for 1/N of the pixel:
-// 12·variance + 1/N per axis; a whole pixel's is one). A pixel not parted keeps index zero (the
-// pass clears it). A pixel's samples are its supersample block's (u_supersample² texels of the
-// supersampled render) × u_samples multisamples each.
+// 12·variance + 1/N per axis; a whole pixel's is one). A pixel not parted gets kSampledWhole:
+// its samples are one surface (the pass clears the index to zero, no sample, first). A pixel's
+// samples are its supersample block's (u_supersample² texels of the supersampled render) ×
+// u_samples multisamples each. With FINE, the edge pixels again from their finer samples.
 #include "include/lens.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -23,7 +24,16 @@ layout(binding = 1) uniform sampler2D u_depth;
 #define PIXEL_PARTS_BINDING 0
 #include "include/pixel_parts.glsl"
 
+#ifdef FINE
+// The edge pixels drawn again finer (edge_mask.comp): their colour as well, and a record in
+// place of the one their coarser samples gave them.
+layout(binding = 0, r32ui) uniform uimage2D u_partIndex;
+layout(binding = 1, rgba16f) uniform writeonly image2D u_colorOut;
+layout(binding = 2) uniform usampler2D u_edges;
+uniform ivec2 u_edgesLo;  // the pixel u_edges starts at (the tile's)
+#else
 layout(binding = 0, r32ui) uniform writeonly uimage2D u_partIndex;
+#endif
 uniform ivec4 u_box;  // output pixels: lo x, y, hi x, y (hi excluded)
 uniform int u_samples;
 uniform int u_supersample;
@@ -69,27 +79,52 @@ float cocAt(ivec2 texel, int s) {
   return signedCoc(window > 0.0 ? u_windowToDepth.y / (window + u_windowToDepth.x) : kSkyDepth);
 }
 
-bool resolve(ivec2 p, out PixelParts q);
+bool resolve(ivec2 p, out PixelParts q, out uint whole);
+
+// The mean of pixel p's samples.
+vec4 meanColor(ivec2 p) {
+  vec4 sum = vec4(0.0);
+  for (int y = 0; y < u_supersample; ++y)
+    for (int x = 0; x < u_supersample; ++x)
+      for (int s = 0; s < u_samples; ++s) sum += colorAt(p * u_supersample + ivec2(x, y), s);
+  return sum / float(u_supersample * u_supersample * u_samples);
+}
 
 void main() {
   if (gl_LocalInvocationIndex == 0u) groupParted = 0u;
   barrier();
   ivec2 p = u_box.xy + ivec2(gl_GlobalInvocationID.xy);
+  bool inside = all(lessThan(p, u_box.zw));
+  uint had = 0u;  // the pixel's record so far, one more than its number (FINE)
+#ifdef FINE
+  inside = inside && texelFetch(u_edges, p - u_edgesLo, 0).r != 0u;
+  if (inside) imageStore(u_colorOut, p, meanColor(p));
+#ifdef NO_PARTS
+  return;
+#endif
+  if (inside) had = imageLoad(u_partIndex, p).r;
+#endif
+  bool reused = namesParts(had);
   PixelParts q;
-  bool parted = all(lessThan(p, u_box.zw)) && resolve(p, q);
-  uint within = parted ? atomicAdd(groupParted, 1u) : 0u;
+  uint whole = kSampledWhole;
+  bool parted = inside && resolve(p, q, whole);
+  uint within = parted && !reused ? atomicAdd(groupParted, 1u) : 0u;
   barrier();
   if (gl_LocalInvocationIndex == 0u && groupParted > 0u)
     groupFirst = atomicAdd(pixelPartsCount, groupParted);  // room made by the pass
   barrier();
-  if (!parted) return;
-  uint record = groupFirst + within;
+  if (!inside) return;
+  if (!parted) {
+    imageStore(u_partIndex, p, uvec4(whole));
+    return;
+  }
+  uint record = reused ? had - 1u : groupFirst + within;
   storePixelParts(record, q);
   imageStore(u_partIndex, p, uvec4(record + 1u));
 }
 
-// Parts pixel p's samples into q; false where they are not parted.
-bool resolve(ivec2 p, out PixelParts q) {
+// Parts pixel p's samples into q; false where they are not parted, `whole` its index then.
+bool resolve(ivec2 p, out PixelParts q, out uint whole) {
   // Most pixels are not parted: their depths are read once, the parted pixels' twice (an
   // array of the samples' CoCs instead measured slower on llvmpipe).
   float least = 1e30, largest = -1e30;
@@ -100,7 +135,20 @@ bool resolve(ivec2 p, out PixelParts q) {
         least = min(least, coc);
         largest = max(largest, coc);
       }
-  if (largest - least < u_partCocPx) return false;
+  whole = kSampledWhole;
+  if (largest - least < u_partCocPx) {
+    // Splatted (a CoC of a pixel or more), a whole pixel's sprite starts where its light is.
+    if (min(abs(least), abs(largest)) < 1.0) return false;
+    vec3 sum = vec3(0.0);
+    for (int y = 0; y < u_supersample; ++y)
+      for (int x = 0; x < u_supersample; ++x)
+        for (int s = 0; s < u_samples; ++s) {
+          float w = dot(colorAt(p * u_supersample + ivec2(x, y), s).rgb, vec3(0.2126, 0.7152, 0.0722));
+          sum += vec3(positionOf(x, y, s) * w, w);
+        }
+    if (sum.z > 1e-6) whole = sampledWholeIndex(sum.xy / sum.z);
+    return false;
+  }
   float middle = 0.5 * (least + largest);
   vec3 nearColor = vec3(0.0);
   vec2 cocSum = vec2(0.0);

@@ -1,6 +1,7 @@
 #version 450 core
 // forward: the pinhole render, shaded (opaque surfaces, then translucent ones far to near).
 #include "include/scene.glsl"
+#include "include/edges_only.glsl"
 
 in vec3 v_worldPosition;
 in vec3 v_normal;
@@ -15,6 +16,9 @@ layout(location = 0, index = 0) out vec4 o_color;
 layout(location = 0, index = 1) out vec4 o_transmittance;
 
 void main() {
+#ifdef EDGES_ONLY
+  if (outsideEdges()) discard;
+#endif
   vec4 base = baseColorAt(v_uv);
   if (!alphaKeeps(base.a)) discard;
   vec3 n = shadingNormal(v_normal, v_tangent, v_uv, gl_FrontFacing);

@@ -11,6 +11,7 @@ flat in float v_coc;
 flat in float v_mirror;
 flat in int v_fold;
 flat in vec2 v_footprint;
+flat in vec4 v_ends;
 
 layout(binding = 0) uniform sampler2D u_psfSat;  // (n+1)², texel i holds ∫ over [0, i/n]
 uniform vec2 u_viewport;      // the image, or the pyramid level drawn, in its texels
@@ -40,6 +41,53 @@ vec4 integral(vec2 lo, vec2 hi) {
   // at the same corners, so one formula serves both.
   return (sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a)) /
          (v_footprint.x * v_footprint.y);
+}
+
+// The PSF integrated over the square [lo, hi] (pixels).
+vec4 rect(vec2 lo, vec2 hi) {
+  vec2 a = (lo - v_origin) / v_size, b = (hi - v_origin) / v_size;
+  return sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a);
+}
+
+// What a whole pixel's light crossing an edge of it from its box (v_ends) changes in the
+// weight of the pixel [lo, lo + 1]. Along an axis whose side is an edge, a pixel past it takes
+// the PSF's mean over the source's box (3-point Gauss-Legendre over the shift), less the
+// centre's; the source's own column or row gives up what the pixels past the edge gain in
+// that row or column. Where the surface goes on, light crosses as from the centre, as the
+// neighbour's comes back. The two axes add.
+const float kGaussShift = 0.3872983;  // √(3/5) / 2: the nodes 0, ±this over [−1/2, 1/2]
+const float kGaussSide = 5.0 / 18.0;  // the side nodes' weight (the centre's 4/9)
+
+vec4 edgeChange(vec2 lo) {
+  vec2 centre = floor(v_origin + 0.5 * v_size) + 0.5;  // the source pixel's, its light within
+  vec2 offset = lo + 0.5 - centre;                     // whole pixels from it
+  vec4 change = vec4(0.0);
+  for (int axis = 0; axis < 2; ++axis) {
+    vec2 sides = axis == 0 ? v_ends.xy : v_ends.zw;  // the lower side's, the upper's
+    if (sides == vec2(0.0)) continue;
+    vec2 along = axis == 0 ? vec2(1.0, 0.0) : vec2(0.0, 1.0);
+    vec2 shift = kGaussShift * along;
+    float d = axis == 0 ? offset.x : offset.y;
+    if (abs(d) > 0.5) {
+      change += (d > 0.0 ? sides.y : sides.x) * kGaussSide *
+                (rect(lo - shift, lo + 1.0 - shift) + rect(lo + shift, lo + 1.0 + shift) -
+                 2.0 * rect(lo, lo + 1.0));
+    } else if (abs(d) < 0.5) {
+      // What the row (or column) past each ending side holds, as the box and as the centre.
+      vec2 across = vec2(1.0) - along;  // the band this pixel spans along the other axis
+      vec2 bandLo = lo * across - 1e4 * along, bandHi = (lo + 1.0) * across + 1e4 * along;
+      for (int side = 0; side < 2; ++side) {
+        if (sides[side] == 0.0) continue;
+        float edge = dot(centre, along) + (side == 1 ? 0.5 : -0.5);
+        vec2 pastLo = side == 1 ? bandLo * across + edge * along : bandLo;
+        vec2 pastHi = side == 1 ? bandHi : bandHi * across + edge * along;
+        change -= sides[side] * kGaussSide *
+                  (rect(pastLo - shift, pastHi - shift) + rect(pastLo + shift, pastHi + shift) -
+                   2.0 * rect(pastLo, pastHi));
+      }
+    }
+  }
+  return change;
 }
 
 // The near field's coverage must reach one over a foreground that runs past the image's edge,
@@ -91,6 +139,12 @@ float passedByReceiver(vec2 pixel) {
 
 void main() {
   vec2 pixel = floor(gl_FragCoord.xy) - u_regionOrigin;
+#if defined(ENDS_ONLY)
+  // What a whole pixel's light crossing the ends of its surface from its box adds (in its own
+  // column, takes away), in a draw of its own over the sprites that have any: in the one shader,
+  // behind a test of v_ends, it made llvmpipe's every sprite 3 times slower (cubes f/1).
+  vec4 w = edgeChange(pixel) * v_colorWeight.a;
+#else
 #ifdef LAYER_NEAR
   vec4 w = foldedIntegral(pixel);
 #else
@@ -98,6 +152,7 @@ void main() {
 #endif
   // Where the PSF is zero the four corners cancel to ±1 ulp: never let that be a negative weight.
   w = max(w, vec4(0.0)) * v_colorWeight.a;
+#endif
   if (u_limitReach && v_mirror < 0.5) w *= passedByReceiver(pixel);
   o_accum = vec4(v_colorWeight.rgb * w.rgb, w.a);
 }

@@ -10,6 +10,8 @@ flat out float v_coc;     // the splat's CoC there, which says its depth (a merg
 flat out float v_mirror;  // 1 in front of the focus plane: the bokeh is point-reflected
 flat out int v_fold;      // the level's edges the sprite crosses: 1 left, 2 right, 4 bottom, 8 top
 flat out vec2 v_footprint;  // the sides of the box its sources fill, texels (one source: 1)
+flat out vec4 v_ends;  // how far a whole pixel's surface ends at each side, 0 to 1 (sprite.vert):
+                       // left, right, bottom, top; its light crosses them so far from its box
 
 #ifdef SPRITE_POINTS
 const int kSpriteVertices = 1;
@@ -20,16 +22,19 @@ const int kSpriteVertices = 6;
 // Which sprite this vertex is of.
 int spriteIndex() { return gl_VertexID / kSpriteVertices; }
 
-// Sets v_origin, v_size, v_coc, v_fold, v_footprint and gl_Position (and gl_PointSize) for the
-// square of side `size` at `center` on a target `extent` texels large, its sources filling a box
-// `footprint` texels wide along each axis about its centre (the square reaches half of that
-// further).
-void emitSprite(vec2 center, float size, vec2 extent, vec2 footprint) {
+// Sets v_origin, v_size, v_coc, v_fold, v_footprint, v_ends and gl_Position (and
+// gl_PointSize) for the square of side `size` at `center` on a target `extent` texels large, its
+// sources filling a box `footprint` texels wide along each axis about its centre (the square
+// reaches half of that further), the light of a whole pixel crossing its sides from its box as
+// far as `ends` says (half a texel further there).
+void emitSprite(vec2 center, float size, vec2 extent, vec2 footprint, vec4 ends) {
   v_origin = center - 0.5 * size;
   v_size = size;
   v_coc = size;
   v_footprint = footprint;
-  vec2 past = 0.5 * (footprint - 1.0);
+  v_ends = ends;
+  vec2 past = 0.5 * (footprint - 1.0) + 0.5 * vec2(max(ends.x, ends.y) > 0.0 ? 1.0 : 0.0,
+                                                   max(ends.z, ends.w) > 0.0 ? 1.0 : 0.0);
   vec2 lo = floor(v_origin - past), hi = ceil(v_origin + size + past);  // the texels it touches
 #ifdef SPRITE_POINTS
   // A point's square about the box's centre, as wide as its wider side: it covers the box's
@@ -53,6 +58,10 @@ void emitSprite(vec2 center, float size, vec2 extent, vec2 footprint) {
 #endif
   v_fold = (lo.x < 0.0 ? 1 : 0) | (hi.x > extent.x ? 2 : 0) | (lo.y < 0.0 ? 4 : 0) |
            (hi.y > extent.y ? 8 : 0);
+}
+
+void emitSprite(vec2 center, float size, vec2 extent, vec2 footprint) {
+  emitSprite(center, size, extent, footprint, vec4(0.0));
 }
 
 void emitSprite(vec2 center, float size, vec2 extent) { emitSprite(center, size, extent, vec2(1.0)); }

@@ -81,12 +81,16 @@ float shareOnAxis(float x0, float x1, float w, float p) {
   return s / ((x1 - x0) * w);
 }
 
-// The share of source q's spreading light that the pixel `offset` from it receives.
+// The share of source q's spreading light that the pixel `offset` from it receives. Where the
+// box does not reach the pixel the ramps cancel to ±1e-6, not zero: a pixel with no light in
+// focus took that for a layer of its own in normalize, and a dot 1.5 % darker came and went as
+// the focus moved by a micron (builtin:cubes). Under 1e-5 a share is none.
 float shareAt(SharpSource q, ivec2 offset) {
   if (q.width < 1e-3) return all(equal(offset, ivec2(0))) ? 1.0 : 0.0;
   vec2 from = vec2(offset) - 0.5;
-  return shareOnAxis(q.box.x, q.box.z, q.width, from.x) *
-         shareOnAxis(q.box.y, q.box.w, q.width, from.y);
+  float share = shareOnAxis(q.box.x, q.box.z, q.width, from.x) *
+                shareOnAxis(q.box.y, q.box.w, q.width, from.y);
+  return share > 1e-5 ? share : 0.0;
 }
 
 void main() {

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <tuple>
 
+#include "input_error.h"
 #include "pass_harness.h"
 #include "pixel_parts_io.h"
 #include "test_scenes.h"
@@ -230,6 +232,119 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
     EXPECT_EQ(boxed.at(x, 16)[3], 1.0f) << x;
     for (int c = 0; c < 4; ++c) EXPECT_EQ(undrawn.at(x, 16)[c], 0.0f) << x;
   }
+}
+
+TEST(ForwardPass, APixelItSampledAndDidNotPartIsMarkedWholeAndOneItDidNotSampleIsNot) {
+  // The two quads above, parting at 1 px (the sharp quad's edges before the sky at 2.2 px):
+  // inside the sharp quad its samples are one surface, kSampledWhole; column 22 is parted;
+  // the blurred quad at column 28 lies outside the anti-aliased box (7 to 24), where no sample
+  // says what the pixel holds: zero. The list's header says this frame marked its pixels; at
+  // f/16 none can be parted, the index is left as it was, and the header says so.
+  const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, {1, 1, 1}},
+                                 {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
+  PassHarness depth("depth", nlohmann::json::object(), {32, 32}, scene);
+  PassHarness forward("forward",
+                      {{"samples", 4},
+                       {"supersample", 2},
+                       {"aa_coc_px", 1},
+                       {"part_coc_px", 1},
+                       {"outside_aa", "none"}},
+                      {32, 32}, scene, Background{.color = {0, 0, 0}});
+  forward.share("linear_depth", depth.resource("linear_depth"));
+  auto run = [&](double fNumber) {
+    depth.camera() = forward.camera() = originCamera(50, fNumber, 2);
+    depth.run();
+    forward.run();
+    uint32_t header[2];
+    std::memcpy(header, forward.buffer("parts").data(), sizeof(header));
+    return std::pair{forward.texture("part_index"), header[1]};
+  };
+  const auto [index, marked] = run(0.5);
+  EXPECT_EQ(marked, 1u);
+  EXPECT_EQ(uint32_t(index.at(16, 16)[0]), kSampledWhole);
+  EXPECT_EQ(uint32_t(index.at(8, 16)[0]), kSampledWhole);  // the sky, inside the box
+  const uint32_t edge = uint32_t(index.at(22, 16)[0]);
+  EXPECT_GE(edge, 1u);
+  EXPECT_LT(edge, kSampledWhole);
+  EXPECT_EQ(uint32_t(index.at(28, 16)[0]), 0u);
+  EXPECT_EQ(run(16).second, 0u);
+}
+
+TEST(ForwardPass, AWholePixelThatIsBlurredSaysWhereItsLightLies) {
+  // Two quads side by side at 2 m, white left of x = 0.0225 m (half a pixel: column 16's middle)
+  // and black right of it, focused at 1 m (f/0.5: CoC 2.3 px): column 16 is one surface, not
+  // parted, its left half white. Its 16 samples lie in 8 columns of it, the white ones at 1/16,
+  // 3/16, 5/16 and 7/16: its light lies a quarter pixel left of its centre, -256/1024 in the
+  // index's x bits, 0 in y. Inside the white quad it lies at the centre. In focus (at 2 m) the
+  // index says nothing of it: a pixel under a pixel of CoC is not splatted.
+  const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.0225f, 0.3f}, -2.0f, {1, 1, 1}},
+                                 {{0.0225f, -0.3f}, {0.3f, 0.3f}, -2.0f, {0, 0, 0}}});
+  auto indexAt = [&](double focusM, glm::ivec2 texel) {
+    PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}},
+                        {32, 32}, scene, Background{.color = {0, 0, 0}});
+    forward.camera() = originCamera(50, 0.5, focusM);
+    forward.run();
+    std::vector<uint32_t> index(32 * 32);
+    glGetTextureImage(forward.resource("part_index").id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                      GLsizei(index.size() * 4), index.data());
+    return index[size_t(texel.y) * 32 + size_t(texel.x)];
+  };
+  auto offset = [](uint32_t bits) {  // 10 bits, two's complement
+    return int(bits & 1023u) - int(bits & 512u) * 2;
+  };
+  const uint32_t edge = indexAt(1.0, {16, 16});
+  EXPECT_EQ(edge & kSampledWhole, kSampledWhole);
+  EXPECT_EQ(offset(edge >> 10), -256);
+  EXPECT_EQ(offset(edge), 0);
+  EXPECT_EQ(indexAt(1.0, {12, 16}), kSampledWhole);
+  EXPECT_EQ(indexAt(2.0, {16, 16}), kSampledWhole);  // in focus: resolved in its pixel
+}
+
+TEST(ForwardPass, EdgePixelsWhereTheImageIsSharpAreDrawnAgainFiner) {
+  // The two quads above: the sharp one's right edge 2/3 into column 22, the far one (CoC 1.3)
+  // 2/3 into column 26 from its right. 16 samples a pixel lie in 8 columns of it (2
+  // supersamples × the 4 multisample columns at 1/8, 3/8, 5/8, 7/8 of a texel): 5 of the 8 are
+  // left of 2/3, 0.625. Drawn again at edge_supersample 4, 64 samples in 16 columns: 11 of 16,
+  // 0.6875, and the near part's coverage the same. With ms_coc_px 1 the far quad's edge is not
+  // sharp: drawn as before (3/8), as is what is not an edge.
+  const Scene scene = quadScene({{{-0.3f, -0.3f}, {0.3f, 0.3f}, -2.0f, {1, 1, 1}},
+                                 {{1.2f, -0.5f}, {1.7f, 0.5f}, -5.0f, {1, 1, 1}}});
+  PassHarness depth("depth", nlohmann::json::object(), {32, 32}, scene);
+  depth.camera() = originCamera(50, 0.5, 2);
+  depth.run();
+  auto render = [&](int edgeSupersample) {
+    auto forward =
+        std::make_unique<PassHarness>("forward",
+                                      nlohmann::json{{"samples", 4},
+                                                     {"supersample", 2},
+                                                     {"aa_coc_px", 8},
+                                                     {"part_coc_px", 1},
+                                                     {"edge_supersample", edgeSupersample},
+                                                     {"edge_coc_px", 1}},
+                                      glm::ivec2(32, 32), scene, Background{.color = {0, 0, 0}});
+    forward->camera() = originCamera(50, 0.5, 2);
+    forward->share("linear_depth", depth.resource("linear_depth"));
+    forward->run();
+    return forward;
+  };
+  const auto sixteen = render(1), fine = render(4);
+  const ImageF coarse = sixteen->texture("color"), refined = fine->texture("color");
+  EXPECT_FLOAT_EQ(coarse.at(22, 16)[0], 0.625f);
+  EXPECT_FLOAT_EQ(refined.at(22, 16)[0], 0.6875f);
+  const PartsImages parts = readPixelParts(fine->texture("part_index"), fine->buffer("parts"));
+  EXPECT_FLOAT_EQ(parts.nearPart.at(22, 16)[3], 0.6875f);
+  EXPECT_FLOAT_EQ(coarse.at(26, 16)[0], 0.375f);
+  for (int x : {2, 16, 26, 30}) EXPECT_EQ(refined.at(x, 16)[0], coarse.at(x, 16)[0]) << x;
+  // The quad's 52 pixels partly covered, and some beside them (an edge near their side).
+  const double edges = fine->report("edge_pixels");
+  EXPECT_GE(edges, 52.0);
+  EXPECT_LE(edges, 52.0 + 4 * 16.0);
+  const std::string message = inputErrorOf([] {
+    PassHarness("forward", {{"samples", 4}, {"supersample", 1}, {"edge_supersample", 4}}, {32, 32});
+  });
+  EXPECT_NE(message.find("field 'edge_supersample': 4 must be 4, 6 or 8, with supersample 2 "),
+            std::string::npos)
+      << message;
 }
 
 TEST(ForwardPass, MultisampledOnlyOverTheBoxOfWhatIsSharperStill) {

@@ -330,6 +330,87 @@ TEST(SplatPass, APixelHoldingMoreThanItsSharperPartSpreadsOnlyThatPart) {
   EXPECT_NEAR(energy(focus), 1.0, 1e-4);
 }
 
+// One node at (10, 10), CoC `coc` behind the focus, where forward sampled every pixel whole
+// (kSampledWhole, the node's pixel's light `lightX` of a pixel right of its centre; `marked`:
+// the list's header says this frame marked them) and coc gives the columns right of 10
+// `rightCoc`, the rest `coc`: the sums behind the focus.
+ImageF wholePixelSprite(float coc, float rightCoc, bool marked = true, float lightX = 0.0f) {
+  PartsInput parts{ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)},
+                   std::vector<uint8_t>(kPixelPartsHeaderBytes, 0)};
+  for (size_t i = 0; i < parts.index.rgba.size(); i += 4)
+    parts.index.rgba[i] = float(kSampledWhole);
+  // The index's x bits, 1/1024 of a pixel in two's complement: exact as a float.
+  const uint32_t xBits = uint32_t(std::lround(lightX * 1024.0f)) & 1023u;
+  parts.index.at(10, kSize - 1 - 10)[0] = float(kSampledWhole | xBits << 10);
+  const uint32_t mark = marked ? 1u : 0u;
+  std::memcpy(parts.list.data() + 4, &mark, 4);
+  ImageF cocs = uniformCoc(coc);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 11; x < kSize; ++x) cocs.at(x, y)[0] = rightCoc;
+  PassHarness pass("splat",
+                   {{"spread", "exact"},
+                    {"sharp_spread", true},
+                    {"part_shapes", true},
+                    {"behind_reach", "sprite"}},
+                   {kSize, kSize});
+  pass.setTexture("part_index", Format::R32UI, parts.index);
+  pass.setBuffer("parts", parts.list.data(), parts.list.size());
+  pass.setTexture("coc", Format::R16F, cocs);
+  runSplat(pass, {{10, 10, coc}});
+  return pass.texture("accum");
+}
+
+double columnsWeight(const ImageF& image, int fromX, int toX) {
+  double sum = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = fromX; x <= toX; ++x) sum += glPixel(image, x, y)[3];
+  return sum;
+}
+
+TEST(SplatPass, AWholePixelsLightCrossesWhereItsSurfaceEndsAsFromItsBox) {
+  // A whole pixel holds its light over its box. Its surface (CoC 1.24, a disc of radius
+  // r = 0.62) ends on its right side, where the sky (CoC 6) begins: the light crosses that
+  // edge as from the box, E[max(X, 0)] = 2r/(3π) = 0.1316 of it (X the disc's offset along x,
+  // over a source uniform across the pixel), where from its centre it is the segment past
+  // 0.5 px, 0.0496. Leftwards the surface goes on, and light crosses as from the centre, as
+  // the neighbour's comes back: those columns are the centred sprite's exactly. The pixel's
+  // own column keeps the rest.
+  const ImageF centred = wholePixelSprite(1.24f, 1.24f), edged = wholePixelSprite(1.24f, 6.0f);
+  EXPECT_NEAR(columnsWeight(centred, 11, kSize - 1), 0.0496, 0.004);
+  EXPECT_NEAR(columnsWeight(edged, 11, kSize - 1), 0.1316, 0.005);
+  for (int y = 8; y <= 12; ++y)
+    for (int x = 8; x <= 9; ++x)
+      EXPECT_NEAR(glPixel(edged, x, y)[3], glPixel(centred, x, y)[3], 1e-6) << x << ", " << y;
+  EXPECT_NEAR(energy(edged), 1.0, 1e-4);
+  EXPECT_NEAR(glPixel(edged, 11, 10)[0], glPixel(edged, 11, 10)[3], 1e-6);  // its white light
+  // A frame whose pixels forward did not mark (it parted none) knows no surface's edge.
+  const ImageF unmarked = wholePixelSprite(1.24f, 6.0f, false);
+  EXPECT_NEAR(columnsWeight(unmarked, 11, kSize - 1), columnsWeight(centred, 11, kSize - 1), 1e-6);
+  EXPECT_NEAR(2.0 * 0.62 / (3.0 * M_PI), 0.1316, 1e-4);  // worked by hand
+  const double r = 0.62, d = 0.5;
+  EXPECT_NEAR((r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d)) / (M_PI * r * r), 0.0496,
+              1e-4);
+}
+
+TEST(SplatPass, AWholePixelsSpriteStartsWhereItsLightLies) {
+  // Forward says the pixel's light lies a quarter pixel right of its centre (its right half the
+  // brighter): the sprite's light is centred there, 10.75 (within the PSF table's sampling of
+  // the disc), not at 10.5; the same energy.
+  auto centreOf = [](const ImageF& image) {
+    glm::dvec2 sum(0.0);
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x)
+        sum += glm::dvec2(x + 0.5, y + 0.5) * double(glPixel(image, x, y)[3]);
+    return sum / energy(image);
+  };
+  const ImageF centred = wholePixelSprite(6.0f, 6.0f);
+  const ImageF off = wholePixelSprite(6.0f, 6.0f, true, 0.25f);
+  EXPECT_NEAR(centreOf(centred).x, 10.5, 1e-3);
+  EXPECT_NEAR(centreOf(off).x, 10.75, 0.01);
+  EXPECT_NEAR(centreOf(off).y, 10.5, 1e-3);
+  EXPECT_NEAR(energy(off), 1.0, 1e-4);
+}
+
 TEST(SplatPass, ASpreadWithoutThePartsIsRefusedNamingTheField) {
   const std::string message = inputErrorOf([] {
     PassHarness pass("splat", {{"sharp_spread", true}}, {kSize, kSize});
