@@ -46,17 +46,17 @@ void main() {
   }
   barrier();
   ivec2 p = u_box.xy + ivec2(gl_GlobalInvocationID.xy);
+  bool inside = all(lessThan(p, u_box.zw));
   // The sharpest surface at the pixel or beside it.
   float sharpest = u_limitToSharp ? 1e30 : -1.0;
   ivec2 size = textureSize(u_linearDepth, 0);
-  for (int dy = -1; dy <= 1 && u_limitToSharp; ++dy)
+  for (int dy = -1; dy <= 1 && inside && u_limitToSharp; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       ivec2 q = clamp(p + ivec2(dx, dy), ivec2(0), size - 1);
       sharpest = min(sharpest, abs(signedCoc(texelFetch(u_linearDepth, q, 0).r)));
     }
-  if (all(lessThan(p, u_box.zw)) && sharpest >= u_sharpCocPx)
-    imageStore(u_edges, p - u_tileLo, uvec4(0u));
-  if (all(lessThan(p, u_box.zw)) && sharpest < u_sharpCocPx) {
+  if (inside && sharpest >= u_sharpCocPx) imageStore(u_edges, p - u_tileLo, uvec4(0u));
+  if (inside && sharpest < u_sharpCocPx) {
     // The pixel's texels, and a ring of one more where the neighbour was drawn.
     ivec2 lo = p * u_supersample - ivec2(greaterThan(p, u_drawn.xy));
     ivec2 hi = (p + 1) * u_supersample - 1 + ivec2(lessThan(p + 1, u_drawn.zw));

@@ -32,21 +32,19 @@ vec4 sat(vec2 uv) {
   return texture(u_psfSat, (clamp(uv, 0.0, 1.0) * n + 0.5) / (n + 1.0));
 }
 
-// The PSF integrated over the pixel square [lo, hi] (pixels), by its four corners; with a
-// footprint, its mean over the square widened to the footprint, times the pixel's area.
-vec4 integral(vec2 lo, vec2 hi) {
-  vec2 past = 0.5 * (v_footprint - 1.0);
-  vec2 a = (lo - past - v_origin) / v_size, b = (hi + past - v_origin) / v_size;
-  // Mirrored, the square [a, b] maps to [1 − b, 1 − a]; the four-corner sum has the same signs
-  // at the same corners, so one formula serves both.
-  return (sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a)) /
-         (v_footprint.x * v_footprint.y);
-}
-
-// The PSF integrated over the square [lo, hi] (pixels).
+// The PSF integrated over the square [lo, hi] (pixels), by its four corners.
 vec4 rect(vec2 lo, vec2 hi) {
   vec2 a = (lo - v_origin) / v_size, b = (hi - v_origin) / v_size;
+  // Mirrored, the square [a, b] maps to [1 − b, 1 − a]; the four-corner sum has the same signs
+  // at the same corners, so one formula serves both.
   return sat(b) - sat(vec2(a.x, b.y)) - sat(vec2(b.x, a.y)) + sat(a);
+}
+
+// The PSF integrated over the pixel square [lo, hi]; with a footprint, its mean over the square
+// widened to the footprint, times the pixel's area.
+vec4 integral(vec2 lo, vec2 hi) {
+  vec2 past = 0.5 * (v_footprint - 1.0);
+  return rect(lo - past, hi + past) / (v_footprint.x * v_footprint.y);
 }
 
 // What a whole pixel's light crossing an edge of it from its box (v_ends) changes in the
