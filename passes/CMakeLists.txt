@@ -8,6 +8,8 @@ add_library(dofgraph_passes OBJECT
   field_composite/field_composite_pass.cpp
   gather/gather_pass.cpp
   forward/aa_boxes.cpp
+  forward/edge_refine.cpp
+  forward/forward_params.cpp
   forward/forward_pass.cpp
   image_splats/image_splats_pass.cpp
   layered/layer_planes.cpp

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "forward/aa_boxes.h"
+#include "forward/edge_refine.h"
+#include "forward/forward_params.h"
 #include "forward/pixel_box.h"
 #include "graph/registry.h"
 #include "lens/lens_uniforms.h"
@@ -18,16 +20,6 @@
 
 namespace dof {
 namespace {
-
-// edge_supersample: the fine tiles a tile's edge pixels are drawn again in, up to 8 × 8 of
-// them (at most a quarter of a tile's side or of the multisampled target's a side); a count of
-// their edge pixels and the box of those each (forward/edge_mask.comp).
-constexpr int kEdgeTilePx = 64;
-constexpr int kEdgeTilesAcross = 8;
-struct EdgeTiles {
-  uint32_t counts[kEdgeTilesAcross * kEdgeTilesAcross];
-  glm::ivec4 boxes[kEdgeTilesAcross * kEdgeTilesAcross];  // least x, y, greatest x, y
-};
 
 // The edge pixels drawn again finer, for ForwardPass::resolveParts: their samples' supersample,
 // and whether their parts are resolved too (or their colour alone).
@@ -100,16 +92,7 @@ class ForwardPass : public Pass {
                                     "the supersampled render's colour (one sample a texel)", big));
       slots.push_back(SlotDecl::textureInternal("ss_depth", Format::Depth32F, "its depth", big));
     }
-    if (edgeSupersample_ > 1) {
-      slots.push_back(SlotDecl::textureInternal(
-          "edges", Format::R32UI,
-          "1 where a pixel of a tile's multisampled box shows an edge among its samples "
-          "(edge_mask.comp), drawn again at edge_supersample",
-          TextureSize::ofOutput(1).atMost(tilePx_)));
-      slots.push_back(SlotDecl::bufferInternal(
-          "edge_tiles", BufferSize::fixed(sizeof(EdgeTiles)),
-          "the count and the box of the edge pixels of each fine tile of a tile, read back"));
-    }
+    if (edgeSupersample_ > 1) addEdgeRefineSlots(slots, tilePx_);
     if (aaCocPx_ > 0)
       slots.push_back(SlotDecl::bufferInternal(
           "aa_box", BufferSize::fixed(kAaBoxBytes),
@@ -203,88 +186,16 @@ class ForwardPass : public Pass {
     if (parts && ms && msRegion.area() > 0)
       resolveParts(ctx, msRegion, origin, ctx.resource("ms_color").id(),
                    ctx.resource("ms_depth").id(), true);
-    if (edgeSupersample_ > 1 && ms && msRegion.area() > 0)
-      refineEdges(ctx, tile, region, msRegion, parts);
-  }
-
-  // The edge pixels of `msRegion` (of `tile`, drawn over `region`), whose supersamples' colours
-  // (or the neighbours' beside them) stand apart where the image is sharp (edge_mask.comp):
-  // drawn again at edge_supersample, a fine tile at a time into the multisampled targets (as
-  // many texels as the tile's at supersample, their samples read already), every other
-  // fragment discarded before it is shaded, and resolved into the colour and, where `parts`,
-  // their parts.
-  void refineEdges(PassContext& ctx, PixelBox tile, PixelBox region, PixelBox msRegion,
-                   bool parts) {
-    // Fine tiles small enough that the render's scissor, the box of their edge pixels, leaves
-    // out most of what has none (each one more draw of the scene), and each within the targets.
-    const Resource& target = ctx.resource("ms_color");
-    const glm::ivec2 texels(target.width, target.height), extent = texels / supersample_;
-    const glm::ivec2 finePx = glm::min(
-        glm::max(glm::ivec2(kEdgeTilePx), (extent + kEdgeTilesAcross - 1) / kEdgeTilesAcross),
-        texels / edgeSupersample_);
-    const glm::ivec2 across = (extent + finePx - 1) / finePx;
-    const GLuint fineTiles = ctx.resource("edge_tiles").id();
-    EdgeTiles found{};
-    for (glm::ivec4& box : found.boxes) box = {1 << 30, 1 << 30, -1, -1};
-    glNamedBufferSubData(fineTiles, 0, sizeof(found), &found);
-    const GLuint mask = ctx.program({"forward/edge_mask.comp"});
-    glProgramUniform4i(mask, uniformLocation(mask, "u_box"), msRegion.lo.x, msRegion.lo.y,
-                       msRegion.hi.x, msRegion.hi.y);
-    glProgramUniform4i(mask, uniformLocation(mask, "u_drawn"), region.lo.x, region.lo.y,
-                       region.hi.x, region.hi.y);
-    glProgramUniform1i(mask, uniformLocation(mask, "u_supersample"), supersample_);
-    const glm::ivec2 origin = tile.lo * supersample_;
-    glProgramUniform2i(mask, uniformLocation(mask, "u_sampleOrigin"), origin.x, origin.y);
-    glProgramUniform2i(mask, uniformLocation(mask, "u_tileLo"), tile.lo.x, tile.lo.y);
-    glProgramUniform2i(mask, uniformLocation(mask, "u_fineTilePx"), finePx.x, finePx.y);
-    glProgramUniform2i(mask, uniformLocation(mask, "u_fineTiles"), across.x, across.y);
-    glProgramUniform1f(mask, uniformLocation(mask, "u_contrast"), edgeContrast_);
-    // Without a depth (no aa_coc_px), every edge is sharp.
-    const bool limited = aaCocPx_ > 0;
-    glProgramUniform1i(mask, uniformLocation(mask, "u_limitToSharp"), limited);
-    glProgramUniform1f(mask, uniformLocation(mask, "u_sharpCocPx"), edgeCocPx_);
-    setLensUniforms(mask, ctx.lens(), 1e30);
-    glBindTextureUnit(1, limited ? ctx.resource("linear_depth").id() : 0);
-    glBindTextureUnit(0, ctx.resource("ss_color").id());
-    glBindImageTexture(0, ctx.resource("edges").id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, fineTiles);
-    glUseProgram(mask);
-    glDispatchCompute((msRegion.size().x + 7) / 8, (msRegion.size().y + 7) / 8, 1);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-    glGetNamedBufferSubData(fineTiles, 0, sizeof(found), &found);
-    const glm::ivec2 fineImage = ctx.outputSize() * edgeSupersample_;
-    for (int i = 0; i < across.x * across.y; ++i) {
-      if (found.counts[i] == 0) continue;
-      edgePixels_ += found.counts[i];
-      const glm::ivec4 b = found.boxes[i];
-      const PixelBox box{{b.x, b.y}, glm::ivec2(b.z, b.w) + 1};
-      const glm::ivec2 fineOrigin = box.lo * edgeSupersample_;
-      drawEdgePixels(ctx, box, tile.lo, fineOrigin, fineImage);
-      // llvmpipe (Mesa 22.3) lets the compute pass below sample the multisampled target before
-      // the draw into it is done: two frames alike differed by 0.004 where the wait is not.
-      glFinish();
-      resolveParts(ctx, box, fineOrigin, ctx.resource("ms_color").id(),
-                   ctx.resource("ms_depth").id(), true, {edgeSupersample_, parts, tile.lo});
+    if (edgeSupersample_ > 1 && ms && msRegion.area() > 0) {
+      // Without a depth (no aa_coc_px), every edge is sharp.
+      const EdgeRefineSettings edges{supersample_, edgeSupersample_, edgeContrast_, edgeCocPx_,
+                                     aaCocPx_ > 0};
+      edgePixels_ += refineEdges(
+          ctx, edges, tile, region, msRegion, [&](PixelBox box, glm::ivec2 at, glm::ivec2 lo) {
+            resolveParts(ctx, box, at, ctx.resource("ms_color").id(), ctx.resource("ms_depth").id(),
+                         true, {edgeSupersample_, parts, lo});
+          });
     }
-  }
-
-  // The render of the edge pixels of `box` at edge_supersample into the multisampled targets,
-  // which start at fine texel `origin` of the fine image `fineImage` (nothing else shaded; the
-  // tile's edge mask from pixel `tileLo`).
-  void drawEdgePixels(PassContext& ctx, PixelBox box, glm::ivec2 tileLo, glm::ivec2 origin,
-                      glm::ivec2 fineImage) {
-    const Resource& color = ctx.resource("ms_color");
-    const PixelBox local = box.scaled(edgeSupersample_).shifted(-origin);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(local.lo.x, local.lo.y, local.size().x, local.size().y);
-    renderPinhole(ctx, viewUniformsFor(ctx.camera(), fineImage), color.id(),
-                  ctx.resource("ms_depth").id(), fineImage,
-                  {origin,
-                   {color.width, color.height},
-                   ctx.resource("edges").id(),
-                   edgeSupersample_,
-                   tileLo});
-    glDisable(GL_SCISSOR_TEST);
   }
 
   // outside_aa "none": what the box leaves is not drawn, colour, alpha and depth zero (the far
@@ -443,11 +354,11 @@ class ForwardPass : public Pass {
   float aaCocPx_;
   float msCocPx_;
   int tilePx_;
-  bool outsideAaDrawn_;
+  bool outsideAaDrawn_;  // outside_aa "one_sample"
   int edgeSupersample_;  // 1: no edge pixel drawn again
   float edgeContrast_;
   float edgeCocPx_;
-  double edgePixels_ = 0;  // drawn again this frame  // outside_aa "one_sample"
+  double edgePixels_ = 0;  // drawn again this frame
   bool samplesPlaced_ = false;
   std::array<GLfloat, 32> samplePositions_{};  // the multisamples' in a texel, x and y each
 };
@@ -458,96 +369,7 @@ PassType makeForwardPassType() {
               "pinhole render of the scene: glTF PBR with its lights and the environment (or a "
               "uniform sky of the background's `ambient`), emissive, translucent surfaces "
               "composited far to near",
-          .params = {{.name = "samples",
-                      .type = ParamType::Int,
-                      .defaultValue = 1,
-                      .min = 1.0,
-                      .max = 16.0,
-                      .doc = "multisamples a pixel (anti-aliasing), resolved by their mean; "
-                             "llvmpipe allows 4"},
-                     {.name = "supersample",
-                      .type = ParamType::Int,
-                      .defaultValue = 1,
-                      .min = 1.0,
-                      .max = 2.0,
-                      .doc = "2: rendered at twice the size (textures too looked up at half a "
-                             "pixel's footprint) and box-filtered down; with samples 4, 16 "
-                             "samples a pixel"},
-                     {.name = "part_coc_px",
-                      .type = ParamType::Float,
-                      .defaultValue = 0.0,
-                      .min = 0.0,
-                      .max = 1024.0,
-                      .doc = "> 0: also the outputs `part_index` and `parts`: where a pixel's "
-                             "samples' CoCs span this many pixels or more, they are parted at the "
-                             "span's middle, and the pixel gets a record: the near part's colour "
-                             "× coverage and coverage, the mean CoC of each part (for ppll_sort's "
-                             "edge_parts), where each lies in the pixel (for splat's "
-                             "part_shapes); none outside the anti-aliased box"},
-                     {.name = "aa_coc_px",
-                      .type = ParamType::Float,
-                      .defaultValue = 0.0,
-                      .min = 0.0,
-                      .max = 1024.0,
-                      .doc = "> 0 (with samples or supersample): an input `linear_depth`, and "
-                             "the anti-aliased render only over the box of the pixels whose CoC "
-                             "is under this (widened by 2 px; the whole frame past half of it), "
-                             "one sample a pixel or nothing elsewhere (outside_aa; "
-                             "pinhole.aa_pixels)"},
-                     {.name = "ms_coc_px",
-                      .type = ParamType::Float,
-                      .defaultValue = 0.0,
-                      .min = 0.0,
-                      .max = 1024.0,
-                      .doc = "> 0 (with aa_coc_px, samples and supersample 2): multisampled "
-                             "only over the box of the pixels whose CoC is under this (widened "
-                             "alike; pinhole.ms_pixels), supersampled alone over the rest of the "
-                             "aa_coc_px box (16 samples a pixel there, 4 beside it), where it is "
-                             "at most half of a box that is not the whole frame"},
-                     {.name = "tile_px",
-                      .type = ParamType::Int,
-                      .defaultValue = 256,
-                      .min = 8.0,
-                      .max = 16384.0,
-                      .doc = "the anti-aliased render is drawn and resolved a tile of this many "
-                             "pixels square at a time (pinhole.aa_tiles): its multisampled and "
-                             "supersampled targets are a tile, not the frame, at a scene draw a "
-                             "tile"},
-                     {.name = "edge_supersample",
-                      .type = ParamType::Int,
-                      .defaultValue = 1,
-                      .min = 1.0,
-                      .max = 8.0,
-                      .doc = "4, 6 or 8 (with supersample 2; nothing without samples): the "
-                             "pixels of the "
-                             "multisampled box on or beside a surface under edge_coc_px (with "
-                             "aa_coc_px; any without) whose samples' colours (or the "
-                             "neighbours' beside them) stand edge_contrast apart are drawn again "
-                             "at this supersample × samples (64 a pixel at 4 × "
-                             "4), depth-masked so that no other pixel is shaded, their colour and "
-                             "parts resolved from those (pinhole.edge_pixels): the edges where "
-                             "the image is sharp, anti-aliased finely where they need it"},
-                     {.name = "edge_contrast",
-                      .type = ParamType::Float,
-                      .defaultValue = 0.02,
-                      .min = 0.0,
-                      .max = 1.0,
-                      .doc = "with edge_supersample: how far apart (square-root encoded, 0 to 1 "
-                             "a channel) a pixel's samples' colours stand to be drawn again"},
-                     {.name = "edge_coc_px",
-                      .type = ParamType::Float,
-                      .defaultValue = 1.0,
-                      .min = 0.0,
-                      .max = 1024.0,
-                      .doc = "with edge_supersample and aa_coc_px: an edge pixel is drawn again "
-                             "where it or a neighbour is a surface of a CoC under this"},
-                     {.name = "outside_aa",
-                      .type = ParamType::Enum,
-                      .defaultValue = "one_sample",
-                      .choices = {"one_sample", "none"},
-                      .doc = "with aa_coc_px, the pixels outside its box: rendered at one sample, "
-                             "or not drawn (colour, alpha and depth zero) for a reader "
-                             "that has their colour already (ppll_sort takes its nodes' there)"}},
+          .params = forwardParams(),
           .create = [](const ParamValues& p) { return std::make_unique<ForwardPass>(p); }};
 }
 
