@@ -37,26 +37,27 @@ double meanSignedError(const ImageF& a, const ImageF& b) {
   return 255.0 * sum / (3.0 * a.width * a.height);
 }
 
-// Measured 46.7 dB and -0.03/255 against these 256 samples, 47.5 with the edges where the image
-// is sharp drawn again at 64 samples a pixel (45.0 before a whole pixel's light crossed from its
+// Measured 47.1 dB and -0.05/255 against these 256 samples, 47.9 with the edges where the image
+// is sharp drawn again at 64 samples a pixel (46.7 and 47.5 before a part's box lay where its
+// light is, weighted by its samples' luminance; 45.0 before a whole pixel's light crossed from its
 // box where its surface ends and its sprite started where its light is; 43.0 before a pixel
 // not parted spread into a neighbour on another surface; 38.7 before a parted pixel's sharper
 // part spread by its own CoC, the sky filled what the splats leave of its pixels and a parted
 // pixel's own part hid what is behind by its share; a pixel's nearest node in the pinhole's
 // colour, splatted at its own CoC: 33.2 dB, +0.53/255). Against 1024 samples the benchmark reads
-// the second within 3 dB of 256 samples, the first not (docs/benchmark/focus_zone).
+// both within 3 dB of 256 samples (docs/benchmark/focus_zone).
 TEST(FocusZone, TheRowsAcrossTheFocusComeOutUnbiased) {
   const ImageF truth = rowsReference();
   const ImageF image = rowsBy("ppll_dof.json");
   const double psnr = compareImages(image, truth).psnr;
   const double bias = meanSignedError(truth, image);
   std::cout << "builtin:rows f/1.4: " << psnr << " dB, mean signed error " << bias << "/255\n";
-  EXPECT_GT(psnr, 46.2);
+  EXPECT_GT(psnr, 46.8);
   EXPECT_LT(std::abs(bias), 0.5);
   const ImageF edges = rowsBy("ppll_dof.json", {"pinhole.edge_supersample=4"});
   const double finer = compareImages(edges, truth).psnr;
   std::cout << "  the edges at 64 samples a pixel: " << finer << " dB\n";
-  EXPECT_GT(finer, 47.0);
+  EXPECT_GT(finer, 47.6);
   EXPECT_LT(std::abs(meanSignedError(truth, edges)), 0.5);
 }
 

@@ -28,22 +28,32 @@ bool viewCompatible(Format a, Format b);
 // A texture's size: a scale of the size its pass renders at, absolute pixels, one texel a tile
 // of that size (rounded up), or set by the pass while it runs (an atlas of as many levels as
 // this frame's blur needs: PassContext::resizeTexture).
+// The side of the tiles an image `pixels` wide is drawn in, `most` or less: as many as it
+// takes, save that a last one of an eighth of a tile or less is shared out among the others
+// (an overscan of a few pixels past a tile would cost a whole tile's draw).
+inline int tileSide(int pixels, int most) {
+  if (pixels <= most) return pixels;
+  const int tiles = (pixels + most - 1) / most;
+  const int last = pixels - (tiles - 1) * most;
+  return last > most / 8 ? most : (pixels + tiles - 2) / (tiles - 1);
+}
+
 struct TextureSize {
   enum class Rule { Relative, Absolute, Tiles, AtRun } rule = Rule::Relative;
   double scale = 1.0;
   int width = 0;  // Absolute
   int height = 0;
-  int tilePx = 0;  // Tiles
-  int most = 0;    // where > 0, no side larger than this many texels
+  int tilePx = 0;    // Tiles
+  int tileOfPx = 0;  // Relative: where > 0, a tile of the output (tileOf), not all of it
   // AtRun: about how many bytes a pixel of the pass' output it takes in a typical frame, what
   // the memory estimate counts before anything is made (GraphExecutor::estimate).
   size_t estimatePerPixel = 0;
 
   static TextureSize ofOutput(double s = 1.0) { return {Rule::Relative, s}; }
-  // The same, no side over `texels` (a tile of a larger image).
-  TextureSize atMost(int texels) const {
+  // The same for a tile of the output no side of which is over `px` pixels (tileSide).
+  TextureSize tileOf(int px) const {
     TextureSize t = *this;
-    t.most = texels;
+    t.tileOfPx = px;
     return t;
   }
   static TextureSize absolute(int w, int h) { return {Rule::Absolute, 1.0, w, h}; }
@@ -57,8 +67,9 @@ struct TextureSize {
 
   // {0, 0} for AtRun: the pass gives it a size.
   glm::ivec2 extent(glm::ivec2 output) const {
-    const glm::ivec2 e = unbounded(output);
-    return most > 0 ? glm::min(e, glm::ivec2(most)) : e;
+    if (rule == Rule::Relative && tileOfPx > 0)
+      output = {tileSide(output.x, tileOfPx), tileSide(output.y, tileOfPx)};
+    return unbounded(output);
   }
 
  private:

@@ -72,7 +72,7 @@ void addEdgeRefineSlots(std::vector<SlotDecl>& slots, int tilePx) {
       "edges", Format::R32UI,
       "1 where a pixel of a tile's multisampled box shows an edge among its samples "
       "(edge_mask.comp), drawn again at edge_supersample",
-      TextureSize::ofOutput(1).atMost(tilePx)));
+      TextureSize::ofOutput(1).tileOf(tilePx)));
   slots.push_back(SlotDecl::bufferInternal(
       "edge_tiles", BufferSize::fixed(sizeof(EdgeTiles)),
       "the count and the box of the edge pixels of each fine tile of a tile, read back"));

@@ -57,7 +57,8 @@ std::vector<ParamDecl> forwardParams() {
            .doc = "the anti-aliased render is drawn and resolved a tile of this many "
                   "pixels square at a time (pinhole.aa_tiles): its multisampled and "
                   "supersampled targets are a tile, not the frame, at a scene draw a "
-                  "tile"},
+                  "tile; where a last tile would be an eighth of one or less (an overscan "
+                  "just past a tile), the others are that much larger instead"},
           {.name = "edge_supersample",
            .type = ParamType::Int,
            .defaultValue = 1,

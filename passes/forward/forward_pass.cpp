@@ -74,12 +74,13 @@ class ForwardPass : public Pass {
           "parts", BufferSize::dynamic(kPixelPartsEstimatePerPixel),
           "a record a parted pixel (a count, then 32 B each): the samples nearer than the span's "
           "middle, their colour × the share of the pixel they cover and that share; the mean "
-          "signed CoC of the near part and of the far part; where each lies in the pixel (its "
-          "samples' mean position from the centre, the sides of the box of their variance)"));
+          "signed CoC of the near part and of the far part; where each's light lies in the pixel "
+          "(its samples' luminance-weighted mean position from the centre, the sides of the box "
+          "of that variance)"));
     }
     // The render before its resolve, a tile of it at a time: memory bounded by the tile, not
     // the frame; created on the first frame that draws into it.
-    const TextureSize big = TextureSize::ofOutput(supersample_).atMost(tilePx_ * supersample_);
+    const TextureSize big = TextureSize::ofOutput(supersample_).tileOf(tilePx_);
     if (samples_ > 1) {
       slots.push_back(SlotDecl::multisampledInternal("ms_color", Format::RGBA16F, samples_,
                                                      "the multisampled render's colour", big));
@@ -157,7 +158,8 @@ class ForwardPass : public Pass {
     if (splits) ctx.report("ms_pixels", msRegion.area());
     int tiles = 0;
     edgePixels_ = 0;
-    for (const PixelBox& tile : region.tiles(tilePx_)) {
+    const glm::ivec2 tileSize(tileSide(out.x, tilePx_), tileSide(out.y, tilePx_));
+    for (const PixelBox& tile : region.tiles(tileSize)) {
       renderTile(ctx, tile, region.intersect(tile), msRegion.intersect(tile), big, partsResolved);
       ++tiles;
     }

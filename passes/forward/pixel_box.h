@@ -18,12 +18,12 @@ struct PixelBox {
     return both.size().x > 0 && both.size().y > 0 ? both : PixelBox{};
   }
   bool covers(glm::ivec2 image) const { return area() >= double(image.x) * image.y; }
-  // The cells of the grid of `px` × `px` pixels from (0, 0) that the box overlaps (so a box
-  // within the first cell is drawn from the image's origin, as the whole image would be).
-  std::vector<PixelBox> tiles(int px) const {
+  // The cells of the grid of `px` pixels from (0, 0) that the box overlaps (so a box within
+  // the first cell is drawn from the image's origin, as the whole image would be).
+  std::vector<PixelBox> tiles(glm::ivec2 px) const {
     std::vector<PixelBox> all;
-    for (int y = lo.y / px * px; y < hi.y; y += px)
-      for (int x = lo.x / px * px; x < hi.x; x += px)
+    for (int y = lo.y / px.y * px.y; y < hi.y; y += px.y)
+      for (int x = lo.x / px.x * px.x; x < hi.x; x += px.x)
         all.push_back({{x, y}, glm::ivec2(x, y) + px});
     return all;
   }

@@ -4,10 +4,13 @@
 // middle are the pixel's near part, the others its far part, and the pixel gets a record of the
 // parts list (include/pixel_parts.glsl) and its number in `part_index`: the near part's colour ×
 // coverage and its coverage, the mean signed CoC of each part (the CoC is linear in 1/z, so
-// that is the CoC of the part's mean inverse depth), and where in the pixel each part lies: the
-// mean of its samples' positions (pixels from the pixel's centre) and the sides of the box of
-// the same variance (a part of n of the N samples, each standing for 1/N of the pixel:
-// 12·variance + 1/N per axis; a whole pixel's is one). A pixel not parted gets kSampledWhole:
+// that is the CoC of the part's mean inverse depth), and where in the pixel each part's light
+// lies: the mean of its samples' positions weighted by their luminance (pixels from the pixel's
+// centre) and the sides of the box of the same variance (a part of n of the N samples, each
+// standing for 1/N of the pixel: 12·variance + 1/N per axis; a whole pixel's is one). A part
+// that is a lit face and a dark one spreads from the lit one: weighted by coverage alone, a
+// cube's edge pixel on builtin:rows at f/1.4 (CoC 0.93) sent the sky beside it 0.013 of the dark
+// face's light where the lens sends 0.002 (47.80 dB -> 48.34). A pixel not parted gets kSampledWhole:
 // its samples are one surface (the pass clears the index to zero, no sample, first). A pixel's
 // samples are its supersample block's (u_supersample² texels of the supersampled render) ×
 // u_samples multisamples each. With FINE, the edge pixels again from their finer samples.
@@ -52,11 +55,11 @@ vec2 positionOf(int x, int y, int s) {
   return (vec2(x, y) + u_samplePositions[s]) / float(u_supersample) - 0.5;
 }
 
-// The mean position and the box sides of a part's `count` samples of `total`, from the sums of
-// their positions and squares.
-vec4 shapeOf(vec2 sum, vec2 squares, int count, int total) {
-  vec2 mean = sum / float(count);
-  vec2 variance = max(squares / float(count) - mean * mean, vec2(0.0));
+// The mean position and the box sides of a part's samples (`total` in the pixel), from the sums
+// of their weights, and their positions and squares each times its weight.
+vec4 shapeOf(vec2 sum, vec2 squares, float weight, int total) {
+  vec2 mean = sum / weight;
+  vec2 variance = max(squares / weight - mean * mean, vec2(0.0));
   return vec4(mean, sqrt(1.0 + 12.0 * variance + 1.0 / float(total)));
 }
 
@@ -153,6 +156,7 @@ bool resolve(ivec2 p, out PixelParts q, out uint whole) {
   vec3 nearColor = vec3(0.0);
   vec2 cocSum = vec2(0.0);
   vec2 positions[2] = vec2[2](vec2(0.0), vec2(0.0)), squares[2] = positions;
+  float weights[2] = float[2](0.0, 0.0);
   int nearCount = 0, n = 0;
   for (int y = 0; y < u_supersample; ++y)
     for (int x = 0; x < u_supersample; ++x)
@@ -161,10 +165,14 @@ bool resolve(ivec2 p, out PixelParts q, out uint whole) {
         float coc = cocAt(texel, s);
         int part = coc < middle ? 0 : 1;
         vec2 at = positionOf(x, y, s);
-        positions[part] += at;
-        squares[part] += at * at;
+        vec3 color = colorAt(texel, s).rgb;
+        // A black part lies where its samples are.
+        float w = dot(color, vec3(0.2126, 0.7152, 0.0722)) + 1e-4;
+        positions[part] += at * w;
+        squares[part] += at * at * w;
+        weights[part] += w;
         if (part == 0) {
-          nearColor += colorAt(texel, s).rgb;
+          nearColor += color;
           cocSum.x += coc;
           ++nearCount;
         } else {
@@ -173,7 +181,7 @@ bool resolve(ivec2 p, out PixelParts q, out uint whole) {
       }
   q.nearPart = vec4(nearColor, float(nearCount)) / float(n);
   q.cocs = cocSum / vec2(nearCount, n - nearCount);
-  q.nearShape = shapeOf(positions[0], squares[0], nearCount, n);
-  q.farShape = shapeOf(positions[1], squares[1], n - nearCount, n);
+  q.nearShape = shapeOf(positions[0], squares[0], weights[0], n);
+  q.farShape = shapeOf(positions[1], squares[1], weights[1], n);
   return true;
 }

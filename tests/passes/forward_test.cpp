@@ -144,20 +144,71 @@ TEST(ForwardPass, EachPixelsSamplesArePartedByTheirCoc) {
   EXPECT_EQ(sharpParted, 0u);
 }
 
+TEST(ForwardPass, APartLiesWhereItsLightIs) {
+  // The quad of the tests above in two: dark (0) from x = -0.3 m to 0.285 m, 6.33 px right of
+  // the centre, and bright (1) from there to the edge at 6.67 px. Column 22's near part is its
+  // left two thirds, the dark third and then the bright one: its light lies in the middle of
+  // the bright third, the pixel's centre, where its samples' mean is a sixth left of it. Of the
+  // 8 columns of samples, the bright third holds 2 (x = 7/16 and 9/16 of the pixel): a box of
+  // 12·variance (1/8)² + a sample's sixteenth + the receiving pixel's one.
+  PassHarness forward("forward", {{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}}, {32, 32},
+                      quadScene({{{-0.3f, -0.3f}, {0.285f, 0.3f}, -2.0f, glm::vec3(0.0f)},
+                                 {{0.285f, -0.3f}, {0.3f, 0.3f}, -2.0f, glm::vec3(1.0f)}}),
+                      Background{.color = {0, 0, 0}});
+  forward.camera() = originCamera(50, 0.5, 2);
+  forward.run();
+  const PartsImages p = readPixelParts(forward.texture("part_index"), forward.buffer("parts"));
+  EXPECT_NEAR(p.nearPart.at(22, 16)[3], 2.0 / 3.0, 1.0 / 16.0);
+  EXPECT_NEAR(p.nearPart.at(22, 16)[0], 1.0 / 4.0, 1.0 / 16.0);  // 2 columns of 8 bright
+  EXPECT_NEAR(p.nearShape.at(22, 16)[0], 0.0, 1e-3);
+  EXPECT_NEAR(p.nearShape.at(22, 16)[2], std::sqrt(1.0 + 3.0 / 64.0 + 1.0 / 16.0), 0.01);
+  EXPECT_NEAR(p.nearShape.at(22, 16)[3],
+              std::sqrt(1.0 + 6.0 * (0.3125 * 0.3125 + 0.1875 * 0.1875) + 1.0 / 16.0), 0.01);
+  // A part all black lies where its samples are: the sky's far part, a third right.
+  EXPECT_NEAR(p.farShape.at(22, 16)[0], 1.0 / 3.0, 1.0 / 16.0);
+}
+
+// The quad of the tests above in grey 0.5, parted at f/0.5 in focus at 2 m, on an image `size`
+// px square drawn in tiles of `tilePx`.
+std::unique_ptr<PassHarness> partedQuadInTiles(int size, int tilePx) {
+  auto forward = std::make_unique<PassHarness>(
+      "forward",
+      nlohmann::json{{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}, {"tile_px", tilePx}},
+      glm::ivec2(size, size), quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
+  forward->camera() = originCamera(50, 0.5, 2);
+  forward->run();
+  return forward;
+}
+
+TEST(ForwardPass, AnImageJustPastATileIsDrawnInLargerTilesNotASliverMore) {
+  // An overscan of a pixel each side of 32 px is 34: in 16-px tiles a third row and column of
+  // 2 px, five more scene draws. A last tile of an eighth of one or less is shared out: two
+  // tiles of 17 a side.
+  EXPECT_EQ(tileSide(34, 16), 17);
+  EXPECT_EQ(tileSide(32, 16), 16);
+  EXPECT_EQ(tileSide(36, 16), 16);  // a last tile of 4 px is drawn
+  EXPECT_EQ(tileSide(12, 16), 12);
+  EXPECT_EQ(tileSide(516, 256), 258);
+  EXPECT_EQ(tileSide(1932, 256), 256);
+  const auto whole = partedQuadInTiles(34, 512), tiled = partedQuadInTiles(34, 16);
+  EXPECT_EQ(tiled->report("aa_tiles"), 4.0);
+  EXPECT_EQ(tiled->resource("ms_color").width, 34);
+  EXPECT_EQ(tiled->resource("ms_color").height, 34);
+  const ImageF a = whole->texture("color"), b = tiled->texture("color");
+  float largest = 0.0f;
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+    largest = std::max(largest, std::abs(a.rgba[i] - b.rgba[i]));
+  // The halving blit's linear filter, over 68 texels and over 34, rounds an edge row a step of
+  // half float apart (0.06247 against 0.0625); a sample covered or not would be 0.03.
+  EXPECT_LE(largest, 3.1e-5f);
+  EXPECT_GT(a.at(10, 17)[0], 0.0f);  // the quad is there
+}
+
 TEST(ForwardPass, ATiledRenderIsTheWholeFramesWithScratchATile) {
   // The parted quad above, drawn in 8-px tiles (16 of them; the quad's edges at 9.33 and 22.67
   // lie inside tiles, the seams at 8, 16 and 24 cross it and the sky): each output as the
   // frame drawn whole gives it, the multisampled target a tile of 16² supersampled texels.
-  auto render = [](int tilePx) {
-    auto forward = std::make_unique<PassHarness>(
-        "forward",
-        nlohmann::json{{"samples", 4}, {"supersample", 2}, {"part_coc_px", 1}, {"tile_px", tilePx}},
-        glm::ivec2(32, 32), quadAt2m(glm::vec3(0.5f)), Background{.color = {0, 0, 0}});
-    forward->camera() = originCamera(50, 0.5, 2);
-    forward->run();
-    return forward;
-  };
-  const auto whole = render(512), tiled = render(8);
+  const auto whole = partedQuadInTiles(32, 512), tiled = partedQuadInTiles(32, 8);
   EXPECT_EQ(whole->resource("ms_color").width, 64);
   EXPECT_EQ(tiled->resource("ms_color").width, 16);
   EXPECT_EQ(tiled->resource("ss_depth").height, 16);
