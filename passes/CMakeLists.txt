@@ -28,6 +28,7 @@ add_library(dofgraph_passes OBJECT
   splat/flat_background.cpp
   splat/splat_pass.cpp
   splat/splat_receivers.cpp
+  splat/surface_ends_list.cpp
   splat/sprite_draw.cpp
   splat/sprite_pyramid.cpp
 )

@@ -37,7 +37,7 @@ double meanSignedError(const ImageF& a, const ImageF& b) {
   return 255.0 * sum / (3.0 * a.width * a.height);
 }
 
-// Measured 47.1 dB and -0.05/255 against these 256 samples, 47.9 with the edges where the image
+// Measured 47.2 dB and -0.04/255 against these 256 samples, 48.0 with the edges where the image
 // is sharp drawn again at 64 samples a pixel (46.7 and 47.5 before a part's box lay where its
 // light is, weighted by its samples' luminance; 45.0 before a whole pixel's light crossed from its
 // box where its surface ends and its sprite started where its light is; 43.0 before a pixel

@@ -248,10 +248,15 @@ class ForwardPass : public Pass {
       if (wanted > room) fitPartsList(ctx, std::max(wanted, 2 * room));
     }
     const bool refined = fine.supersample > 0;
+    // A whole pixel's light placed from the supersampled texels the multisamples were resolved
+    // into, not from its 16 samples (on builtin:cubes at f/1 most pixels are whole and blurred).
+    const bool resolvedLight = multisampled && !refined && supersample_ > 1;
     const GLuint program = ctx.program({"forward/resolve_parts.comp"},
                                        std::string(multisampled ? "#define MULTISAMPLED\n" : "") +
                                            (refined ? "#define FINE\n" : "") +
-                                           (fine.parts ? "" : "#define NO_PARTS\n"));
+                                           (fine.parts ? "" : "#define NO_PARTS\n") +
+                                           (resolvedLight ? "#define RESOLVED_LIGHT\n" : ""));
+    if (resolvedLight) glBindTextureUnit(3, ctx.resource("ss_color").id());
     setLensUniforms(program, ctx.lens(), 1e30);
     glProgramUniform4i(program, uniformLocation(program, "u_box"), box.lo.x, box.lo.y, box.hi.x,
                        box.hi.y);

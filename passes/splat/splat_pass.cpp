@@ -17,6 +17,7 @@
 #include "splat/splat_receivers.h"
 #include "splat/sprite_draw.h"
 #include "splat/sprite_pyramid.h"
+#include "splat/surface_ends_list.h"
 
 namespace dof {
 namespace {
@@ -83,6 +84,7 @@ class SplatPass : public Pass {
     add(pyramid_.slots());
     if (flatBackground_) add(FlatBackground::slots());
     if (limitReach_) add(SplatReceivers::slots());
+    if (sharpSpread_) slots.push_back(SurfaceEndsList::slot());
     return slots;
   }
 
@@ -137,8 +139,15 @@ class SplatPass : public Pass {
     // of the other layer is dropped in the vertex shader before it makes any.
     const SpriteDraw draw = spriteDrawFor(pyramid_.widestTexels(0, list.maxCoc));
     ctx.report("sprite_points", draw.points ? 1 : 0);
-    if (nearLayer_) drawSplats(ctx, list.count, draw, "near_accum", "#define LAYER_NEAR\n");
-    drawSplats(ctx, list.count, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
+    uint32_t endsCount = 0;  // the splats whose surface ends at a side, listed
+    if (sharpSpread_ && list.count > 0) {
+      bindParts(ctx);
+      glBindTextureUnit(7, ctx.resource("coc").id());
+      endsCount = ends_.list(ctx, list.count);
+    }
+    const SplatCounts counts{list.count, endsCount};
+    if (nearLayer_) drawSplats(ctx, counts, draw, "near_accum", "#define LAYER_NEAR\n");
+    drawSplats(ctx, counts, draw, "accum", nearLayer_ ? "#define LAYER_FAR\n" : "");
     ctx.beginStage("pyramid");
     pyramid_.splat(
         ctx, list.count, list.maxCoc, [&](GLuint gather) { flat_.bind(gather); },
@@ -157,15 +166,18 @@ class SplatPass : public Pass {
   static Format sumsFormat(Format image) { return image == Format::Any ? Format::RGBA32F : image; }
   // Adds the splats `layer` selects (every one where it is empty) of level 0 into the target
   // `slot`, drawn as `draw` says.
-  void drawSplats(PassContext& ctx, uint32_t count, const SpriteDraw& draw, const char* slot,
+  struct SplatCounts {
+    uint32_t all, ends;
+  };
+  void drawSplats(PassContext& ctx, SplatCounts count, const SpriteDraw& draw, const char* slot,
                   const std::string& layer) const {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource(slot).id()}, 0, size.x, size.y);
     enableAdditiveBlending();
     // With sharp_spread, a second draw adds what whole pixels' light crossing the ends of their
-    // surfaces from their boxes changes (sprite.frag's ENDS_ONLY): few sprites have any.
+    // surfaces from their boxes changes (sprite.frag's ENDS_ONLY), of the few splats listed.
     for (const char* ends : {"", "#define ENDS_ONLY\n"}) {
-      if (*ends && !sharpSpread_) break;
+      if (*ends && (!sharpSpread_ || count.ends == 0)) break;
       const GLuint program =
           ctx.program({"splat/sprite.vert", "splat/sprite.frag"}, layer + draw.define() + ends);
       pyramid_.setLayout(program);
@@ -181,7 +193,7 @@ class SplatPass : public Pass {
       if (sharpSpread_) glBindTextureUnit(7, ctx.resource("coc").id());
       bindParts(ctx);
       glUseProgram(program);
-      draw.draw(GLsizei(count));
+      draw.draw(GLsizei(*ends ? count.ends : count.all));
     }
     glDisable(GL_BLEND);
   }
@@ -218,6 +230,7 @@ class SplatPass : public Pass {
   bool partShapes_;
   bool sharpSpread_;
   SplatReceivers receivers_;
+  SurfaceEndsList ends_;
 };
 
 PassType makeSplatPassType() {

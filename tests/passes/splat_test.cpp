@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "gl_environment.h"
@@ -334,7 +335,8 @@ TEST(SplatPass, APixelHoldingMoreThanItsSharperPartSpreadsOnlyThatPart) {
 // (kSampledWhole, the node's pixel's light `lightX` of a pixel right of its centre; `marked`:
 // the list's header says this frame marked them) and coc gives the columns right of 10
 // `rightCoc`, the rest `coc`: the sums behind the focus.
-ImageF wholePixelSprite(float coc, float rightCoc, bool marked = true, float lightX = 0.0f) {
+std::unique_ptr<PassHarness> wholePixelSplat(float coc, float rightCoc, bool marked = true,
+                                             float lightX = 0.0f) {
   PartsInput parts{ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)},
                    std::vector<uint8_t>(kPixelPartsHeaderBytes, 0)};
   for (size_t i = 0; i < parts.index.rgba.size(); i += 4)
@@ -347,17 +349,21 @@ ImageF wholePixelSprite(float coc, float rightCoc, bool marked = true, float lig
   ImageF cocs = uniformCoc(coc);
   for (int y = 0; y < kSize; ++y)
     for (int x = 11; x < kSize; ++x) cocs.at(x, y)[0] = rightCoc;
-  PassHarness pass("splat",
-                   {{"spread", "exact"},
-                    {"sharp_spread", true},
-                    {"part_shapes", true},
-                    {"behind_reach", "sprite"}},
-                   {kSize, kSize});
-  pass.setTexture("part_index", Format::R32UI, parts.index);
-  pass.setBuffer("parts", parts.list.data(), parts.list.size());
-  pass.setTexture("coc", Format::R16F, cocs);
-  runSplat(pass, {{10, 10, coc}});
-  return pass.texture("accum");
+  auto pass = std::make_unique<PassHarness>("splat",
+                                            nlohmann::json{{"spread", "exact"},
+                                                           {"sharp_spread", true},
+                                                           {"part_shapes", true},
+                                                           {"behind_reach", "sprite"}},
+                                            glm::ivec2(kSize, kSize));
+  pass->setTexture("part_index", Format::R32UI, parts.index);
+  pass->setBuffer("parts", parts.list.data(), parts.list.size());
+  pass->setTexture("coc", Format::R16F, cocs);
+  runSplat(*pass, {{10, 10, coc}});
+  return pass;
+}
+
+ImageF wholePixelSprite(float coc, float rightCoc, bool marked = true, float lightX = 0.0f) {
+  return wholePixelSplat(coc, rightCoc, marked, lightX)->texture("accum");
 }
 
 double columnsWeight(const ImageF& image, int fromX, int toX) {
@@ -386,7 +392,11 @@ TEST(SplatPass, AWholePixelsLightCrossesWhereItsSurfaceEndsAsFromItsBox) {
   // A frame whose pixels forward did not mark (it parted none) knows no surface's edge.
   const ImageF unmarked = wholePixelSprite(1.24f, 6.0f, false);
   EXPECT_NEAR(columnsWeight(unmarked, 11, kSize - 1), columnsWeight(centred, 11, kSize - 1), 1e-6);
-  EXPECT_NEAR(2.0 * 0.62 / (3.0 * M_PI), 0.1316, 1e-4);  // worked by hand
+  // Only the splat whose surface ends is drawn again for it (the list of those: one, none).
+  EXPECT_EQ(wholePixelSplat(1.24f, 6.0f)->report("ends_splats"), 1.0);
+  EXPECT_EQ(wholePixelSplat(1.24f, 1.24f)->report("ends_splats"), 0.0);
+  EXPECT_EQ(wholePixelSplat(2.5f, 6.0f)->report("ends_splats"), 0.0);  // past 2 px of CoC
+  EXPECT_NEAR(2.0 * 0.62 / (3.0 * M_PI), 0.1316, 1e-4);                // worked by hand
   const double r = 0.62, d = 0.5;
   EXPECT_NEAR((r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d)) / (M_PI * r * r), 0.0496,
               1e-4);
