@@ -25,9 +25,6 @@ size_t bytesPerTexel(Format format);
 // (glTextureView): the same bytes a texel, neither a depth format.
 bool viewCompatible(Format a, Format b);
 
-// A texture's size: a scale of the size its pass renders at, absolute pixels, one texel a tile
-// of that size (rounded up), or set by the pass while it runs (an atlas of as many levels as
-// this frame's blur needs: PassContext::resizeTexture).
 // The side of the tiles an image `pixels` wide is drawn in, `most` or less: as many as it
 // takes, save that a last one of an eighth of a tile or less is shared out among the others
 // (an overscan of a few pixels past a tile would cost a whole tile's draw).
@@ -38,6 +35,9 @@ inline int tileSide(int pixels, int most) {
   return last > most / 8 ? most : (pixels + tiles - 2) / (tiles - 1);
 }
 
+// A texture's size: a scale of the size its pass renders at, absolute pixels, one texel a tile
+// of that size (rounded up), or set by the pass while it runs (an atlas of as many levels as
+// this frame's blur needs: PassContext::resizeTexture).
 struct TextureSize {
   enum class Rule { Relative, Absolute, Tiles, AtRun } rule = Rule::Relative;
   double scale = 1.0;

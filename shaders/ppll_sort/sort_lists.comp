@@ -48,6 +48,30 @@ void countUnlisted(bool unlisted) {
   if (gl_LocalInvocationIndex == 0u && groupUnlisted > 0u) atomicAdd(splatStats.y, groupUnlisted);
 }
 
+// Where the pinhole render parted pixel p's samples (forward's parts): `own`, the part the centre
+// is on (whose CoC lies nearer `centreCoc`), colour × coverage and coverage; the other part
+// splatted on its own, or under u_sharpCoc added to `sharp`. False where it is not parted.
+bool splitParted(ivec2 p, vec4 pinhole, float centreCoc, inout vec4 sharp, out vec4 own,
+                 out uint ownPart) {
+  ownPart = kWholePixel;
+  PixelParts parts;
+  if (!u_edgeParts || !pixelPartsAt(u_pinholePartIndex, p, parts)) return false;
+  vec4 nearPart = parts.nearPart;
+  if (nearPart.a <= 0.0 || nearPart.a >= 1.0) return false;
+  vec2 partCoc = clamp(parts.cocs, -u_lensMaxCoc, u_lensMaxCoc);
+  bool onFar = abs(centreCoc - partCoc.y) < abs(centreCoc - partCoc.x);
+  vec4 farPart = vec4(max(pinhole.rgb - nearPart.rgb, vec3(0.0)), 1.0 - nearPart.a);
+  own = onFar ? farPart : nearPart;
+  vec4 other = onFar ? nearPart : farPart;
+  float otherCoc = onFar ? partCoc.x : partCoc.y;
+  if (abs(otherCoc) < u_sharpCoc)
+    sharp += other;
+  else
+    appendPartSplat(p, other.rgb / other.a, other.a, otherCoc, !onFar, onFar ? kNearPart : kFarPart);
+  ownPart = onFar ? kFarPart : kNearPart;
+  return true;
+}
+
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   bool inside = all(lessThan(p, imageSize(u_sharp)));
@@ -56,7 +80,15 @@ void main() {
   if (!inside) return;
   vec4 pinhole = texelFetch(u_pinhole, p, 0);
   if (head == kNullNode) {  // in focus, nothing hidden: most pixels where little is blurred
-    imageStore(u_sharp, p, pinhole);  // alpha one where drawn: weight one
+    // The pinhole render (alpha one where drawn: weight one), save where it parted the pixel's
+    // samples: then its in-focus part, the other splatted on its own. The whole pinhole colour
+    // kept a near leaf's share sharp over the in-focus pixels it veils (builtin:plant at
+    // f/0.172, CoC 108: those pixels 0.27 where the lens gives 0.13).
+    vec4 kept = vec4(0.0), own;
+    uint ownPart;
+    bool parted = u_nearestFromPinhole && pinhole.a > 0.0 && splitParted(p, pinhole, 0.0, kept, own, ownPart);
+    kept = parted ? kept + own : pinhole;
+    imageStore(u_sharp, p, kept);
     imageStore(u_complexity, p, vec4(0.0));
     return;
   }
@@ -90,24 +122,10 @@ void main() {
   uint ownPart = kWholePixel;  // the nearest node's part of the pixel
   // Alpha zero: forward left the pixel undrawn (outside_aa "none"); its nodes have their colour.
   bool fromPinhole = u_nearestFromPinhole && !anyTint && pinhole.a > 0.0;
-  PixelParts parts;
-  bool parted = u_edgeParts && count > 0 && fromPinhole && pixelPartsAt(u_pinholePartIndex, p, parts);
-  vec4 nearPart = parted ? parts.nearPart : vec4(0.0);
-  if (nearPart.a > 0.0 && nearPart.a < 1.0) {
-    vec2 partCoc = clamp(parts.cocs, -u_lensMaxCoc, u_lensMaxCoc);
-    float centreCoc = signedCoc(keptDepth[0]);
-    bool onFar = abs(centreCoc - partCoc.y) < abs(centreCoc - partCoc.x);
-    vec4 farPart = vec4(max(pinhole.rgb - nearPart.rgb, vec3(0.0)), 1.0 - nearPart.a);
-    vec4 own = onFar ? farPart : nearPart, other = onFar ? nearPart : farPart;
-    float otherCoc = onFar ? partCoc.x : partCoc.y;
+  vec4 own;
+  if (count > 0 && fromPinhole && splitParted(p, pinhole, signedCoc(keptDepth[0]), sharp, own, ownPart)) {
     share = own.a;
     blurredColor = own.rgb / own.a;
-    if (abs(otherCoc) < u_sharpCoc)
-      sharp += other;
-    else
-      appendPartSplat(p, other.rgb / other.a, other.a, otherCoc, !onFar,
-                      onFar ? kNearPart : kFarPart);
-    ownPart = onFar ? kFarPart : kNearPart;
   }
   vec3 passing = vec3(1.0);  // of the light behind the translucent nodes so far, per channel
   float through = 1.0;        // and the product of their means

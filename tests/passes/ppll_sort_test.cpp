@@ -90,6 +90,31 @@ TEST(PpllSortPass, APixelWithNoListTakesThePinholeRender) {
   EXPECT_EQ(s.complexity.at(30, 31)[0], 1.0f);
 }
 
+TEST(PpllSortPass, APixelWithNoListThatThePinholePartedKeepsItsInFocusPartAlone) {
+  // B's pixels of the test above have no list; here the pinhole render (grey 0.5) parted each:
+  // three quarters in focus (CoC 0.1) in grey 0.4 (0.3 premultiplied), a quarter a background
+  // blurred 6 px. The in-focus part resolves in place with coverage 0.75, and the quarter
+  // splats on its own as the far part, in its colour (0.5 - 0.3) / 0.25 = 0.8, behind the
+  // nearest. Kept whole, the background's quarter stayed sharp on the in-focus pixel.
+  PpllStack stack(1.0, 16.0, 1.0, 0.25);
+  const glm::vec4 grey(0.5f, 0.5f, 0.5f, 1.0f), nearPart(0.3f, 0.3f, 0.3f, 0.75f);
+  const Sorted s =
+      sortStack(stack, 2, stack.depth.camera(), "pinhole", grey, Parts{nearPart, {0.1f, 6.0f}});
+  EXPECT_EQ(s.complexity.at(45, 31)[0], 0.0f);  // no list
+  expectPixel(s.sharp, 45, {0.3f, 0.3f, 0.3f, 0.75f});
+  int found = 0;
+  for (const ListedSplat& splat : s.list) {
+    if (splat.x != 45 || splat.y != 32) continue;
+    ++found;
+    EXPECT_NEAR(splat.color.r, 0.8f, 1e-3f);
+    EXPECT_NEAR(splat.weight, 0.25f, 1e-3f);
+    EXPECT_NEAR(splat.coc, 6.0f, 1e-3f);
+    EXPECT_TRUE(splat.behind);
+    EXPECT_EQ(splat.part, kFarPartSplat);
+  }
+  EXPECT_EQ(found, 1);
+}
+
 TEST(PpllSortPass, TheNearestNodeCanTakeThePinholeColour) {
   // At the pinhole limit every kept node is sharp: with nearest_color "pinhole" each pixel's
   // nearest takes the pinhole render's colour (magenta), the hidden ones keep their own.
