@@ -6,7 +6,7 @@ namespace dof {
 
 SlotDecl SurfaceEndsList::slot() {
   return SlotDecl::bufferInternal(
-      "ends_splats", BufferSize::dynamic(1),
+      "ends_splats", BufferSize::dynamicEachRun(1),
       "the splats whose whole pixel's surface ends at a side of it (a count, then 4 B each), "
       "the only ones the draw of the light crossing there takes");
 }

@@ -10,13 +10,8 @@ uniform vec2 u_viewport;
 layout(binding = 6) uniform usampler2D u_partIndex;
 #define PIXEL_PARTS_BINDING 0
 #include "include/pixel_parts.glsl"
-layout(binding = 7) uniform sampler2D u_coc;
 #include "splat/surface_ends.glsl"
 
-layout(std430, binding = 9) buffer EndsList {
-  uint endsCount;
-  uint endsSplats[];
-};
 uniform uint u_splatCount;
 uniform uint u_endsCapacity;
 

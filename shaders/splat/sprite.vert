@@ -21,14 +21,7 @@ layout(binding = 6) uniform usampler2D u_partIndex;
 // light over its whole box (splat/surface_ends.glsl). ENDS_ONLY draws the splats listed in
 // `endsSplats` alone (ends_list.comp), those whose surface ends at a side.
 uniform bool u_surfaceEnds;
-layout(binding = 7) uniform sampler2D u_coc;
 #include "splat/surface_ends.glsl"
-#ifdef ENDS_ONLY
-layout(std430, binding = 9) readonly buffer EndsList {
-  uint endsCount;
-  uint endsSplats[];
-};
-#endif
 
 void main() {
 #ifdef ENDS_ONLY
@@ -51,13 +44,10 @@ void main() {
     uint i = texelFetch(u_partIndex, splatPixel(s), 0).r;
     if (sampledWhole(i)) shape.xy = wholeLightCentre(i);
 #ifdef ENDS_ONLY
-    if (abs(coc) < kEndsCocPx) ends = endingSides(splatPixel(s));
+    ends = endingSides(splatPixel(s));  // listed: a whole pixel under kEndsCocPx with some
 #endif
   }
   emitSprite(center + shape.xy, max(abs(coc), 1e-3), u_viewport, shape.zw, ends);
-#ifdef ENDS_ONLY
-  if (ends == vec4(0.0)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // nothing crosses from its box
-#endif
   bool near = coc < 0.0 && !behind;
   if (pyramidLevel(abs(coc)) != 0 || flatLeftOut(s)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 #if defined(LAYER_NEAR)

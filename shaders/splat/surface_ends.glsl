@@ -1,12 +1,19 @@
 // splat (sharp_spread): where a whole pixel's surface ends at a side of it, for sprite.vert's
 // ENDS_ONLY draw and for the list of the splats that draw takes (ends_list.comp); the includer
-// declares u_viewport, u_partIndex, u_coc, the parts list (include/pixel_parts.glsl) and the
-// splat list (include/splat_list.glsl). A pixel whose samples are all its surface holds its
+// declares u_viewport, u_partIndex, the parts list (include/pixel_parts.glsl) and the splat
+// list (include/splat_list.glsl). A pixel whose samples are all its surface holds its
 // light over its whole box. Where that surface ends on the pixel's side, the light crosses the
 // edge as from the box (sprite.frag's v_ends); where it goes on, as from the centre, as the
 // neighbour's comes back (the colour already the pixel's mean: a box there would blur it
 // twice). Drawn from the centre alone, a cube's edge on the pixel grid at CoC 1.24 px in
 // builtin:rows gave the sky beside it 0.024 where the lens gives 0.054.
+layout(binding = 7) uniform sampler2D u_coc;  // coc's, signed pixels
+// The list of those splats (passes/splat/surface_ends_list.h, its kBinding): how many, then each
+// one's number in the splat list.
+layout(std430, binding = 9) buffer EndsList {
+  uint endsCount;
+  uint endsSplats[];
+};
 const float kApartCocPx = 1.0;  // two surfaces, as forward parts a pixel's samples
 // Past 2 px of CoC a pixel's box is lost in the blur: there the light crosses as from the
 // centre (builtin:rows at f/1.4: 49.33 dB with the ends under 2 px, 49.14 under 3, 49.01 under
