@@ -190,6 +190,36 @@ TEST(DofGraphs, AStatisticIsTheRunsThatReportedIt) {
   EXPECT_FALSE(parted().has_value());
 }
 
+TEST(DofGraphs, WhatAPassSaysOfItsOutputsAlphaIsItsRunsOnly) {
+  // Nothing blurred (f/16): forward drew every pixel opaque, ppll_sort took that render whole,
+  // and splat, with nothing to draw, started the in-focus layer from it and cleared the rest;
+  // each says so, and normalize copies the in-focus layer unread. A frame that blurs says none
+  // of it, and renders as a renderer that never ran at f/16 does (at one overscan: the
+  // automatic one is the first frame's lens').
+  const auto request = [](const char* fNumber) {
+    return inspectableRequest("ppll_dof.json", "builtin:cubes", {128, 128},
+                              {std::string("camera.f_number=") + fNumber, "camera.overscan_px=6"});
+  };
+  Renderer ppll(request("16"), gl());
+  auto said = [&](const char* pass, const char* slot) {
+    return ppll.executor().resource(ppll.graph().resourceOf({pass, slot})).uniformAlpha;
+  };
+  ppll.render();
+  EXPECT_EQ(said("pinhole", "color"), 1.0f);
+  EXPECT_EQ(said("sort", "sharp"), 1.0f);
+  EXPECT_EQ(said("splat", "focus_accum"), 1.0f);
+  EXPECT_EQ(said("splat", "accum"), 0.0f);
+  EXPECT_EQ(said("splat", "near_accum"), 0.0f);
+  Camera blurred = ppll.camera();
+  blurred.fNumber = 1.4;
+  ppll.setCamera(blurred);
+  ppll.render();
+  for (const auto& [pass, slot] : {std::pair{"sort", "sharp"}, std::pair{"splat", "focus_accum"},
+                                   std::pair{"splat", "accum"}, std::pair{"splat", "near_accum"}})
+    EXPECT_FALSE(said(pass, slot).has_value()) << pass << "." << slot;
+  EXPECT_GT(compareImages(ppll.output(), renderOnce(request("1.4"), gl())).psnr, 60.0);
+}
+
 TEST(DofGraphs, TheBackgroundsAmbientLightsEveryGraphAlike) {
   // background.ambient is the scene's light: the pinhole render, the lists (their colours alone
   // with nearest_color node, at f/1 where most pixels are blurred) and the reference all take

@@ -39,7 +39,7 @@ TEST(ResourceView, ListsTheOutputFirstThenEveryLiveTextureThenThePassesInternalO
       // the passes' scratch, declared as internal slots
       "build.early_depth", "pinhole.ms_color", "pinhole.ms_depth", "pinhole.ss_color",
       "pinhole.ss_depth", "splat.pyramid_sums", "splat.pyramid_near_sums", "splat.receivers",
-      "splat.coarse_receivers"};
+      "splat.coarse_receivers", "splat.spread_tiles"};
   EXPECT_EQ(names, expected);
   const auto views = viewer::viewableTextures(graph);
   EXPECT_TRUE(views[0].output);

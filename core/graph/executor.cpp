@@ -160,8 +160,11 @@ void GraphExecutor::execute(const Camera& camera, bool timed, RunKind kind) {
     std::erase_if(reports_, [&](const PassReport& r) { return r.pass == node.name; });
     ExecutionContext context(node.name, node.size, camera, scene_, shaders_, reports_, kind,
                              timed ? &timer : nullptr);
-    for (size_t s = 0; s < node.slots.size(); ++s)
-      context.bind(node.slots[s].name, &boundObject(graph_.slotResource[p][s]));
+    for (size_t s = 0; s < node.slots.size(); ++s) {
+      Resource& object = boundObject(graph_.slotResource[p][s]);
+      if (node.slots[s].dir != SlotDir::Input) object.uniformAlpha.reset();
+      context.bind(node.slots[s].name, &object);
+    }
     const int whole = timed ? timer.begin(node.name) : -1;
     try {
       node.pass->execute(context);

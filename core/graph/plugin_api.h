@@ -18,7 +18,8 @@
 //    PassContext::resizeTexture and beginStage.
 // 5: a slot sized as the pass runs declares its estimate a pixel (BufferSize::dynamic(n),
 //    TextureSize::atRun(n)), which the memory check counts before anything is made.
-#define DOFGRAPH_PLUGIN_API_VERSION 5u
+// 6: Resource::uniformAlpha, what a producer knows on the CPU of a texture's alpha this run.
+#define DOFGRAPH_PLUGIN_API_VERSION 6u
 
 extern "C" {
 struct DofgraphPluginInfo {

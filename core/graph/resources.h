@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -233,6 +234,10 @@ struct Resource {
   bool keepsLarger = false;
   // Where set, this texture is a view in its own format of that one's storage (made with it).
   Resource* viewOf = nullptr;
+  // This run, where its producer knows it on the CPU: every texel's alpha (a layer nothing
+  // reached: 0; an image resolved whole in its own pixels: 1), which a reader may take without
+  // reading the texture. Forgotten before each pass that writes it runs.
+  std::optional<float> uniformAlpha;
   GlTexture texture;
   GlBuffer buffer;
 

@@ -123,8 +123,10 @@ class ForwardPass : public Pass {
       renderPinhole(ctx, viewUniformsFor(ctx.camera(), out), ctx.resource("color").id(),
                     ctx.resource("depth").id(), out);
     };
+    // Every pixel drawn is opaque (shade.frag's alpha is one, a translucent surface's too).
     if (!multisample) {
       renderOneSample();
+      ctx.resource("color").uniformAlpha = 1.0f;
       return;
     }
     // Anti-aliased over the box of the pixels that keep their own sharpness (aa_coc_px), one
@@ -142,6 +144,7 @@ class ForwardPass : public Pass {
       else
         clearOutputs(ctx);
     }
+    if (!partial || outsideAaDrawn_) ctx.resource("color").uniformAlpha = 1.0f;
     if (region.area() == 0) return;
     const glm::ivec2 big = out * supersample_;
     prepare(ctx);

@@ -33,7 +33,16 @@ class NormalizePass : public Pass {
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
     const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
+    // Made even where a copy serves: an error in the shader shows in the frame it is edited in.
     const GLuint program = ctx.program({"include/fullscreen.vert", "normalize/normalize.frag"});
+    if (const char* whole = onlyWholeLayer(ctx)) {
+      // One layer covers every pixel with weight one, the others are empty: the image is that
+      // layer as it is (builtin:cubes at f/16, 512²: 2.3 ms of the shader, 0.1 a blit).
+      const RenderTarget from({ctx.resource(whole).id()}, 0, size.x, size.y);
+      glBlitNamedFramebuffer(from.id(), target.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
+                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      return;
+    }
     const glm::vec3 background =
         ctx.scene().background().color * float(ctx.camera().exposureScale());
     glProgramUniform3fv(program, glGetUniformLocation(program, "u_background"), 1,
@@ -55,6 +64,23 @@ class NormalizePass : public Pass {
   }
 
  private:
+  // The layer whose producer says every texel of it weighs one while each other layer weighs
+  // nothing anywhere; none where that is not known. Divided by one, under and over nothing,
+  // each of its pixels is its colour, the sky's fill aside (it fills only where neither the
+  // splats behind nor the in-focus layer cover the pixel).
+  static const char* onlyWholeLayer(PassContext& ctx) {
+    const char* layers[] = {"accum", "focus_accum", "near_accum"};
+    const char* whole = nullptr;
+    for (const char* layer : layers) {
+      const std::optional<float> alpha = ctx.resource(layer).uniformAlpha;
+      if (alpha == 1.0f && !whole)
+        whole = layer;
+      else if (alpha != 0.0f)
+        return nullptr;
+    }
+    return whole;
+  }
+
   float minAlpha_;
   Format format_;
   bool skyFill_;

@@ -114,6 +114,7 @@ class PpllSortPass : public Pass {
     // a pixel resolved in place.
     glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    ctx.resource("sharp").uniformAlpha = ctx.resource("pinhole").uniformAlpha;
     reportPixels(ctx);
   }
 

@@ -14,6 +14,7 @@
 #include "shared/pixel_parts.h"
 #include "shared/splat_list.h"
 #include "splat/flat_background.h"
+#include "splat/sharp_start.h"
 #include "splat/splat_receivers.h"
 #include "splat/sprite_draw.h"
 #include "splat/sprite_pyramid.h"
@@ -84,7 +85,10 @@ class SplatPass : public Pass {
     add(pyramid_.slots());
     if (flatBackground_) add(FlatBackground::slots());
     if (limitReach_) add(SplatReceivers::slots());
-    if (sharpSpread_) slots.push_back(SurfaceEndsList::slot());
+    if (sharpSpread_) {
+      slots.push_back(SurfaceEndsList::slot());
+      slots.push_back(SharpStart::slot());
+    }
     return slots;
   }
 
@@ -117,23 +121,11 @@ class SplatPass : public Pass {
       if (nearFormat_ == Format::Any) ctx.setTextureFormat("near_accum", chosen);
       ctx.report("format_bits", chosen == Format::RGBA32F ? 32 : 16);
     }
-    {
-      const RenderTarget sharp({ctx.resource(focusLayer_ ? "focus_accum" : "accum").id()}, 0,
-                               size.x, size.y);
-      // A frame that parts no pixel (its parts list holds no record) spreads nothing: the pass
-      // is a copy (builtin:cubes at f/16, 512²: 18.4 ms of the nine taps a pixel, 2 copied).
-      const bool spread = sharpSpread_ && ctx.resource("parts").bytes > kPixelPartsHeaderBytes;
-      const GLuint copy = ctx.program({"include/fullscreen.vert", "splat/start_from_sharp.frag"},
-                                      spread ? "#define SPREAD\n" : "");
-      bindParts(ctx);
-      if (spread) glBindTextureUnit(7, ctx.resource("coc").id());
-      glUseProgram(copy);
-      glBindTextureUnit(0, ctx.resource("sharp").id());
-      drawFullscreenTriangle();
-    }
+    const char* sharpLayer = focusLayer_ ? "focus_accum" : "accum";
+    const char* emptyLayer = focusLayer_ ? "accum" : "focus_accum";
+    const bool spread = startFromSharp(ctx, sharpLayer);
     const float zero[4] = {0, 0, 0, 0};
-    glClearTexImage(ctx.resource(focusLayer_ ? "accum" : "focus_accum").id(), 0, GL_RGBA, GL_FLOAT,
-                    zero);
+    glClearTexImage(ctx.resource(emptyLayer).id(), 0, GL_RGBA, GL_FLOAT, zero);
     glClearTexImage(ctx.resource("near_accum").id(), 0, GL_RGBA, GL_FLOAT, zero);
     // One draw a layer, each into its own target: a fragment writes one texture, and a splat
     // of the other layer is dropped in the vertex shader before it makes any.
@@ -158,9 +150,28 @@ class SplatPass : public Pass {
     if (nearLayer_) pyramid_.addInto(ctx, ctx.resource("near_accum").id(), true);
     ctx.beginStage("flat_fill");
     ctx.report("flat_background_tiles", flat_.fill(ctx, ctx.resource("accum").id()));
+    if (list.count == 0) {
+      // Nothing was drawn: each layer is as it started, which normalize need not read to know.
+      ctx.resource(sharpLayer).uniformAlpha =
+          spread ? std::nullopt : ctx.resource("sharp").uniformAlpha;
+      ctx.resource(emptyLayer).uniformAlpha = 0.0f;
+      ctx.resource("near_accum").uniformAlpha = 0.0f;
+    }
   }
 
  private:
+  // The in-focus nodes resolved in place start `layer`; returns whether their light spread
+  // over the neighbours rather than being copied. A frame that parts no pixel (its parts list
+  // holds no record) spreads nothing: the layer starts as a copy.
+  bool startFromSharp(PassContext& ctx, const char* layer) const {
+    const bool spread = sharpSpread_ && ctx.resource("parts").bytes > kPixelPartsHeaderBytes;
+    SharpStart::start(ctx, layer, spread, [&] {
+      bindParts(ctx);
+      glBindTextureUnit(7, ctx.resource("coc").id());
+    });
+    return spread;
+  }
+
   // A coarse level's sums as the image's they are added into; where the image's is chosen as
   // the frame runs, the wider.
   static Format sumsFormat(Format image) { return image == Format::Any ? Format::RGBA32F : image; }

@@ -1,6 +1,6 @@
 #version 450 core
 // splat: the in-focus layer (or, mixed, the sums) starts from the nodes ppll_sort resolved in
-// their own pixel. With SPREAD the in-focus light spreads by its own CoC, under a pixel, over
+// their own pixel, its light spread by its own CoC, under a pixel, over
 // the eight neighbours: a neighbour gets the PSF (a box of the disc's variance along each axis)
 // integrated over the box the light fills and over the neighbour. A parted pixel's sharper part
 // (forward's parts) spreads from the box it fills; kept in its pixel, a cube's edge at CoC
@@ -11,14 +11,10 @@
 // other (a cube's edge there at CoC 0.9 px gave the sky beside it none of the 0.09 the lens
 // does). Spread evenly into every neighbour, an edge pixel that is not parted sends the other
 // side light it does not have (builtin:rows at f/11, CoC up to 0.8: 44.0 dB kept in place,
-// 36.0 spread evenly).
-// Without SPREAD, texel for texel.
+// 36.0 spread evenly). A frame that parts no pixel starts from a copy instead (splat_pass.cpp).
 layout(binding = 0) uniform sampler2D u_source;
 layout(location = 0) out vec4 o_color;
 
-#ifndef SPREAD
-void main() { o_color = texelFetch(u_source, ivec2(gl_FragCoord.xy), 0); }
-#else
 layout(binding = 6) uniform usampler2D u_partIndex;
 layout(binding = 7) uniform sampler2D u_coc;  // coc's, signed pixels
 #define PIXEL_PARTS_BINDING 0
@@ -119,4 +115,3 @@ void main() {
   if (!own.parted) sum += own.light * kept;
   o_color = sum;
 }
-#endif

@@ -252,8 +252,11 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
     forward.camera() = camera;
     if (params.contains("aa_coc_px")) forward.share("linear_depth", depth.resource("linear_depth"));
     forward.run();
-    return std::pair{forward.texture("color"),
-                     params.contains("aa_coc_px") ? forward.report("aa_pixels") : 0.0};
+    // Each of these draws every pixel, opaque, and says so (what normalize may take unread).
+    const ImageF color = forward.texture("color");
+    EXPECT_EQ(forward.resource("color").uniformAlpha, 1.0f) << params.dump();
+    for (size_t i = 3; i < color.rgba.size(); i += 4) EXPECT_EQ(color.rgba[i], 1.0f) << i;
+    return std::pair{color, params.contains("aa_coc_px") ? forward.report("aa_pixels") : 0.0};
   };
   const auto [boxed, pixels] = render({{"samples", 4}, {"supersample", 2}, {"aa_coc_px", 1}});
   const ImageF everywhere = render({{"samples", 4}, {"supersample", 2}}).first;
@@ -274,9 +277,11 @@ TEST(ForwardPass, AntiAliasedOnlyOverTheBoxOfWhatIsSharp) {
   forward.camera() = originCamera(50, 16, 2);
   forward.run();
   EXPECT_EQ(forward.texture("color").at(31, 16)[3], 1.0f);
+  EXPECT_EQ(forward.resource("color").uniformAlpha, 1.0f);  // the box is the whole frame
   forward.camera() = camera;
   forward.run();
   const ImageF undrawn = forward.texture("color");
+  EXPECT_FALSE(forward.resource("color").uniformAlpha.has_value());
   for (int x : {8, 16, 22, 23})
     for (int c = 0; c < 4; ++c) EXPECT_EQ(undrawn.at(x, 16)[c], boxed.at(x, 16)[c]) << x;
   for (int x : {4, 25, 26, 31}) {

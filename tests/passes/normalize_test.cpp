@@ -145,5 +145,29 @@ TEST(NormalizePass, AnInFocusPixelBesideTheSkyTakesTheSkyForTheWeightItLeaves) {
   }
 }
 
+TEST(NormalizePass, ALayerSaidToWeighOneEverywhereOverLayersSaidEmptyIsTheImageUnread) {
+  // What splat says of its layers is taken without reading them: here the splats behind hold
+  // blue of weight 0.5 (splat would not say they are empty; the test does, to see them unread)
+  // and the in-focus layer is opaque. Said so, the image is the in-focus layer as it is;
+  // the near field not said to be empty (red, half), every layer is read and composited.
+  PassHarness pass("normalize", nlohmann::json::object(), {3, 1}, {},
+                   Background{.color = {0.1f, 0.2f, 0.3f}});
+  pass.setTexture("accum", ImageF{3, 1, {0, 0, 0.5f, 0.5f, 0, 0, 0.5f, 0.5f, 0, 0, 0.5f, 0.5f}});
+  const ImageF focus{3, 1, {0.25f, 0.5f, 0.75f, 1, 1, 0, 0, 1, 0, 1, 0, 1}};
+  pass.setTexture("focus_accum", focus);
+  pass.setTexture("near_accum", ImageF{3, 1, {0.5f, 0, 0, 0.5f, 0, 0, 0, 0, 0, 0, 0, 0}});
+  pass.resource("accum").uniformAlpha = 0.0f;
+  pass.resource("focus_accum").uniformAlpha = 1.0f;
+  pass.resource("near_accum").uniformAlpha = 0.0f;
+  pass.run();
+  EXPECT_EQ(pass.texture("color").rgba, focus.rgba);
+  pass.resource("near_accum").uniformAlpha.reset();
+  pass.run();
+  const ImageF out = pass.texture("color");
+  const float composited[3] = {0.5f * 1.0f + 0.5f * 0.25f, 0.5f * 0.5f, 0.5f * 0.75f};
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(0, 0)[c], composited[c], 1e-6f) << c;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at(1, 0)[c], focus.at(1, 0)[c], 1e-6f) << c;
+}
+
 }  // namespace
 }  // namespace dof::test

@@ -90,6 +90,26 @@ TEST(PpllSortPass, APixelWithNoListTakesThePinholeRender) {
   EXPECT_EQ(s.complexity.at(30, 31)[0], 1.0f);
 }
 
+TEST(PpllSortPass, AFrameWithNoListTakesThePinholeRenderAndWhatItsPassKnowsOfItsAlpha) {
+  // ppll_build appended nothing (every pixel in focus, nothing hidden): sharp is the pinhole
+  // render, and where forward says its alpha is one everywhere, so is sharp's; not otherwise.
+  PassHarness sort("ppll_sort", {{"keep", 2}, {"edge_parts", false}}, {8, 8});
+  sort.setTexture("heads", Format::R32UI, ImageF{8, 8, std::vector<float>(8 * 8 * 4, 0.0f)});
+  const uint32_t none = 0;
+  sort.setBuffer("counter", &none, 4);
+  sort.setBuffer("nodes", std::vector<uint8_t>(256).data(), 256);
+  ImageF pinhole{8, 8, std::vector<float>(8 * 8 * 4, 1.0f)};
+  pinhole.at(3, 4)[0] = 0.25f;
+  sort.setTexture("pinhole", pinhole);
+  for (const std::optional<float> alpha : {std::optional<float>(1.0f), std::optional<float>()}) {
+    sort.resource("pinhole").uniformAlpha = alpha;
+    sort.run();
+    EXPECT_EQ(sort.resource("sharp").uniformAlpha, alpha);
+    EXPECT_EQ(sort.report("splats"), 0.0);
+    EXPECT_EQ(sort.texture("sharp").rgba, pinhole.rgba);
+  }
+}
+
 TEST(PpllSortPass, APixelWithNoListThatThePinholePartedKeepsItsInFocusPartAlone) {
   // B's pixels of the test above have no list; here the pinhole render (grey 0.5) parted each:
   // three quarters in focus (CoC 0.1) in grey 0.4 (0.3 premultiplied), a quarter a background

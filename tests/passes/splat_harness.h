@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "half_float.h"
 #include "pass_harness.h"
@@ -25,10 +26,11 @@ struct Splat {
 };
 
 // Runs the splat pass on the given splats (white, weight one unless said) over `sharp` (empty
-// where not given). The list's header gives their largest |CoC|, or `listedLargest` where that is
-// set.
+// where not given; `sharpAlpha`: what ppll_sort said of its alpha). The list's header gives
+// their largest |CoC|, or `listedLargest` where that is set.
 inline void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const PsfSpec& spec = {},
-                     const ImageF& sharp = {}, int size = kSize, float listedLargest = 0.0f) {
+                     const ImageF& sharp = {}, int size = kSize, float listedLargest = 0.0f,
+                     std::optional<float> sharpAlpha = std::nullopt) {
   float largest = listedLargest;
   for (const auto& s : splats)
     if (listedLargest == 0.0f) largest = std::max(largest, std::abs(s.coc));
@@ -47,6 +49,7 @@ inline void runSplat(PassHarness& pass, const std::vector<Splat>& splats, const 
                   sharp.rgba.empty()
                       ? ImageF{size, size, std::vector<float>(size_t(size) * size * 4, 0.0f)}
                       : sharp);
+  pass.resource("sharp").uniformAlpha = sharpAlpha;
   const Psf psf = makePsf(spec);
   const auto sat = summedAreaTable(psf);
   ImageF table{psf.n + 1, psf.n + 1, std::vector<float>(sat.size() * 4)};

@@ -214,6 +214,34 @@ TEST(SplatPass, TheInFocusNodesAreALayerOfTheirOwnOrMixedWithWhatIsBehind) {
   }
 }
 
+TEST(SplatPass, AnEmptyListLeavesEachLayerAsItStartedAndSaysWhatItsAlphaIs) {
+  // Nothing to draw: the in-focus layer is sharp as it came (its own or, mixed, the sums), with
+  // the alpha ppll_sort said sharp has; the other layers weigh nothing. A splat, or the in-focus
+  // light spread over its neighbours (a parted pixel), and none of it is known.
+  ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 1.0f)};
+  sharp.at(10, 20)[2] = 0.5f;
+  for (const char* inFocus : {"layer", "mixed"}) {
+    SCOPED_TRACE(inFocus);
+    const bool layer = std::string(inFocus) == "layer";
+    const char* started = layer ? "focus_accum" : "accum";
+    const char* empty = layer ? "accum" : "focus_accum";
+    PassHarness pass("splat", {{"in_focus", inFocus}}, {kSize, kSize});
+    runSplat(pass, {}, {}, sharp, kSize, 0.0f, 1.0f);
+    EXPECT_EQ(pass.resource(started).uniformAlpha, 1.0f);
+    EXPECT_EQ(pass.texture(started).rgba, sharp.rgba);
+    for (const char* nothing : {empty, "near_accum"}) {
+      EXPECT_EQ(pass.resource(nothing).uniformAlpha, 0.0f) << nothing;
+      EXPECT_EQ(energy(pass.texture(nothing)), 0.0) << nothing;
+    }
+    runSplat(pass, {}, {}, sharp);  // sharp's alpha not said
+    EXPECT_FALSE(pass.resource(started).uniformAlpha.has_value());
+    EXPECT_EQ(pass.resource(empty).uniformAlpha, 0.0f);
+    runSplat(pass, {{12, 10, 6.0f}}, {}, sharp, kSize, 0.0f, 1.0f);
+    for (const char* slot : {"accum", "focus_accum", "near_accum"})
+      EXPECT_FALSE(pass.resource(slot).uniformAlpha.has_value()) << slot;
+  }
+}
+
 // Forward's parts of every pixel alike: its sharper part (the near one, `nearPart` its colour ×
 // coverage and coverage) of CoC `coc` fills the whole pixel (sides √2: the pixel's own box and
 // the receiver's, in variance), unless `count` says the list holds fewer records (a frame that
@@ -239,9 +267,9 @@ ImageF uniformCoc(float coc) {
 // The in-focus layer the splat pass starts from: a node resolved in its pixel (10, 10), green
 // of weight one unless `light` says otherwise, spread as `parts` and `coc` say.
 ImageF spreadInFocusNode(const PartsInput& parts, const ImageF& coc = uniformCoc(0.0f),
-                         glm::vec4 light = {0.0f, 1.0f, 0.0f, 1.0f}) {
+                         glm::vec4 light = {0.0f, 1.0f, 0.0f, 1.0f}, glm::ivec2 at = {10, 10}) {
   ImageF sharp{kSize, kSize, std::vector<float>(kSize * kSize * 4, 0.0f)};
-  float* g = sharp.at(10, kSize - 1 - 10);
+  float* g = sharp.at(at.x, kSize - 1 - at.y);
   for (int c = 0; c < 4; ++c) g[c] = light[c];
   PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
   pass.setTexture("part_index", Format::R32UI, parts.index);
@@ -274,6 +302,37 @@ TEST(SplatPass, AnInFocusPartSpreadsOverItsNeighboursByItsOwnCocUnderAPixel) {
     EXPECT_NEAR(energy(focus), 1.0, 1e-5);
   }
   EXPECT_NEAR(std::pow(1.0 - 0.98 * 0.8660254 / 4.0, 2.0), 0.6207, 1e-4);  // worked by hand
+}
+
+TEST(SplatPass, AnInFocusLayerSpreadOverItsNeighboursIsNotSaidToWeighOne) {
+  // Every pixel parted, its sharper part (CoC 0.9) filling it, over a sharp of weight one
+  // everywhere: the border's pixels send light off the image, and nothing comes back.
+  const PartsInput parts = wholePixelParts(-0.9f);
+  PassHarness pass("splat", {{"sharp_spread", true}, {"part_shapes", true}}, {kSize, kSize});
+  pass.setTexture("part_index", Format::R32UI, parts.index);
+  pass.setBuffer("parts", parts.list.data(), parts.list.size());
+  pass.setTexture("coc", Format::R16F, uniformCoc(-0.9f));
+  runSplat(pass, {}, {}, ImageF{kSize, kSize, std::vector<float>(kSize * kSize * 4, 1.0f)}, kSize,
+           0.0f, 1.0f);
+  EXPECT_FALSE(pass.resource("focus_accum").uniformAlpha.has_value());
+  EXPECT_EQ(pass.resource("accum").uniformAlpha, 0.0f);
+  EXPECT_LT(glPixel(pass.texture("focus_accum"), 0, 0)[3], 0.9f);
+}
+
+TEST(SplatPass, TheInFocusLightSpreadsOverNeighboursInOtherTilesAndNothingElseChanges) {
+  // The spread is drawn over the 8-px tiles within a pixel of in-focus light, the rest copied:
+  // a node at a tile's corner, (15, 15), gives its neighbours in the three tiles beyond theirs,
+  // as at (10, 10) inside one, and every other pixel of the image nothing.
+  const PartsInput parts = wholePixelParts(-0.98f);
+  const ImageF inside = spreadInFocusNode(parts);
+  const ImageF corner = spreadInFocusNode(parts, uniformCoc(0.0f), {0, 1, 0, 1}, {15, 15});
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int c = 0; c < 4; ++c)
+        EXPECT_EQ(glPixel(corner, 15 + dx, 15 + dy)[c], glPixel(inside, 10 + dx, 10 + dy)[c])
+            << dx << ", " << dy;
+  EXPECT_NEAR(energy(corner), 1.0, 1e-5);
+  EXPECT_EQ(energy(corner), energy(inside));
 }
 
 TEST(SplatPass, AnIndexPastThePartsListsCountNamesNoPart) {

@@ -108,6 +108,7 @@ void PassHarness::run() {
     }
     auto it = resources_.find(s.name);
     if (it == resources_.end()) throw std::runtime_error("input slot " + s.name + " was not set");
+    if (s.dir != SlotDir::Input) it->second.uniformAlpha.reset();  // as the executor does
     context.bind(s.name, &it->second);
   }
   pass_->execute(context);
