@@ -79,15 +79,18 @@ vec4 colorAt(ivec2 texel, int s) {
 #endif
 }
 
-float cocAt(ivec2 texel, int s) {
+float windowAt(ivec2 texel, int s) {
 #ifdef MULTISAMPLED
-  float window = texelFetch(u_depth, texel - u_sampleOrigin, s).r;
+  return texelFetch(u_depth, texel - u_sampleOrigin, s).r;
 #else
-  float window = texelFetch(u_depth, texel - u_sampleOrigin, 0).r;
+  return texelFetch(u_depth, texel - u_sampleOrigin, 0).r;
 #endif
+}
+float cocOfWindow(float window) {
   // Window depth 0 is the far plane's, where the sky is drawn: the sky at infinity.
   return signedCoc(window > 0.0 ? u_windowToDepth.y / (window + u_windowToDepth.x) : kSkyDepth);
 }
+float cocAt(ivec2 texel, int s) { return cocOfWindow(windowAt(texel, s)); }
 
 float luminance(vec3 color) { return dot(color, vec3(0.2126, 0.7152, 0.0722)); }
 
@@ -138,15 +141,18 @@ void main() {
 // Parts pixel p's samples into q; false where they are not parted, `whole` its index then.
 bool resolve(ivec2 p, out PixelParts q, out uint whole) {
   // Most pixels are not parted: their depths are read once, the parted pixels' twice (an
-  // array of the samples' CoCs instead measured slower on llvmpipe).
-  float least = 1e30, largest = -1e30;
+  // array of the samples' CoCs instead measured slower on llvmpipe). The CoC is monotonic in
+  // depth: the span's ends are the nearest and the farthest sample's, two CoCs a pixel, not
+  // one a sample (builtin:cubes at f/1, 512²: the pass 87 -> 76 ms, the same parts).
+  float nearest = -1.0, farthest = 2.0;
   for (int y = 0; y < u_supersample; ++y)
     for (int x = 0; x < u_supersample; ++x)
       for (int s = 0; s < u_samples; ++s) {
-        float coc = cocAt(p * u_supersample + ivec2(x, y), s);
-        least = min(least, coc);
-        largest = max(largest, coc);
+        float w = windowAt(p * u_supersample + ivec2(x, y), s);
+        nearest = max(nearest, w);
+        farthest = min(farthest, w);
       }
+  float least = cocOfWindow(nearest), largest = cocOfWindow(farthest);
   whole = kSampledWhole;
   if (largest - least < u_partCocPx) {
     // Splatted (a CoC of a pixel or more), a whole pixel's sprite starts where its light is.
