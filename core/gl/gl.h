@@ -160,6 +160,16 @@ class RenderTarget {
   GlFramebuffer fbo_;
 };
 
+// Copies texture `from`'s colour into texture `to`, texel for texel over width × height, each
+// in its own format (a blit, no shader); binds no framebuffer.
+inline void copyColor(GLuint from, GLuint to, int width, int height) {
+  const GlFramebuffer source = createFramebuffer(), target = createFramebuffer();
+  glNamedFramebufferTexture(source.id(), GL_COLOR_ATTACHMENT0, from, 0);
+  glNamedFramebufferTexture(target.id(), GL_COLOR_ATTACHMENT0, to, 0);
+  glBlitNamedFramebuffer(source.id(), target.id(), 0, 0, width, height, 0, 0, width, height,
+                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 // Runs a fragment shader once per pixel of the bound framebuffer: a single triangle covering
 // the viewport, its vertices made in the vertex shader (shaders/include/fullscreen.vert). Inline so
 // plugins use it without linking the core.

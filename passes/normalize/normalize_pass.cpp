@@ -32,17 +32,15 @@ class NormalizePass : public Pass {
 
   void execute(PassContext& ctx) override {
     const glm::ivec2 size = ctx.outputSize();
-    const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
     // Made even where a copy serves: an error in the shader shows in the frame it is edited in.
     const GLuint program = ctx.program({"include/fullscreen.vert", "normalize/normalize.frag"});
     if (const char* whole = onlyWholeLayer(ctx)) {
       // One layer covers every pixel with weight one, the others are empty: the image is that
       // layer as it is (builtin:cubes at f/16, 512²: 2.3 ms of the shader, 0.1 a blit).
-      const RenderTarget from({ctx.resource(whole).id()}, 0, size.x, size.y);
-      glBlitNamedFramebuffer(from.id(), target.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      copyColor(ctx.resource(whole).id(), ctx.resource("color").id(), size.x, size.y);
       return;
     }
+    const RenderTarget target({ctx.resource("color").id()}, 0, size.x, size.y);
     const glm::vec3 background =
         ctx.scene().background().color * float(ctx.camera().exposureScale());
     glProgramUniform3fv(program, glGetUniformLocation(program, "u_background"), 1,

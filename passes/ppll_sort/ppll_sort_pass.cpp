@@ -108,12 +108,9 @@ class PpllSortPass : public Pass {
     resetSplatList(ctx, 0, 0, uint32_t(size.x) * uint32_t(size.y));
     const float zero[4] = {0, 0, 0, 0};
     glClearTexImage(ctx.resource("complexity").texture.id(), 0, GL_RED, GL_FLOAT, zero);
-    const RenderTarget from({ctx.resource("pinhole").texture.id()}, 0, size.x, size.y);
-    const RenderTarget to({ctx.resource("sharp").texture.id()}, 0, size.x, size.y);
     // forward's alpha is one everywhere (opaque, sky and blended surfaces alike): the weight of
     // a pixel resolved in place.
-    glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    copyColor(ctx.resource("pinhole").id(), ctx.resource("sharp").id(), size.x, size.y);
     ctx.resource("sharp").uniformAlpha = ctx.resource("pinhole").uniformAlpha;
     reportPixels(ctx);
   }

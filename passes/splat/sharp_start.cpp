@@ -1,5 +1,7 @@
 #include "splat/sharp_start.h"
 
+#include "shared/splat_list.h"
+
 namespace dof {
 
 namespace {
@@ -16,12 +18,7 @@ SlotDecl SharpStart::slot() {
 void SharpStart::start(PassContext& ctx, const char* layer, bool spread,
                        const std::function<void()>& bindSources) {
   const glm::ivec2 size = ctx.outputSize();
-  {
-    const RenderTarget to({ctx.resource(layer).id()}, 0, size.x, size.y);
-    const RenderTarget from({ctx.resource("sharp").id()}, 0, size.x, size.y);
-    glBlitNamedFramebuffer(from.id(), to.id(), 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
+  copyColor(ctx.resource("sharp").id(), ctx.resource(layer).id(), size.x, size.y);
   if (!spread) return;
   const Resource& tiles = ctx.resource("spread_tiles");
   const uint32_t none = 0;
@@ -29,7 +26,7 @@ void SharpStart::start(PassContext& ctx, const char* layer, bool spread,
   glUseProgram(ctx.program({"splat/spread_tiles.comp"}));
   glBindTextureUnit(0, ctx.resource("sharp").id());
   glBindImageTexture(0, tiles.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
-  glDispatchCompute((size.x + 7) / 8, (size.y + 7) / 8, 1);
+  dispatchPerPixel(size);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 
   const RenderTarget target({ctx.resource(layer).id()}, 0, size.x, size.y);
