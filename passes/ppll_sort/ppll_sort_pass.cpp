@@ -12,8 +12,8 @@
 namespace dof {
 namespace {
 
-// kMaxKeep of shaders/ppll_sort/sort_lists.comp: the slots a pixel may keep where translucent
-// nodes and their tint nodes come before the K opaque ones.
+// The most slots a pixel may keep (shaders/ppll_sort/sort_lists.comp's KEEP_SLOTS) where
+// translucent nodes and their tint nodes come before the K opaque ones.
 constexpr int kMaxKeepSlots = 16;
 
 class PpllSortPass : public Pass {
@@ -71,10 +71,11 @@ class PpllSortPass : public Pass {
     }
     // The pixels the pinhole parted, which this walk may split: a frame with no list parts none.
     if (edgeParts_) ctx.report("pixels_parted", parted);
-    const GLuint program = ctx.program({"ppll_sort/sort_lists.comp"}, sharpDefine(sharpFormat_));
+    const GLuint program = ctx.program(
+        {"ppll_sort/sort_lists.comp"},
+        sharpDefine(sharpFormat_) + "#define KEEP_SLOTS " + std::to_string(slots) + "\n");
     setLensUniforms(program, ctx.lens(), maxCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_keep"), keep_);
-    glProgramUniform1i(program, glGetUniformLocation(program, "u_keepSlots"), slots);
     glProgramUniform1f(program, glGetUniformLocation(program, "u_sharpCoc"), sharpCoc_);
     glProgramUniform1i(program, glGetUniformLocation(program, "u_nearestFromPinhole"),
                        nearestFromPinhole_);

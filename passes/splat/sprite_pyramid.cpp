@@ -20,11 +20,19 @@ constexpr size_t kPsfSpreadBytes = 4;   // shaders/splat/psf_spread.comp
 constexpr size_t kBlockStatsBytes = 8;  // shaders/splat/coarse_source.glsl
 static_assert(kBlockStatsBytes <= kCellBytes, "a kind's block stats are summed in its cells");
 constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
+// The coarse sources' list (shaders/splat/coarse_dispatch.glsl) follows the cells in their
+// buffer, from an offset any GL's storage buffer alignment divides: a count, then an index a
+// source (at most a splat a pixel, estimated as one).
+constexpr size_t kCoarseListHeaderBytes = 16;
+constexpr size_t kCoarseListAlignment = 256;
+constexpr GLuint kCoarseListBinding = 10;
+constexpr size_t kCoarseListEstimatePerPixel = 4;
 // For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
-// a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel), a byte a splat
+// a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel) and the coarse
+// sources' list, a byte a splat
 // for the contrast buckets (about one splat a pixel, and a margin) and a row of its sums
 // atlases (5/12 of a texel a pixel: level 1's height, levels 1, 2... side by side).
-constexpr size_t kCellsEstimatePerPixel = 14;
+constexpr size_t kCellsEstimatePerPixel = 14 + kCoarseListEstimatePerPixel;
 constexpr size_t kApartBucketsEstimatePerPixel = 2;
 size_t sumsEstimatePerPixel(Format format, int rows) {
   return bytesPerTexel(format) * size_t(rows) * 5 / 12;
@@ -45,7 +53,8 @@ std::vector<SlotDecl> SpritePyramid::slots() const {
   std::vector<SlotDecl> slots = {
       SlotDecl::bufferInternal("pyramid_cells", BufferSize::dynamicEachRun(kCellsEstimatePerPixel),
                                "the merged sources of one kind at a time (behind, hidden front, "
-                               "near): 10 floats a cell of each coarse level"),
+                               "near): 10 floats a cell of each coarse level; then the coarse "
+                               "sources' list, as long as they are many"),
       SlotDecl::textureInternal(
           "pyramid_sums", farSums_,
           "the coarse levels' far sums, an atlas: a row of far and (where apart) one behind the "
@@ -107,7 +116,7 @@ void SpritePyramid::prepare(PassContext& ctx, int levels, bool splitBehind, bool
   if (limit_ <= 0.0f) return;
   // One level needs none of it: a frame without wide CoCs holds nothing. The cells hold one
   // kind at a time, gathered and drawn before the next (a third of the memory of holding all).
-  ctx.resizeBuffer("pyramid_cells", size_t(cells) * kCellBytes);
+  ctx.resizeBuffer("pyramid_cells", levels > 1 ? coarseListOffset() + kCoarseListHeaderBytes : 0);
   if (apart_.any()) {
     if (levels == 1) {
       ctx.resizeBuffer("apart_buckets", 0);
@@ -153,12 +162,14 @@ void SpritePyramid::splat(PassContext& ctx, uint32_t splatCount, float largestCo
   }
   glBindTextureUnit(0, ctx.resource("psf_sat").id());
   measurePsfSpread(ctx);
+  const uint32_t sources = listCoarseSources(ctx, splatCount, setUpGather);
   bindSources(ctx);
-  if (apart_.any()) keepApart(ctx, splatCount, setUpGather);
+  ctx.report("coarse_sources", sources);
+  if (apart_.any()) keepApart(ctx, splatCount, sources, setUpGather);
   enableAdditiveBlending();
   glEnable(GL_SCISSOR_TEST);
   for (int kind = 0; kind < kSourceKinds; ++kind) {
-    gatherKind(ctx, kind, splatCount, setUpGather);
+    gatherKind(ctx, kind, sources, setUpGather);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     for (int level = 1; level < levels_; ++level)
       splatLevel(ctx, level, largestCoc, rowOf(kind, std::max(level - detail_, 0)), kind,
@@ -206,22 +217,57 @@ void SpritePyramid::bindSources(PassContext& ctx) const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, ctx.resource("apart_histogram").buffer.id());
 }
 
-void SpritePyramid::dispatchOverSources(GLuint program, uint32_t splatCount,
+size_t SpritePyramid::coarseListOffset() const {
+  const size_t cells = size_t(cellsPerKind_) * kCellBytes;
+  return (cells + kCoarseListAlignment - 1) / kCoarseListAlignment * kCoarseListAlignment;
+}
+
+uint32_t SpritePyramid::listCoarseSources(PassContext& ctx, uint32_t splatCount,
+                                          const std::function<void(GLuint)>& setUp) const {
+  // Counted first, then listed: the list as long as the sources, not the splats. Where the
+  // buffer grows for it, what it held is lost, the count too: the listing counts again.
+  uint32_t count = 0;
+  const GLuint zero = 0;
+  for (const bool listing : {false, true}) {
+    if (listing)
+      ctx.resizeBuffer("pyramid_cells",
+                       coarseListOffset() + kCoarseListHeaderBytes + 4 * size_t(count));
+    const GLuint buffer = ctx.resource("pyramid_cells").buffer.id();
+    glClearNamedBufferSubData(buffer, GL_R32UI, coarseListOffset(), 4, GL_RED_INTEGER,
+                              GL_UNSIGNED_INT, &zero);
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, kCoarseListBinding, buffer,
+                      GLintptr(coarseListOffset()),
+                      GLsizeiptr(kCoarseListHeaderBytes + 4 * size_t(listing ? count : 0)));
+    if (listing && count == 0) break;  // the count, zero, is all the list holds
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
+    const GLuint program =
+        ctx.program({"splat/coarse_sources.comp"}, listing ? "#define LIST\n" : "");
+    setLayout(program);
+    setUp(program);
+    glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
+    glUseProgram(program);
+    dispatchOverSplats(splatCount);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    if (!listing) glGetNamedBufferSubData(buffer, GLintptr(coarseListOffset()), 4, &count);
+  }
+  return count;
+}
+
+void SpritePyramid::dispatchOverSources(GLuint program, uint32_t sources,
                                         const std::function<void(GLuint)>& setUp) const {
   setLayout(program);
   setUp(program);
-  glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
   glUseProgram(program);
-  dispatchOverSplats(splatCount);
+  dispatchOverSplats(sources);
 }
 
-void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
+void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount, uint32_t sources,
                               const std::function<void(GLuint)>& setUp) {
   const float zero = 0.0f;
   // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp
   // keeps no more; gather_sources.comp classifies from the same sums) or the list holds.
   const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
-  const size_t needed = 16 + 4 * size_t(std::min(splatCount, budget));
+  const size_t needed = 16 + 4 * size_t(std::min(sources, budget));
   if (needed > unmergedCapacity_) {
     ctx.resizeBuffer("unmerged", needed);
     unmergedCapacity_ = needed;
@@ -246,7 +292,7 @@ void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
                               size_t(cellsPerKind_) * kBlockStatsBytes, GL_RED, GL_FLOAT, &zero);
     for (const GLuint program : {summed, bucketed}) {
       glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
-      dispatchOverSources(program, splatCount, setUp);
+      dispatchOverSources(program, sources, setUp);
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
   }
@@ -257,15 +303,15 @@ void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount,
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
-void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
+void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t sources,
                                const std::function<void(GLuint)>& setUp) const {
   const float zero = 0.0f;
-  glClearNamedBufferData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
-                         &zero);
+  glClearNamedBufferSubData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, 0,
+                            size_t(cellsPerKind_) * kCellBytes, GL_RED, GL_FLOAT, &zero);
   const GLuint program =
       ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
   glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
-  dispatchOverSources(program, splatCount, setUp);
+  dispatchOverSources(program, sources, setUp);
 }
 
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {

@@ -94,15 +94,24 @@ class SpritePyramid {
   int farRows() const { return behindApart_ ? 2 : 1; }
   // Binds the splats, the cells and what keeps sources apart for the sources' shaders.
   void bindSources(PassContext& ctx) const;
-  // Runs a shader of a thread a splat over the list (setLayout, `setUp`, u_splatCount).
-  void dispatchOverSources(GLuint program, uint32_t splatCount,
+  // Lists the coarse sources of the splat list (`splatCount` long) after the cells, bound for
+  // the shaders over them (shaders/splat/coarse_dispatch.glsl); returns how many. `setUp` as
+  // the gather's.
+  // Where that list starts in the cells' buffer.
+  size_t coarseListOffset() const;
+  uint32_t listCoarseSources(PassContext& ctx, uint32_t splatCount,
+                             const std::function<void(GLuint)>& setUp) const;
+  // Runs a shader of a thread a coarse source over the list of `sources` (setLayout, `setUp`).
+  void dispatchOverSources(GLuint program, uint32_t sources,
                            const std::function<void(GLuint)>& setUp) const;
   // Sums each block's sources a kind at a time (in the cells, before they gather), buckets each
   // source by how far past the contrast it lies (apart_buckets) and picks the bucket from which
   // the budget keeps sources apart (block_stats, apart_histogram, apart_threshold).
-  void keepApart(PassContext& ctx, uint32_t splatCount, const std::function<void(GLuint)>& setUp);
-  // Merges the coarse sources of `kind` into the cells (listing those kept apart).
-  void gatherKind(PassContext& ctx, int kind, uint32_t splatCount,
+  // `splatCount` numbers the splats (their buckets), `sources` the coarse ones listed.
+  void keepApart(PassContext& ctx, uint32_t splatCount, uint32_t sources,
+                 const std::function<void(GLuint)>& setUp);
+  // Merges the `sources` coarse sources listed of `kind` into the cells (listing those kept apart).
+  void gatherKind(PassContext& ctx, int kind, uint32_t sources,
                   const std::function<void(GLuint)>& setUp) const;
   // The row of sums a source of `kind` drawn on level `drawn` adds into.
   int rowOf(int kind, int drawn) const;

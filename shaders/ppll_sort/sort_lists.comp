@@ -28,13 +28,14 @@ layout(binding = 4) uniform usampler2D u_pinholePartIndex;  // with u_edgeParts
 uniform bool u_edgeParts;
 uniform int u_keep;  // K
 // K, or (where the scene has translucent surfaces) up to 4K: K opaque nodes and the translucent
-// ones before them, each with its tint node.
-uniform int u_keepSlots;
+// ones before them, each with its tint node. Defined by the pass (KEEP_SLOTS), the arrays of
+// the nodes kept are as long as that: llvmpipe reads and writes a thread's array by a lane's
+// index at a cost that grows with its length (builtin:cubes at f/1, 512²: the sort 27.5 -> 24
+// ms with 2 slots, not 16).
+const int kKeepSlots = KEEP_SLOTS;
 uniform float u_sharpCoc;
 uniform bool u_nearestFromPinhole;
 uniform uint u_nodeCapacity;
-
-const int kMaxKeep = 16;
 
 // Pixels of this work group with no list: one atomic a group into the list's statistics, not
 // one a pixel (262 144 atomics on one address at 512² cost llvmpipe ~10 ms).
@@ -93,23 +94,23 @@ void main() {
     return;
   }
   // The K nearest so far, nearest first: node indices and their depths.
-  uint keptNode[kMaxKeep];
-  float keptDepth[kMaxKeep];
+  uint keptNode[kKeepSlots];
+  float keptDepth[kKeepSlots];
   int count = 0;
   uint listLength = 0u;
   for (uint i = head; i != kNullNode && i < u_nodeCapacity; i = nodeNext(nodes[i])) {
     ++listLength;
     float z = nodeDepth(nodes[i]);
-    if (count == u_keepSlots && z >= keptDepth[u_keepSlots - 1]) continue;
+    if (count == kKeepSlots && z >= keptDepth[kKeepSlots - 1]) continue;
     // Insert: shift the farther ones back (the last falls off when the array is full).
-    int j = count < u_keepSlots ? count : u_keepSlots - 1;
+    int j = count < kKeepSlots ? count : kKeepSlots - 1;
     for (; j > 0 && keptDepth[j - 1] > z; --j) {
       keptNode[j] = keptNode[j - 1];
       keptDepth[j] = keptDepth[j - 1];
     }
     keptNode[j] = i;
     keptDepth[j] = z;
-    count = min(count + 1, u_keepSlots);
+    count = min(count + 1, kKeepSlots);
   }
   vec4 sharp = vec4(0.0);
   bool anyTint = false;

@@ -8,13 +8,13 @@
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
+#include "splat/coarse_dispatch.glsl"
 
-uniform uint u_splatCount;
 uniform float u_mergeContrast;
 
 void main() {
-  uint i = splatInvocation();
-  if (i >= u_splatCount) return;
+  uint i;
+  if (!coarseSplat(i)) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
   float past = contrastPast(c, u_mergeContrast);

@@ -8,12 +8,12 @@
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
+#include "splat/coarse_dispatch.glsl"
 
-uniform uint u_splatCount;
 
 void main() {
-  uint i = splatInvocation();
-  if (i >= u_splatCount) return;
+  uint i;
+  if (!coarseSplat(i)) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
   uint at = blockStatsOffset(c.level, c.cell);

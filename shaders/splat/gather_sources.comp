@@ -12,9 +12,9 @@
 #include "splat/pyramid.glsl"
 #include "splat/flat_background.glsl"
 #include "splat/coarse_source.glsl"
+#include "splat/coarse_dispatch.glsl"
 
 layout(std430, binding = 2) buffer Cells { float cells[]; };  // at cellOffset
-uniform uint u_splatCount;
 const float kPlacingFloor = 1e-3;  // a luminance that counts as dark
 
 // Past the contrast, and in a bucket the budget keeps (apart_threshold.comp).
@@ -24,8 +24,8 @@ bool keptApart(uint splat) {
 }
 
 void main() {
-  uint i = splatInvocation();
-  if (i >= u_splatCount) return;
+  uint i;
+  if (!coarseSplat(i)) return;
   CoarseSource c;
   if (!coarseSource(splats[i], c) || c.kind != u_sourceKind) return;
 #ifdef KEEP_APART

@@ -147,6 +147,31 @@ TEST(SplatPass, AHighlightAmongDimNeighboursKeepsItsOwnSprite) {
     }
 }
 
+TEST(SplatPass, ThePyramidsShadersOverSourcesRunOverItsCoarseSourcesAlone) {
+  // The shaders over the pyramid's sources (block stats, contrast, gather) run a thread a
+  // listed coarse source, not a splat. Of 256 splats over 128², the 128 at CoC 6 (level 0,
+  // drawn exactly) and one at CoC 24 that weighs nothing are not listed; the 63 others at 24
+  // behind the focus plane and the 64 at −40 in front (among them, interleaved) are, and
+  // every splat's energy is splatted (the whole sprite reaching every pixel).
+  std::vector<Splat> splats;
+  for (int i = 0; i < 256; ++i) {
+    Splat s{16 + i % 96, 16 + 24 * (i / 96) + i % 7,
+            i % 2 == 0   ? 6.0f
+            : i % 4 == 1 ? 24.0f
+                         : -40.0f};
+    if (i == 1) s.weight = 0.0f;
+    splats.push_back(s);
+  }
+  PassHarness pass("splat",
+                   {{"format", "rgba32f"}, {"spread", "pyramid"}, {"behind_reach", "sprite"}},
+                   {128, 128});
+  runSplat(pass, splats, {}, {}, 128);
+  EXPECT_EQ(pass.report("coarse_sources"), 127.0);
+  const ImageF far = pass.texture("accum"), near = pass.texture("near_accum");
+  EXPECT_NEAR(energy(far), 128.0 + 63.0, 0.02);
+  EXPECT_NEAR(energy(near), 64.0, 1e-3);  // folded back in at the edges
+}
+
 TEST(SplatPass, ABlockMergedOnTheImageSpreadsOverTheBoxItsSourcesFill) {
   // A 3×3 light at CoC 12 (level 1: 2×2 blocks, drawn on the image) across four blocks that it
   // fills one, two, two and four pixels of. Each merged sprite integrates the PSF over the box

@@ -62,6 +62,30 @@ TEST(SplatPass, AtTheBorderTheImageKeepsItsShareOfTheDisk) {
   EXPECT_NEAR(energy(splat({{0, 0, 40.0f}})), 0.25 + 2 * 0.5 * 40 * 0.5 / (M_PI * 400), 5e-3);
 }
 
+TEST(SplatPass, ANearSpritePastTheImagesEdgesFoldsBackAsItsMirrorImages) {
+  // In front of the focus plane, a sprite 2 px from the left edge and 3 px from the bottom at
+  // CoC 20 folds what falls past each edge back in: pixel (k, l) takes the sprite's weight at
+  // (k, l) and at its mirrors (−1 − k, l), (k, −1 − l) and (−1 − k, −1 − l), as the same
+  // round sprite drawn whole inside the image gives them (64 px further along each axis).
+  const int size = 128;
+  PassHarness folded("splat", {{"format", "rgba32f"}, {"spread", "exact"}}, {size, size});
+  runSplat(folded, {{2, 3, -20.0f}}, {}, {}, size);
+  const ImageF near = folded.texture("near_accum");
+  const ImageF whole = splat({{66, 67, 20.0f}}, {}, "rgba32f", "exact", size);
+  double worst = 0, sum = 0;
+  for (int l = 0; l < 16; ++l)
+    for (int k = 0; k < 16; ++k) {
+      double expected = 0;
+      for (int mx : {64 + k, 63 - k})
+        for (int my : {64 + l, 63 - l}) expected += glPixel(whole, mx, my)[3];
+      worst = std::max(worst, std::abs(glPixel(near, k, l)[3] - expected));
+      sum += glPixel(near, k, l)[3];
+    }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_NEAR(sum, 1.0, 1e-4);  // all of it within 16 px of the corner, none lost past the edges
+  EXPECT_NEAR(energy(near), 1.0, 1e-4);
+}
+
 TEST(SplatPass, BeyondThePointSizeLimitTheSpriteKeepsItsTrueSize) {
   // CoC 300 px around (32, 32): the 64×64 image lies inside the disk, each pixel weighing
   // Kn/CoC²; a point sprite clamped to 255 px would weigh (255/300)⁻² more.
