@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "bench_file.h"
@@ -115,16 +117,49 @@ BenchResult resultOf(const BenchScene& s, const BenchConfig& c, const Timings& t
   return r;
 }
 
-BenchResult measure(const BenchFile& b, const BenchScene& s, const BenchConfig& c,
-                    const ImageF& reference, const GlContext& gl) {
-  const RenderRequest request = configRequest(b, s, c);
-  Renderer renderer(request, gl);
-  renderer.render(false);  // warm-up: shaders compile, resources allocate
-  Timings timings;
-  for (int i = 0; i < (c.repeats > 0 ? c.repeats : b.repeats); ++i) timings.timeFrame(renderer);
-  BenchResult r = resultOf(s, c, timings, renderer, request.size);
-  r.metrics = compareImages(renderer.output(), reference);
-  return r;
+// The still scene `s`'s configurations against the reference, in b.rounds rounds: in each,
+// every configuration times its share of its frames in turn (each renderer made and warmed up
+// first, all held while the rounds last); in one round, one renderer at a time.
+std::vector<BenchResult> measureStill(const BenchFile& b, const BenchScene& s,
+                                      const ImageF& reference, const GlContext& gl,
+                                      const std::function<void(const BenchConfig&)>& done) {
+  struct Timed {
+    RenderRequest request;
+    std::unique_ptr<Renderer> renderer;
+    Timings timings;
+  };
+  auto repeatsOf = [&](const BenchConfig& c) { return c.repeats > 0 ? c.repeats : b.repeats; };
+  auto result = [&](const BenchConfig& c, Timed& t) {
+    BenchResult r = resultOf(s, c, t.timings, *t.renderer, t.request.size);
+    r.metrics = compareImages(t.renderer->output(), reference);
+    done(c);
+    return r;
+  };
+  auto start = [&](const BenchConfig& c) {
+    Timed t{configRequest(b, s, c), nullptr, {}};
+    t.renderer = std::make_unique<Renderer>(t.request, gl);
+    t.renderer->render(false);  // warm-up: shaders compile, resources allocate
+    return t;
+  };
+  std::vector<BenchResult> results;
+  if (b.rounds == 1) {
+    for (const BenchConfig& c : b.configs) {
+      Timed t = start(c);
+      for (int i = 0; i < repeatsOf(c); ++i) t.timings.timeFrame(*t.renderer);
+      results.push_back(result(c, t));
+    }
+    return results;
+  }
+  std::vector<Timed> timed;
+  for (const BenchConfig& c : b.configs) timed.push_back(start(c));
+  for (int round = 0; round < b.rounds; ++round)
+    for (size_t k = 0; k < timed.size(); ++k) {
+      const int n = repeatsOf(b.configs[k]);
+      for (int i = n * round / b.rounds; i < n * (round + 1) / b.rounds; ++i)
+        timed[k].timings.timeFrame(*timed[k].renderer);
+    }
+  for (size_t k = 0; k < timed.size(); ++k) results.push_back(result(b.configs[k], timed[k]));
+  return results;
 }
 
 // Over a shot's frames: the PSNR of the mean squared error, SSIM and mean error averaged, the
@@ -206,10 +241,17 @@ int runBench(const BenchOptions& options) {
     }
     std::cout << "\n";
     progress.step(scene.name + ": reference");
-    for (const auto& config : b.configs) {
-      results.push_back(shot ? measureShot(b, scene, config, *shot, reference, *gl)
-                             : measure(b, scene, config, reference[0], *gl));
+    auto done = [&](const BenchConfig& config) {
       progress.step(scene.name + ": " + config.method + " " + config.label);
+    };
+    if (shot) {
+      for (const auto& config : b.configs) {
+        results.push_back(measureShot(b, scene, config, *shot, reference, *gl));
+        done(config);
+      }
+    } else {
+      for (BenchResult& r : measureStill(b, scene, reference[0], *gl, done))
+        results.push_back(std::move(r));
     }
   }
   writeBenchOutputs(b, results, {referenceNoise, referenceTemporal}, outDir, gl->info(),

@@ -47,6 +47,11 @@ BenchFile parseBenchFile(const std::string& path) {
   if (j.contains("size")) b.size = sizeField(j["size"], where.withField("size"));
   b.repeats = j.value("repeats", 3);
   if (b.repeats < 1) fail(where.withField("repeats"), "must be at least 1");
+  if (j.contains("rounds")) {
+    if (!j["rounds"].is_number_integer() || j["rounds"].get<int>() < 1)
+      fail(where.withField("rounds"), "expected a whole number of at least 1");
+    b.rounds = j["rounds"].get<int>();
+  }
   if (!j.contains("reference")) fail(where.withField("reference"), "missing");
   b.reference = parseConfig(j["reference"], path, where.withField("reference"));
   if (!j.contains("scenes") || !j["scenes"].is_array() || j["scenes"].empty())

@@ -34,6 +34,10 @@ struct BenchFile {
   std::string description;
   glm::ivec2 size{512, 512};
   int repeats = 3;
+  // A still scene's configurations timed in this many rounds, each round a share of every one's
+  // frames in turn: a slow spell of the machine falls on them alike, and the ratios between
+  // them hold (one round: each configuration's frames back to back, one renderer at a time).
+  int rounds = 1;
   BenchConfig reference;
   std::vector<BenchScene> scenes;
   std::vector<BenchConfig> configs;

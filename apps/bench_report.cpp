@@ -194,8 +194,11 @@ void writeBenchOutputs(const BenchFile& b, const std::vector<BenchResult>& resul
   md << "# Benchmark: " << b.name << "\n\n"
      << b.description << (b.description.empty() ? "" : "\n\n") << "Measured on `" << gl.renderer
      << "` (" << gl.version << "), " << cpuModel() << ", " << b.size.x << "x" << b.size.y
-     << ", median of " << b.repeats
-     << " frames after a warm-up (of a shot's frames, each timed once). PSNR and SSIM are on "
+     << ", median of " << b.repeats << " frames after a warm-up"
+     << (b.rounds > 1 ? ", timed in " + std::to_string(b.rounds) +
+                            " rounds of every configuration of a scene in turn"
+                      : std::string())
+     << " (of a shot's frames, each timed once). PSNR and SSIM are on "
         "sRGB-encoded values against the accumulation-buffer reference (`"
      << fs::path(b.reference.graph).filename().string() << "` with "
      << join(b.reference.overrides, " ")

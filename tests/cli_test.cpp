@@ -676,6 +676,58 @@ TEST_F(Cli, CompareAndBench) {
   EXPECT_FALSE(fs::exists(dir_ + "/still_out"));
 }
 
+TEST_F(Cli, ABenchInRoundsTimesItsConfigurationsInTurnAndSaysSo) {
+  // "rounds": 2 times each configuration's 3 frames as one, then two, of every configuration in
+  // turn (all the scene's renderers held): the same pictures measured as one round gives, and
+  // the page says how they were timed. Rounds of none are refused, the field named.
+  auto benchFile = [&](const std::string& name, const std::string& rounds) {
+    return write(name, R"({"name": ")" + name + R"(", "size": [32, 32], "repeats": 3,)" + rounds +
+                           R"("reference": {"method": "accumulation", "label": "N=4", "graph": ")" +
+                           graphFile("accumulation.json") +
+                           R"(", "set": ["accumulation.samples=4"]},
+      "scenes": [{"name": "cubes", "scene": "builtin:cubes", "set": ["camera.f_number=0.5"]}],
+      "configs": [{"method": "pinhole", "label": "pinhole", "graph": ")" +
+                           graphFile("pinhole.json") +
+                           R"("}, {"method": "ppll", "label": "default", "graph": ")" +
+                           graphFile("ppll_dof.json") + R"("}]})");
+  };
+  const std::string cache = " --cache " + dir_ + "/cache";
+  auto psnrs = [&](const std::string& out) {
+    std::ifstream csv(out + "/results.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::vector<double> found;
+    while (std::getline(csv, line)) {
+      const std::vector<std::string> f = csvFields(line);
+      EXPECT_LE(std::stod(f[4]), std::stod(f[3])) << line;  // min, median, max
+      EXPECT_LE(std::stod(f[3]), std::stod(f[5])) << line;
+      found.push_back(std::stod(f[7]));
+    }
+    return found;
+  };
+  const std::string one = dir_ + "/one", two = dir_ + "/two";
+  ASSERT_EQ(dofgraph("bench " + benchFile("one.json", "") + " --out-dir " + one + cache).code, 0);
+  const CommandResult inRounds =
+      dofgraph("bench " + benchFile("two.json", R"("rounds": 2,)") + " --out-dir " + two + cache);
+  ASSERT_EQ(inRounds.code, 0) << inRounds.output;
+  const std::vector<double> a = psnrs(one), b = psnrs(two);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 0.01) << i;
+  EXPECT_NE(readTextFile(two + "/results.md")
+                .find("median of 3 frames after a warm-up, timed in 2 rounds of every "
+                      "configuration of a scene in turn"),
+            std::string::npos);
+  EXPECT_EQ(readTextFile(one + "/results.md").find("rounds"), std::string::npos);
+  const std::string none = benchFile("none.json", R"("rounds": 0,)");
+  const CommandResult refused = dofgraph("bench " + none + " --out-dir " + dir_ + "/none" + cache);
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.output.find(none), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("rounds"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("at least 1"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/none"));
+}
+
 TEST_F(Cli, BenchReferencesOutliveEditsToShadersTheyDoNotRead) {
   // A copy of the shaders, which the test edits.
   const std::string shaders = dir_ + "/shaders", cache = dir_ + "/cache";
