@@ -29,9 +29,9 @@ constexpr GLuint kCoarseListBinding = 10;
 constexpr size_t kCoarseListEstimatePerPixel = 4;
 // For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
 // a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel) and the coarse
-// sources' list, a byte a splat
-// for the contrast buckets (about one splat a pixel, and a margin) and a row of its sums
-// atlases (5/12 of a texel a pixel: level 1's height, levels 1, 2... side by side).
+// sources' list after them, a byte a splat for the contrast buckets (about one splat a pixel,
+// and a margin) and a row of its sums atlases (5/12 of a texel a pixel: level 1's height,
+// levels 1, 2... side by side).
 constexpr size_t kCellsEstimatePerPixel = 14 + kCoarseListEstimatePerPixel;
 constexpr size_t kApartBucketsEstimatePerPixel = 2;
 size_t sumsEstimatePerPixel(Format format, int rows) {

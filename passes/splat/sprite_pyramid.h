@@ -94,11 +94,11 @@ class SpritePyramid {
   int farRows() const { return behindApart_ ? 2 : 1; }
   // Binds the splats, the cells and what keeps sources apart for the sources' shaders.
   void bindSources(PassContext& ctx) const;
+  // Where the coarse sources' list starts in the cells' buffer.
+  size_t coarseListOffset() const;
   // Lists the coarse sources of the splat list (`splatCount` long) after the cells, bound for
   // the shaders over them (shaders/splat/coarse_dispatch.glsl); returns how many. `setUp` as
   // the gather's.
-  // Where that list starts in the cells' buffer.
-  size_t coarseListOffset() const;
   uint32_t listCoarseSources(PassContext& ctx, uint32_t splatCount,
                              const std::function<void(GLuint)>& setUp) const;
   // Runs a shader of a thread a coarse source over the list of `sources` (setLayout, `setUp`).
