@@ -29,6 +29,7 @@ add_library(dofgraph_passes OBJECT
   splat/splat_pass.cpp
   splat/splat_receivers.cpp
   splat/surface_ends_list.cpp
+  splat/pyramid_sources.cpp
   splat/sharp_start.cpp
   splat/sprite_draw.cpp
   splat/sprite_pyramid.cpp

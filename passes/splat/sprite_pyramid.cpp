@@ -4,29 +4,21 @@
 #include <cmath>
 
 #include "shared/splat_list.h"
+#include "splat/pyramid_layout.h"
 #include "splat/sprite_draw.h"
 
 namespace dof {
 namespace {
 
-constexpr int kMaxLevels = 16;  // shaders/splat/pyramid.glsl
-constexpr int kSourceKinds = 3;
+using namespace pyramid;
+
+constexpr int kMaxLevels = 16;                        // shaders/splat/pyramid.glsl
 constexpr int kKindBehind = 0, kKindHiddenFront = 1;  // shaders/splat/pyramid.glsl
 constexpr int kKindNear = 2;
 // Rows of sums: the far atlas' two (far, behind the focus plane) and the near atlas' one.
 constexpr int kRowFar = 0, kRowBehind = 1, kRowNear = 2;
-constexpr size_t kCellBytes = 40;       // cellOffset in shaders/splat/pyramid.glsl
-constexpr size_t kPsfSpreadBytes = 4;   // shaders/splat/psf_spread.comp
-constexpr size_t kBlockStatsBytes = 8;  // shaders/splat/coarse_source.glsl
-static_assert(kBlockStatsBytes <= kCellBytes, "a kind's block stats are summed in its cells");
-constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept, the same
-// The coarse sources' list (shaders/splat/coarse_dispatch.glsl) follows the cells in their
-// buffer, from an offset any GL's storage buffer alignment divides: a count, then an index a
-// source (at most a splat a pixel, estimated as one).
-constexpr size_t kCoarseListHeaderBytes = 16;
-constexpr size_t kCoarseListAlignment = 256;
-constexpr GLuint kCoarseListBinding = 10;
-constexpr size_t kCoarseListEstimatePerPixel = 4;
+constexpr size_t kPsfSpreadBytes = 4;         // shaders/splat/psf_spread.comp
+constexpr size_t kApartHistogramBytes = 132;  // 32 buckets and the first kept (coarse_source.glsl)
 // For the memory estimate, a pixel of the frame: a cell of one kind at a time over levels of
 // a quarter, a sixteenth... of the pixels (at most a third of a cell a pixel) and the coarse
 // sources' list after them, a byte a splat for the contrast buckets (about one splat a pixel,
@@ -204,114 +196,6 @@ void SpritePyramid::forEachRow(int drawn, const std::function<void(int, int, int
     draw(kRowFar, 0, farKinds);
   }
   if (nearLayer_) draw(kRowNear, kKindNear, 1);
-}
-
-void SpritePyramid::bindSources(PassContext& ctx) const {
-  // Bound for the level sprites too (the splats, the cells and the sources kept apart).
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ctx.resource("pyramid_cells").buffer.id());
-  if (!apart_.any()) return;
-  // A kind's block stats are summed in the cells before they gather it (keepApart).
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, ctx.resource("pyramid_cells").buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ctx.resource("unmerged").buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, ctx.resource("apart_histogram").buffer.id());
-}
-
-size_t SpritePyramid::coarseListOffset() const {
-  const size_t cells = size_t(cellsPerKind_) * kCellBytes;
-  return (cells + kCoarseListAlignment - 1) / kCoarseListAlignment * kCoarseListAlignment;
-}
-
-uint32_t SpritePyramid::listCoarseSources(PassContext& ctx, uint32_t splatCount,
-                                          const std::function<void(GLuint)>& setUp) const {
-  // Counted first, then listed: the list as long as the sources, not the splats. Where the
-  // buffer grows for it, what it held is lost, the count too: the listing counts again.
-  uint32_t count = 0;
-  const GLuint zero = 0;
-  for (const bool listing : {false, true}) {
-    if (listing)
-      ctx.resizeBuffer("pyramid_cells",
-                       coarseListOffset() + kCoarseListHeaderBytes + 4 * size_t(count));
-    const GLuint buffer = ctx.resource("pyramid_cells").buffer.id();
-    glClearNamedBufferSubData(buffer, GL_R32UI, coarseListOffset(), 4, GL_RED_INTEGER,
-                              GL_UNSIGNED_INT, &zero);
-    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, kCoarseListBinding, buffer,
-                      GLintptr(coarseListOffset()),
-                      GLsizeiptr(kCoarseListHeaderBytes + 4 * size_t(listing ? count : 0)));
-    if (listing && count == 0) break;  // the count, zero, is all the list holds
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, ctx.resource("splats").buffer.id());
-    const GLuint program =
-        ctx.program({"splat/coarse_sources.comp"}, listing ? "#define LIST\n" : "");
-    setLayout(program);
-    setUp(program);
-    glProgramUniform1ui(program, uniformLocation(program, "u_splatCount"), splatCount);
-    glUseProgram(program);
-    dispatchOverSplats(splatCount);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    if (!listing) glGetNamedBufferSubData(buffer, GLintptr(coarseListOffset()), 4, &count);
-  }
-  return count;
-}
-
-void SpritePyramid::dispatchOverSources(GLuint program, uint32_t sources,
-                                        const std::function<void(GLuint)>& setUp) const {
-  setLayout(program);
-  setUp(program);
-  glUseProgram(program);
-  dispatchOverSplats(sources);
-}
-
-void SpritePyramid::keepApart(PassContext& ctx, uint32_t splatCount, uint32_t sources,
-                              const std::function<void(GLuint)>& setUp) {
-  const float zero = 0.0f;
-  // The count, then room for as many indices as the budget keeps apart (apart_threshold.comp
-  // keeps no more; gather_sources.comp classifies from the same sums) or the list holds.
-  const GLuint budget = GLuint(double(apart_.budget) * image_.x * image_.y);
-  const size_t needed = 16 + 4 * size_t(std::min(sources, budget));
-  if (needed > unmergedCapacity_) {
-    ctx.resizeBuffer("unmerged", needed);
-    unmergedCapacity_ = needed;
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, ctx.resource("unmerged").buffer.id());
-  }
-  glClearNamedBufferSubData(ctx.resource("unmerged").buffer.id(), GL_R32F, 0, 16, GL_RED, GL_FLOAT,
-                            &zero);
-  glClearNamedBufferData(ctx.resource("apart_histogram").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
-                         &zero);
-  // Each splat's bucket is decided once, from one sum of its block: the gather reads it, and
-  // a second sum (float atomics in another order) could decide a splat at a bucket's edge
-  // otherwise than the histogram counted it.
-  ctx.resizeBuffer("apart_buckets", (size_t(splatCount) + 3) / 4 * 4);
-  glClearNamedBufferData(ctx.resource("apart_buckets").buffer.id(), GL_R32F, GL_RED, GL_FLOAT,
-                         &zero);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, ctx.resource("apart_buckets").buffer.id());
-  const GLuint summed = ctx.program({"splat/block_stats.comp"});
-  const GLuint bucketed = ctx.program({"splat/apart_histogram.comp"});
-  glProgramUniform1f(bucketed, uniformLocation(bucketed, "u_mergeContrast"), apart_.contrast);
-  for (int kind = 0; kind < kSourceKinds; ++kind) {
-    glClearNamedBufferSubData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, 0,
-                              size_t(cellsPerKind_) * kBlockStatsBytes, GL_RED, GL_FLOAT, &zero);
-    for (const GLuint program : {summed, bucketed}) {
-      glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
-      dispatchOverSources(program, sources, setUp);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    }
-  }
-  const GLuint threshold = ctx.program({"splat/apart_threshold.comp"});
-  glProgramUniform1ui(threshold, uniformLocation(threshold, "u_apartBudget"), budget);
-  glUseProgram(threshold);
-  glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-}
-
-void SpritePyramid::gatherKind(PassContext& ctx, int kind, uint32_t sources,
-                               const std::function<void(GLuint)>& setUp) const {
-  const float zero = 0.0f;
-  glClearNamedBufferSubData(ctx.resource("pyramid_cells").buffer.id(), GL_R32F, 0,
-                            size_t(cellsPerKind_) * kCellBytes, GL_RED, GL_FLOAT, &zero);
-  const GLuint program =
-      ctx.program({"splat/gather_sources.comp"}, apart_.any() ? "#define KEEP_APART\n" : "");
-  glProgramUniform1i(program, uniformLocation(program, "u_sourceKind"), kind);
-  dispatchOverSources(program, sources, setUp);
 }
 
 void SpritePyramid::measurePsfSpread(PassContext& ctx) const {
